@@ -21,7 +21,8 @@ struct BuildReport {
   std::size_t input_triangles = 0;
   std::size_t dropped_degenerate = 0;  ///< repeated index or zero area (exactly)
   std::size_t dropped_duplicate = 0;   ///< same three points as an earlier triangle
-  std::size_t reoriented = 0;          ///< triangles flipped to agree with their patch
+  std::size_t orientation_cuts = 0;    ///< edges cut because their two triangles disagree
+                                       ///< in orientation (faces are never flipped)
   std::size_t nonmanifold_edges = 0;   ///< edges of the input union with 3+ triangles
   std::size_t nonmanifold_vertices = 0;  ///< points whose triangles form 2+ fans (bow-ties)
   std::size_t unused_points = 0;       ///< input points used by no kept triangle
@@ -62,7 +63,10 @@ class PatchComplex {
   /// two-manifold, consistently oriented patches (cut at edges with 3+ triangles, at
   /// bow-tie vertices and across orientation folds); with labels each label becomes one
   /// patch, itself split where it is not two-manifold (extra pieces are named
-  /// "NAME#2", ...). Degenerate and duplicate triangles are dropped and counted.
+  /// "NAME#2", ...). Faces are never flipped (their orientation says which material is
+  /// on which side). Degenerate and duplicate triangles are dropped and counted.
+  /// Point ids equal the soup's position indices; points no kept triangle uses stay as
+  /// PointKind::Unused until garbage_collection().
   /// Throws InvalidInput for out-of-range indices, non-finite positions or bad labels.
   static PatchComplex from_soup(const MeshSoup& soup, BuildReport* report = nullptr);
 

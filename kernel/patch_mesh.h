@@ -113,7 +113,8 @@ class PatchMesh {
   /// degenerate faces removed. Pre-condition: is_collapse_ok(h).
   void collapse(HalfedgeId h);
   /// Splits edge e at the new vertex v (already added), triangulating both sides.
-  /// Returns the new half-edge from v to the old to_vertex(edge_halfedge(e,0)).
+  /// Afterwards edge_halfedge(e,0) starts at v; returns the new half-edge from v to the
+  /// old from_vertex(edge_halfedge(e,0)).
   HalfedgeId split_edge(EdgeId e, VertexId v);
 
   /// Removes deleted elements. Fills old->new maps (kInvalid for removed elements).

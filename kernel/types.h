@@ -1,6 +1,7 @@
 #pragma once
 // Basic vocabulary types shared by every part of whetstone.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <array>
 #include <cstdint>
 
