@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Builds whetstone (installing missing Debian packages) and runs the whole test suite
+# through CTest. Usage: scripts/run_tests.sh [release|sanitize]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-release}
+scripts/build.sh "$mode"
+dir=build
+[[ $mode == sanitize ]] && dir=build-asan
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+ctest --test-dir "$dir" --output-on-failure -j"$(nproc)"
