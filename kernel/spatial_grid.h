@@ -1,0 +1,96 @@
+#pragma once
+// Uniform spatial grids for the range queries of the paper's Sec. 3 and 4.1: the space
+// bounding the model is cut into cubic voxels of a given width (sigma_c for the
+// sharp-vertex detector, 2 sigma_c for the bilateral filter); a triangle belongs to every
+// voxel its bounding box overlaps, and a query around p visits the voxels overlapping the
+// cube [p - r, p + r] (the 27 voxels around p when r <= the cell width).
+//
+// Storage is flat (CSR: one offset per cell, one entry per (cell, item)), queries are
+// const and allocate nothing when the output vector has capacity, so several threads may
+// query one grid at once. Results come in a deterministic order (sorted).
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "kernel/types.h"
+
+namespace whet {
+
+class PatchComplex;
+
+/// Grid over the live triangles of a PatchComplex.
+class SpatialGrid {
+ public:
+  SpatialGrid() = default;
+  /// Inserts every live face of `complex` by its bounding box. `cell_width` is in model
+  /// units and must be finite and > 0 (throws InvalidInput otherwise). When the model's
+  /// bounding box would need more than ~max(2^22, 8 * faces) cells the width is enlarged
+  /// (queries stay exact; see cell_width()).
+  SpatialGrid(const PatchComplex& complex, double cell_width);
+
+  /// Re-inserts every live face after positions or connectivity changed, keeping the
+  /// requested cell width.
+  void rebuild(const PatchComplex& complex);
+
+  /// The width actually used (>= the requested one).
+  double cell_width() const { return cell_width_; }
+  /// Number of faces inserted.
+  std::size_t num_faces() const { return face_refs_.size(); }
+
+  /// Appends to `out` every inserted face whose exact Euclidean distance to p is < r,
+  /// optionally only faces of the patches listed in `only_patches` (sorted ascending;
+  /// empty = all patches). Results appended are sorted by (patch, face) and unique.
+  /// Exact for any r >= 0; visits at most 27 cells when r <= cell_width().
+  /// Pre-condition: the complex is the one the grid was (re)built from, positions unchanged.
+  void faces_within(const PatchComplex& complex, const Vec3& p, double r,
+                    std::vector<FaceRef>& out,
+                    std::span<const PatchId> only_patches = {}) const;
+
+  /// Same as faces_within() but by the distance from p to each face's centroid
+  /// (|c(f) - p| < r), the support of Jones et al.
+  void faces_with_centroid_within(const PatchComplex& complex, const Vec3& p, double r,
+                                  std::vector<FaceRef>& out,
+                                  std::span<const PatchId> only_patches = {}) const;
+
+ private:
+  template <class Accept>
+  void query(const Vec3& p, double r, std::vector<FaceRef>& out,
+             std::span<const PatchId> only_patches, Accept&& accept) const;
+  void build(const PatchComplex& complex);
+  std::array<int, 3> cell_of(const Vec3& p) const;
+
+  double requested_width_ = 0.0;
+  double cell_width_ = 0.0;
+  Vec3 origin_ = Vec3::Zero();
+  std::array<int, 3> dims_{0, 0, 0};
+  std::vector<std::int64_t> cell_start_;      ///< CSR offsets, size cells + 1
+  std::vector<std::int32_t> cell_items_;      ///< indices into face_refs_
+  std::vector<FaceRef> face_refs_;            ///< inserted faces, sorted by (patch, face)
+  std::vector<std::array<int, 6>> face_cells_;  ///< per item: lo and hi cell of its box
+};
+
+/// Grid over a fixed set of points (e.g. the centers of Hermite data units, Sec. 4.2).
+class PointGrid {
+ public:
+  PointGrid() = default;
+  /// Inserts points[i] for every i; `cell_width` finite and > 0 (throws InvalidInput).
+  /// Non-finite points throw InvalidInput naming the index.
+  PointGrid(std::span<const Vec3> points, double cell_width);
+
+  double cell_width() const { return cell_width_; }
+  std::size_t size() const { return points_.size(); }
+
+  /// Appends to `out` the indices i with |points[i] - p| < r, sorted ascending.
+  void points_within(const Vec3& p, double r, std::vector<std::int32_t>& out) const;
+
+ private:
+  double cell_width_ = 0.0;
+  Vec3 origin_ = Vec3::Zero();
+  std::array<int, 3> dims_{0, 0, 0};
+  std::vector<std::int64_t> cell_start_;
+  std::vector<std::int32_t> cell_items_;
+  std::vector<Vec3> points_;
+};
+
+}  // namespace whet

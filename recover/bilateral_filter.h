@@ -1,0 +1,83 @@
+#pragma once
+// The bilateral filter of the paper (Eq. 4-6), Jones-style: every supporting triangle f
+// predicts the projection of v onto its plane, p_f(v) = v + <c(f) - v, n(f)> n(f) (Eq. 5),
+// weighted by a_f * W_c(|c(f) - v|) * W_s(|p_f(v) - v|) with Gaussian W_c, W_s (Eq. 2, 3);
+// v' is the normalised weighted sum (Eq. 4, 6). Support (Sec. 2.1): triangles within
+// 2 sigma_c of v, of v's own patch for an inner vertex and of every patch around it for
+// a common vertex. See docs/bilateral-filter.md.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "kernel/patch_complex.h"
+#include "kernel/spatial_grid.h"
+#include "kernel/types.h"
+#include "recover/hermite.h"
+
+namespace whet {
+
+/// Filter parameters as absolute lengths (model units). Both must be finite and > 0.
+/// Build them from mean-edge-relative values with recover/parameters.h.
+struct BilateralParams {
+  double sigma_c = 0.0;  ///< spatial Gaussian W_c (Eq. 2); support radius is 2 sigma_c
+  double sigma_s = 0.0;  ///< similarity Gaussian W_s (Eq. 3) on |p_f(v) - v|
+};
+
+/// Throws InvalidInput unless both sigmas are finite and > 0.
+void check_bilateral_params(const BilateralParams& params);
+
+/// Eq. 4-6 at v over the given units: the area-weighted bilateral average of the
+/// projections of v onto the units' planes. Units with zero area or zero normal get no
+/// weight. Returns v unchanged when the total weight is 0 (no support).
+Vec3 bilateral_predict(const Vec3& v, std::span<const HermiteUnit> units,
+                       const BilateralParams& params);
+
+/// Same over faces of a complex at its current positions (no units are materialised).
+Vec3 bilateral_predict(const PatchComplex& complex, const Vec3& v,
+                       std::span<const FaceRef> faces, const BilateralParams& params);
+
+/// The patches whose triangles may support point p (Sec. 2.1): the patches around p
+/// (one for an inner or boundary vertex, all of them for a common vertex), sorted.
+std::vector<PatchId> support_patches(const PatchComplex& complex, PointId p);
+
+/// The faces supporting point p: faces of support_patches(p) whose exact distance to p's
+/// position is < radius (2 sigma_c for the filter, sigma_c for tau of Eq. 8). Appends to
+/// `out`, sorted by (patch, face). `grid` must be built on `complex` at its current
+/// positions with a cell width >= radius for the 27-cell bound (any width is exact).
+void support_faces(const PatchComplex& complex, const SpatialGrid& grid, PointId p,
+                   double radius, std::vector<FaceRef>& out);
+
+/// Options of one filter pass.
+struct FilterPassOptions {
+  /// Per PointId: nonzero = this point moves. Empty = every live point moves. Must be
+  /// empty or exactly points_size() long (throws InvalidInput otherwise).
+  std::span<const char> move_mask = {};
+  /// Worker threads; 0 = std::thread::hardware_concurrency(). The result does not depend
+  /// on it (Jacobi update).
+  int threads = 1;
+};
+
+/// What a pass did.
+struct FilterPassReport {
+  std::size_t moved = 0;           ///< points whose position changed
+  std::size_t unsupported = 0;     ///< selected points with no supporting triangle
+  double max_displacement = 0.0;   ///< model units
+  double mean_displacement = 0.0;  ///< over the selected points
+};
+
+/// One pass of the filter on the selected points, Jacobi style: every prediction uses
+/// the positions from before the pass, so the result does not depend on order or thread
+/// count. A common vertex has one position, so moving it moves it for every patch.
+/// Connectivity is unchanged. Throws InvalidInput for bad parameters or mask size.
+FilterPassReport bilateral_pass(PatchComplex& complex, const BilateralParams& params,
+                                const FilterPassOptions& options);
+/// Convenience overload: the mask only, one thread.
+FilterPassReport bilateral_pass(PatchComplex& complex, const BilateralParams& params,
+                                std::span<const char> move_mask = {});
+
+/// `passes` passes of bilateral_pass() (the grid is rebuilt each pass). Returns the
+/// report of the last pass with `moved` summed over the passes.
+FilterPassReport bilateral_passes(PatchComplex& complex, const BilateralParams& params,
+                                  int passes, const FilterPassOptions& options = {});
+
+}  // namespace whet

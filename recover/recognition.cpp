@@ -1,0 +1,247 @@
+// Bilateral sharp-feature recognition, Sec. 3 of the paper. See recover/recognition.h.
+#include "recover/recognition.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <thread>
+
+#include "kernel/errors.h"
+#include "kernel/measures.h"
+#include "kernel/spatial_grid.h"
+#include "recover/bilateral_filter.h"
+
+namespace whet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+int resolve_threads(int threads) {
+  if (threads > 0) return threads;
+  const unsigned h = std::thread::hardware_concurrency();
+  return h == 0 ? 1 : static_cast<int>(h);
+}
+
+/// Runs fn(begin, end) over [0, n) in `threads` contiguous chunks.
+template <class Fn>
+void parallel_chunks(std::size_t n, int threads, Fn&& fn) {
+  const std::size_t t = static_cast<std::size_t>(std::max(1, threads));
+  if (t <= 1 || n < 2 * t) {
+    fn(std::size_t{0}, n);
+    return;
+  }
+  const std::size_t chunk = (n + t - 1) / t;
+  std::vector<std::thread> pool;
+  for (std::size_t i = 0; i < t; ++i) {
+    const std::size_t b = i * chunk, e = std::min(n, b + chunk);
+    if (b < e) pool.emplace_back([&fn, b, e] { fn(b, e); });
+  }
+  for (auto& th : pool) th.join();
+}
+
+void check_option(bool ok, const std::string& message) {
+  if (!ok) throw InvalidInput("recognition option " + message);
+}
+
+std::array<PointId, 2> edge_key(PointId a, PointId b) {
+  return a < b ? std::array<PointId, 2>{a, b} : std::array<PointId, 2>{b, a};
+}
+
+void sort_unique(std::vector<std::array<PointId, 2>>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+}  // namespace
+
+bool SharpRegions::is_sharp_region_edge(PointId a, PointId b) const {
+  return std::binary_search(sharp_region_edges.begin(), sharp_region_edges.end(),
+                            edge_key(a, b));
+}
+
+std::size_t SharpRegions::num_sharp_points() const {
+  return static_cast<std::size_t>(std::count_if(sharp_point.begin(), sharp_point.end(),
+                                                [](char c) { return c != 0; }));
+}
+
+std::vector<double> compute_tau(const PatchComplex& complex, double radius,
+                                double degenerate_min_angle_deg,
+                                double degenerate_max_angle_deg, int threads,
+                                std::size_t* degenerate_faces) {
+  if (!std::isfinite(radius) || radius <= 0.0)
+    throw InvalidInput("compute_tau: radius must be finite and > 0, got " +
+                       std::to_string(radius));
+  const double deg = std::numbers::pi / 180.0;
+  const double min_angle = degenerate_min_angle_deg * deg;
+  const double max_angle = degenerate_max_angle_deg * deg;
+
+  // Per face (patch offsets into flat arrays): unit normal, and whether it takes part.
+  std::vector<std::size_t> offset(static_cast<std::size_t>(complex.num_patches()) + 1, 0);
+  for (PatchId i = 0; i < complex.num_patches(); ++i)
+    offset[static_cast<std::size_t>(i) + 1] =
+        offset[static_cast<std::size_t>(i)] +
+        static_cast<std::size_t>(complex.patch(i).faces_size());
+  std::vector<Vec3> normal(offset.back(), Vec3::Zero());
+  std::vector<char> usable(offset.back(), 0);
+  std::size_t degenerate = 0;
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (FaceId f = 0; f < m.faces_size(); ++f) {
+      if (m.is_deleted_face(f)) continue;
+      const Tri t = m.face_points(f);
+      const Vec3& a = complex.position(t[0]);
+      const Vec3& b = complex.position(t[1]);
+      const Vec3& c = complex.position(t[2]);
+      const std::size_t k = offset[static_cast<std::size_t>(i)] + static_cast<std::size_t>(f);
+      const auto ang = triangle_angles(a, b, c);
+      const double lo = std::min({ang[0], ang[1], ang[2]});
+      const double hi = std::max({ang[0], ang[1], ang[2]});
+      const Vec3 n = triangle_normal(a, b, c);
+      if (lo < min_angle || hi > max_angle || n.squaredNorm() == 0.0) {
+        ++degenerate;
+        continue;
+      }
+      normal[k] = n;
+      usable[k] = 1;
+    }
+  }
+  if (degenerate_faces) *degenerate_faces = degenerate;
+
+  const SpatialGrid grid(complex, radius);
+  std::vector<double> tau(static_cast<std::size_t>(complex.points_size()), 1.0);
+  parallel_chunks(tau.size(), resolve_threads(threads), [&](std::size_t b, std::size_t e) {
+    std::vector<FaceRef> faces;
+    std::vector<Vec3> ns;
+    faces.reserve(128);
+    ns.reserve(128);
+    for (std::size_t p = b; p < e; ++p) {
+      if (complex.users(static_cast<PointId>(p)).empty()) continue;
+      faces.clear();
+      support_faces(complex, grid, static_cast<PointId>(p), radius, faces);
+      ns.clear();
+      for (const FaceRef f : faces) {
+        const std::size_t k =
+            offset[static_cast<std::size_t>(f.patch)] + static_cast<std::size_t>(f.face);
+        if (usable[k]) ns.push_back(normal[k]);
+      }
+      double t = 1.0;
+      for (std::size_t i = 0; i < ns.size(); ++i)
+        for (std::size_t j = i + 1; j < ns.size(); ++j) t = std::min(t, ns[i].dot(ns[j]));
+      tau[p] = t;
+    }
+  });
+  return tau;
+}
+
+SharpRegions recognize_sharp_features(const PatchComplex& complex,
+                                      const RecognitionOptions& options,
+                                      RecognitionReport* report) {
+  check_option(std::isfinite(options.cos_theta) && options.cos_theta > -1.0 &&
+                   options.cos_theta < 1.0,
+               "cos_theta must be in (-1, 1), got " + std::to_string(options.cos_theta));
+  check_option(options.mollification_passes >= 0,
+               "mollification_passes must be >= 0, got " +
+                   std::to_string(options.mollification_passes));
+  check_option(std::isfinite(options.degenerate_min_angle_deg) &&
+                   options.degenerate_min_angle_deg >= 0.0 &&
+                   options.degenerate_min_angle_deg < 60.0,
+               "degenerate_min_angle_deg must be in [0, 60), got " +
+                   std::to_string(options.degenerate_min_angle_deg));
+  check_option(std::isfinite(options.degenerate_max_angle_deg) &&
+                   options.degenerate_max_angle_deg > 60.0 &&
+                   options.degenerate_max_angle_deg <= 180.0,
+               "degenerate_max_angle_deg must be in (60, 180], got " +
+                   std::to_string(options.degenerate_max_angle_deg));
+  check_option(std::isfinite(options.area_growth_tolerance) &&
+                   options.area_growth_tolerance >= 0.0,
+               "area_growth_tolerance must be >= 0, got " +
+                   std::to_string(options.area_growth_tolerance));
+
+  RecognitionReport rep;
+  rep.mean_edge = mean_edge_length(complex);
+  if (!(rep.mean_edge > 0.0)) throw InvalidInput("recognition: the mesh has no edges");
+  const BilateralParams params =
+      absolute_parameters(rep.mean_edge, RelativeParameters{options.sigma_c_rel, options.sigma_s_rel});
+  rep.sigma_c = params.sigma_c;
+  rep.sigma_s = params.sigma_s;
+
+  // 1. Bilateral mollification, on a copy.
+  auto t0 = Clock::now();
+  PatchComplex mollified = complex;
+  FilterPassOptions pass;
+  pass.threads = options.threads;
+  bilateral_passes(mollified, params, options.mollification_passes, pass);
+  rep.seconds_mollify = seconds_since(t0);
+
+  // 2. Sharp vertices, Eq. 8 over faces within sigma_c.
+  t0 = Clock::now();
+  SharpRegions out;
+  out.tau = compute_tau(mollified, params.sigma_c, options.degenerate_min_angle_deg,
+                        options.degenerate_max_angle_deg, options.threads,
+                        &rep.degenerate_faces);
+  out.sharp_point.assign(out.tau.size(), 0);
+  for (std::size_t p = 0; p < out.tau.size(); ++p)
+    if (out.tau[p] < options.cos_theta) {
+      out.sharp_point[p] = 1;
+      ++rep.sharp_points;
+    }
+  rep.seconds_tau = seconds_since(t0);
+
+  // 3. Pseudo-sharp triangles and edges; the area test; sharp-region edges and faces.
+  t0 = Clock::now();
+  std::vector<std::array<PointId, 2>> pseudo, unmarked;
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (FaceId f = 0; f < m.faces_size(); ++f) {
+      if (m.is_deleted_face(f)) continue;
+      const Tri t = m.face_points(f);
+      if (!out.sharp_point[static_cast<std::size_t>(t[0])] ||
+          !out.sharp_point[static_cast<std::size_t>(t[1])] ||
+          !out.sharp_point[static_cast<std::size_t>(t[2])])
+        continue;
+      ++rep.pseudo_sharp_faces;
+      const double before =
+          triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      const double after = triangle_area(mollified.position(t[0]), mollified.position(t[1]),
+                                         mollified.position(t[2]));
+      const bool grew = after > (1.0 + options.area_growth_tolerance) * before;
+      if (grew) ++rep.unmarked_by_area;
+      for (int k = 0; k < 3; ++k) {
+        const auto e = edge_key(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]);
+        (grew ? unmarked : pseudo).push_back(e);
+      }
+    }
+  }
+  sort_unique(pseudo);
+  sort_unique(unmarked);
+  std::set_difference(pseudo.begin(), pseudo.end(), unmarked.begin(), unmarked.end(),
+                      std::back_inserter(out.sharp_region_edges));
+  rep.sharp_region_edges = out.sharp_region_edges.size();
+
+  out.sharp_region_face.resize(static_cast<std::size_t>(complex.num_patches()));
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    auto& flags = out.sharp_region_face[static_cast<std::size_t>(i)];
+    flags.assign(static_cast<std::size_t>(m.faces_size()), 0);
+    for (FaceId f = 0; f < m.faces_size(); ++f) {
+      if (m.is_deleted_face(f)) continue;
+      const Tri t = m.face_points(f);
+      if (out.is_sharp_region_edge(t[0], t[1]) && out.is_sharp_region_edge(t[1], t[2]) &&
+          out.is_sharp_region_edge(t[2], t[0])) {
+        flags[static_cast<std::size_t>(f)] = 1;
+        ++rep.sharp_region_faces;
+      }
+    }
+  }
+  rep.seconds_regions = seconds_since(t0);
+  if (report) *report = rep;
+  return out;
+}
+
+}  // namespace whet

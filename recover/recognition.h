@@ -1,0 +1,72 @@
+#pragma once
+// Bilateral sharp-feature recognition (Sec. 3 of the paper): find the regions that sharp
+// edges degenerated into during feature-insensitive sampling. Steps: bilateral
+// mollification on a copy of the positions; tau(v) of Eq. 8 over the triangles within
+// sigma_c of v (patch-aware support, degenerate triangles excluded); sharp vertices where
+// tau(v) < cos(theta); pseudo-sharp triangles and edges; the area test; sharp-region
+// edges and triangles. The input's positions are never changed. See docs/recognition.md.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "kernel/patch_complex.h"
+#include "kernel/types.h"
+#include "recover/parameters.h"
+
+namespace whet {
+
+/// Options of recognize_sharp_features(). Lengths are relative to the mean edge length.
+struct RecognitionOptions {
+  double sigma_c_rel = kDefaultSigmaCRel;  ///< sigma_c / ||e|| (support of tau: sigma_c)
+  double sigma_s_rel = kDefaultSigmaSRel;  ///< sigma_s / ||e|| of the mollifier
+  double cos_theta = 0.75;                 ///< sharp when tau(v) < cos_theta (Eq. 8)
+  int mollification_passes = 5;            ///< bilateral passes before Eq. 8 (>= 0)
+  /// Triangles with a smallest angle below this, or a largest angle above the next,
+  /// (measured on the mollified positions) are left out of F(v) in Eq. 8.
+  double degenerate_min_angle_deg = 25.0;
+  double degenerate_max_angle_deg = 130.0;
+  /// Area test: a pseudo-sharp triangle unmarks its edges when its mollified area is
+  /// larger than (1 + area_growth_tolerance) times its input area.
+  double area_growth_tolerance = 0.0;
+  int threads = 1;  ///< for the filter passes and tau; the result does not depend on it
+};
+
+/// The recognised regions, aligned with the complex they were computed on.
+struct SharpRegions {
+  std::vector<char> sharp_point;  ///< per PointId: sharp vertex (tau(v) < cos theta)
+  std::vector<double> tau;        ///< per PointId: Eq. 8 (1 where undefined / unused)
+  std::vector<std::vector<char>> sharp_region_face;        ///< [patch][face]
+  std::vector<std::array<PointId, 2>> sharp_region_edges;  ///< sorted pairs (a < b), unique, ascending
+  /// True when the geometric edge {a, b} (either order) is a sharp-region edge. O(log n).
+  bool is_sharp_region_edge(PointId a, PointId b) const;
+  std::size_t num_sharp_points() const;
+};
+
+/// Counts and timings of recognize_sharp_features().
+struct RecognitionReport {
+  std::size_t sharp_points = 0;
+  std::size_t pseudo_sharp_faces = 0;
+  std::size_t unmarked_by_area = 0;  ///< pseudo-sharp faces whose area grew
+  std::size_t sharp_region_edges = 0;
+  std::size_t sharp_region_faces = 0;
+  std::size_t degenerate_faces = 0;  ///< left out of Eq. 8
+  double seconds_mollify = 0.0, seconds_tau = 0.0, seconds_regions = 0.0;
+  double sigma_c = 0.0, sigma_s = 0.0, mean_edge = 0.0;  ///< absolute, model units
+};
+
+/// Sec. 3 on the whole complex. The complex is not modified (its positions stay equal
+/// bit for bit). Throws InvalidInput for bad options (the message names the field) or a
+/// complex without edges.
+SharpRegions recognize_sharp_features(const PatchComplex& complex,
+                                      const RecognitionOptions& options = {},
+                                      RecognitionReport* report = nullptr);
+
+/// Eq. 8 at every point at the given positions (aligned with the complex's points):
+/// min <n_i, n_j> over the non-degenerate faces of support_patches(p) within `radius`.
+/// 1 for a point with fewer than two such faces. Exposed for the baselines and tests.
+std::vector<double> compute_tau(const PatchComplex& complex, double radius,
+                                double degenerate_min_angle_deg,
+                                double degenerate_max_angle_deg, int threads = 1,
+                                std::size_t* degenerate_faces = nullptr);
+
+}  // namespace whet
