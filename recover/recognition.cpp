@@ -58,6 +58,31 @@ void sort_unique(std::vector<std::array<PointId, 2>>& v) {
   v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+/// Unmarks sharp points with fewer than `min_neighbours` other sharp points within
+/// `radius` (at the input positions; decisions on the unpruned mask, Jacobi style).
+/// Returns how many were unmarked.
+std::size_t prune_isolated(const PatchComplex& complex, double radius, int min_neighbours,
+                           std::vector<char>& sharp) {
+  std::vector<Vec3> pts;
+  std::vector<PointId> ids;
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (sharp[static_cast<std::size_t>(p)] && !complex.users(p).empty()) {
+      pts.push_back(complex.position(p));
+      ids.push_back(p);
+    }
+  if (pts.empty()) return 0;
+  const PointGrid grid(pts, radius);
+  std::vector<std::int32_t> near;
+  std::vector<PointId> drop;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    near.clear();
+    grid.points_within(pts[i], radius, near);
+    if (static_cast<int>(near.size()) - 1 < min_neighbours) drop.push_back(ids[i]);
+  }
+  for (PointId p : drop) sharp[static_cast<std::size_t>(p)] = 0;
+  return drop.size();
+}
+
 }  // namespace
 
 bool SharpRegions::is_sharp_region_edge(PointId a, PointId b) const {
@@ -74,6 +99,19 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
                                 double degenerate_min_angle_deg,
                                 double degenerate_max_angle_deg, int threads,
                                 std::size_t* degenerate_faces) {
+  TauOptions o;
+  o.degenerate_min_angle_deg = degenerate_min_angle_deg;
+  o.degenerate_max_angle_deg = degenerate_max_angle_deg;
+  o.threads = threads;
+  return compute_tau(complex, radius, o, degenerate_faces);
+}
+
+std::vector<double> compute_tau(const PatchComplex& complex, double radius,
+                                const TauOptions& options, std::size_t* degenerate_faces) {
+  const double degenerate_min_angle_deg = options.degenerate_min_angle_deg;
+  const double degenerate_max_angle_deg = options.degenerate_max_angle_deg;
+  const int threads = options.threads, min_agreeing = options.min_agreeing;
+  const double agree_cos = options.agree_cos;
   if (!std::isfinite(radius) || radius <= 0.0)
     throw InvalidInput("compute_tau: radius must be finite and > 0, got " +
                        std::to_string(radius));
@@ -113,11 +151,56 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
   }
   if (degenerate_faces) *degenerate_faces = degenerate;
 
+  const double ns_radius = options.normal_smoothing_radius;
+  if (!std::isfinite(ns_radius) || ns_radius < 0.0)
+    throw InvalidInput("compute_tau: normal_smoothing_radius must be finite and >= 0, got " +
+                       std::to_string(ns_radius));
+  if (ns_radius > 0.0) {
+    const SpatialGrid ngrid(complex, ns_radius);
+    std::vector<Vec3> smoothed(normal.size(), Vec3::Zero());
+    std::vector<double> area(normal.size(), 0.0);
+    std::vector<Vec3> centroid(normal.size(), Vec3::Zero());
+    for (PatchId i = 0; i < complex.num_patches(); ++i) {
+      const PatchMesh& m = complex.patch(i);
+      for (FaceId f = 0; f < m.faces_size(); ++f) {
+        const std::size_t k = offset[static_cast<std::size_t>(i)] + static_cast<std::size_t>(f);
+        if (!usable[k]) continue;
+        const Tri t = m.face_points(f);
+        area[k] = triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+        centroid[k] = triangle_centroid(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      }
+    }
+    std::vector<std::size_t> jobs;
+    for (std::size_t k = 0; k < normal.size(); ++k)
+      if (usable[k]) jobs.push_back(k);
+    std::vector<PatchId> face_patch(normal.size(), 0);
+    for (PatchId i = 0; i < complex.num_patches(); ++i)
+      for (std::size_t k = offset[static_cast<std::size_t>(i)]; k < offset[static_cast<std::size_t>(i) + 1]; ++k)
+        face_patch[k] = i;
+    parallel_chunks(jobs.size(), resolve_threads(threads), [&](std::size_t b, std::size_t e) {
+      std::vector<FaceRef> near;
+      for (std::size_t j = b; j < e; ++j) {
+        const std::size_t k = jobs[j];
+        const PatchId only[1] = {face_patch[k]};
+        near.clear();
+        ngrid.faces_with_centroid_within(complex, centroid[k], ns_radius, near, only);
+        Vec3 sum = area[k] * normal[k];
+        for (const FaceRef f : near) {
+          const std::size_t q = offset[static_cast<std::size_t>(f.patch)] + static_cast<std::size_t>(f.face);
+          if (q != k && usable[q]) sum += area[q] * normal[q];
+        }
+        smoothed[k] = sum.squaredNorm() > 0.0 ? Vec3(sum.normalized()) : normal[k];
+      }
+    });
+    for (std::size_t k : jobs) normal[k] = smoothed[k];
+  }
+
   const SpatialGrid grid(complex, radius);
   std::vector<double> tau(static_cast<std::size_t>(complex.points_size()), 1.0);
   parallel_chunks(tau.size(), resolve_threads(threads), [&](std::size_t b, std::size_t e) {
     std::vector<FaceRef> faces;
-    std::vector<Vec3> ns;
+    std::vector<Vec3> ns, kept;
+    std::vector<double> dots;
     faces.reserve(128);
     ns.reserve(128);
     for (std::size_t p = b; p < e; ++p) {
@@ -129,6 +212,21 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
         const std::size_t k =
             offset[static_cast<std::size_t>(f.patch)] + static_cast<std::size_t>(f.face);
         if (usable[k]) ns.push_back(normal[k]);
+      }
+      if (min_agreeing > 0) {
+        // Keep the normals that enough others agree with (robust variant).
+        const std::size_t n = ns.size();
+        dots.assign(n * n, 1.0);
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t j = i + 1; j < n; ++j) dots[i * n + j] = dots[j * n + i] = ns[i].dot(ns[j]);
+        kept.clear();
+        for (std::size_t i = 0; i < n; ++i) {
+          int agree = 0;
+          for (std::size_t j = 0; j < n; ++j)
+            if (j != i && dots[i * n + j] >= agree_cos) ++agree;
+          if (agree >= min_agreeing) kept.push_back(ns[i]);
+        }
+        ns.swap(kept);
       }
       double t = 1.0;
       for (std::size_t i = 0; i < ns.size(); ++i)
@@ -158,6 +256,16 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
                    options.degenerate_max_angle_deg <= 180.0,
                "degenerate_max_angle_deg must be in (60, 180], got " +
                    std::to_string(options.degenerate_max_angle_deg));
+  check_option(options.tau_min_agreeing >= 0,
+               "tau_min_agreeing must be >= 0, got " + std::to_string(options.tau_min_agreeing));
+  check_option(std::isfinite(options.agree_cos) && options.agree_cos >= -1.0 &&
+                   options.agree_cos <= 1.0,
+               "agree_cos must be in [-1, 1], got " + std::to_string(options.agree_cos));
+  check_option(std::isfinite(options.normal_smoothing_rel) && options.normal_smoothing_rel >= 0.0,
+               "normal_smoothing_rel must be >= 0, got " + std::to_string(options.normal_smoothing_rel));
+  check_option(options.min_sharp_neighbours >= 0,
+               "min_sharp_neighbours must be >= 0, got " +
+                   std::to_string(options.min_sharp_neighbours));
   check_option(std::isfinite(options.area_growth_tolerance) &&
                    options.area_growth_tolerance >= 0.0,
                "area_growth_tolerance must be >= 0, got " +
@@ -182,15 +290,21 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   // 2. Sharp vertices, Eq. 8 over faces within sigma_c.
   t0 = Clock::now();
   SharpRegions out;
-  out.tau = compute_tau(mollified, params.sigma_c, options.degenerate_min_angle_deg,
-                        options.degenerate_max_angle_deg, options.threads,
-                        &rep.degenerate_faces);
+  TauOptions tau_options;
+  tau_options.degenerate_min_angle_deg = options.degenerate_min_angle_deg;
+  tau_options.degenerate_max_angle_deg = options.degenerate_max_angle_deg;
+  tau_options.min_agreeing = options.tau_min_agreeing;
+  tau_options.agree_cos = options.agree_cos;
+  tau_options.normal_smoothing_radius = options.normal_smoothing_rel * rep.mean_edge;
+  tau_options.threads = options.threads;
+  out.tau = compute_tau(mollified, params.sigma_c, tau_options, &rep.degenerate_faces);
   out.sharp_point.assign(out.tau.size(), 0);
   for (std::size_t p = 0; p < out.tau.size(); ++p)
-    if (out.tau[p] < options.cos_theta) {
-      out.sharp_point[p] = 1;
-      ++rep.sharp_points;
-    }
+    if (out.tau[p] < options.cos_theta) out.sharp_point[p] = 1;
+  if (options.min_sharp_neighbours > 0)
+    rep.pruned_points = prune_isolated(complex, params.sigma_c, options.min_sharp_neighbours,
+                                       out.sharp_point);
+  rep.sharp_points = out.num_sharp_points();
   rep.seconds_tau = seconds_since(t0);
 
   // 3. Pseudo-sharp triangles and edges; the area test; sharp-region edges and faces.

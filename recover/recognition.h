@@ -28,13 +28,26 @@ struct RecognitionOptions {
   /// Area test: a pseudo-sharp triangle unmarks its edges when its mollified area is
   /// larger than (1 + area_growth_tolerance) times its input area.
   double area_growth_tolerance = 0.0;
+  /// Robust Eq. 8 (ours, for noisy inputs): a face normal takes part in the min only
+  /// when at least this many other normals of the support lie within
+  /// acos(agree_cos) of it, so a single tilted triangle cannot make v sharp. 0 = the
+  /// paper's plain min over all pairs.
+  int tau_min_agreeing = 3;
+  double agree_cos = 0.94;  ///< cos 20 degrees
+  /// Pruning (ours): a sharp vertex with fewer than this many other sharp vertices
+  /// within sigma_c is unmarked (its tau is kept). 0 = no pruning.
+  int min_sharp_neighbours = 0;
+  /// Normal mollification before Eq. 8 (ours), radius relative to the mean edge
+  /// (see TauOptions::normal_smoothing_radius). 0 = off.
+  double normal_smoothing_rel = 0.0;
   int threads = 1;  ///< for the filter passes and tau; the result does not depend on it
 };
 
 /// The recognised regions, aligned with the complex they were computed on.
 struct SharpRegions {
   std::vector<char> sharp_point;  ///< per PointId: sharp vertex (tau(v) < cos theta)
-  std::vector<double> tau;        ///< per PointId: Eq. 8 (1 where undefined / unused)
+  std::vector<double> tau;        ///< per PointId: Eq. 8 (1 where undefined / unused);
+                                  ///< sharp_point implies tau < cos theta (pruning may unmark)
   std::vector<std::vector<char>> sharp_region_face;        ///< [patch][face]
   std::vector<std::array<PointId, 2>> sharp_region_edges;  ///< sorted pairs (a < b), unique, ascending
   /// True when the geometric edge {a, b} (either order) is a sharp-region edge. O(log n).
@@ -50,6 +63,7 @@ struct RecognitionReport {
   std::size_t sharp_region_edges = 0;
   std::size_t sharp_region_faces = 0;
   std::size_t degenerate_faces = 0;  ///< left out of Eq. 8
+  std::size_t pruned_points = 0;     ///< unmarked by min_sharp_neighbours
   double seconds_mollify = 0.0, seconds_tau = 0.0, seconds_regions = 0.0;
   double sigma_c = 0.0, sigma_s = 0.0, mean_edge = 0.0;  ///< absolute, model units
 };
@@ -61,12 +75,32 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
                                       const RecognitionOptions& options = {},
                                       RecognitionReport* report = nullptr);
 
+/// How compute_tau() evaluates Eq. 8.
+struct TauOptions {
+  double degenerate_min_angle_deg = 25.0;  ///< faces outside [min, max] angles are left out
+  double degenerate_max_angle_deg = 130.0;
+  /// Robust variant: see RecognitionOptions::tau_min_agreeing (0 = plain min).
+  int min_agreeing = 0;
+  double agree_cos = 1.0;
+  /// Normal mollification (ours): when > 0 (model units), each face normal is replaced
+  /// by the area-weighted mean of the usable normals of its patch whose face centroid is
+  /// within this distance of its centroid (one Jacobi pass) before the min of Eq. 8.
+  double normal_smoothing_radius = 0.0;
+  int threads = 1;
+};
+
 /// Eq. 8 at every point at the given positions (aligned with the complex's points):
 /// min <n_i, n_j> over the non-degenerate faces of support_patches(p) within `radius`.
 /// 1 for a point with fewer than two such faces. Exposed for the baselines and tests.
+/// Throws InvalidInput for a radius that is not finite and > 0.
 std::vector<double> compute_tau(const PatchComplex& complex, double radius,
                                 double degenerate_min_angle_deg,
                                 double degenerate_max_angle_deg, int threads = 1,
+                                std::size_t* degenerate_faces = nullptr);
+
+/// Eq. 8 with the options above (robust variant, normal mollification).
+std::vector<double> compute_tau(const PatchComplex& complex, double radius,
+                                const TauOptions& options,
                                 std::size_t* degenerate_faces = nullptr);
 
 }  // namespace whet

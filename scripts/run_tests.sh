@@ -6,7 +6,9 @@ cd "$(dirname "$0")/.."
 mode=${1:-release}
 scripts/build.sh "$mode"
 dir=build
-[[ $mode == sanitize ]] && dir=build-asan
+exclude=()
+# The install test rebuilds the example against the installed tree: once, in release, is enough.
+[[ $mode == sanitize ]] && { dir=build-asan; exclude=(-E '^package\.'); }
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$dir" --output-on-failure -j"$(nproc)"
+ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" "${exclude[@]}"

@@ -9,3 +9,8 @@ add_dependencies(whet_tests whet)
 whet_target_options(whet_tests)
 include(doctest)
 doctest_discover_tests(whet_tests)
+
+# The downstream example built against an installed tree (find_package(whetstone)).
+add_test(NAME package.install_example
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tests/package/test_install.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(package.install_example PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)

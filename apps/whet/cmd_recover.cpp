@@ -1,0 +1,188 @@
+// `whet recover IN -o OUT [options] [--report R.json]`: bilateral recovering of sharp
+// edges (the paper's whole method, recover/recover_sharp_edges.h) on a mesh file or a
+// scene with mesh patches. Progress on stderr once the job has run for a second, a short
+// summary on stdout, and optionally a JSON report (parameters, counts and seconds per
+// step, sharp edges, topology check).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/whet/cli_common.h"
+#include "apps/whet/command_registry.h"
+#include "io/atomic_file.h"
+#include "io/model_io.h"
+#include "kernel/errors.h"
+#include "recover/recover_sharp_edges.h"
+
+namespace {
+
+struct RecoverArgs {
+  std::string input, output, report;
+  std::optional<double> weld;
+  whet::RecoverOptions options;
+  std::optional<double> sigma_c, sigma_s;  // set both stages when given
+  std::string post_filter = "auto";
+  bool quiet = false;
+};
+
+nlohmann::json topology_json(const std::vector<whet::PatchTopology>& t) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& p : t)
+    a.push_back({{"vertices", p.vertices}, {"edges", p.edges}, {"faces", p.faces},
+                 {"euler_characteristic", p.euler_characteristic},
+                 {"boundary_loops", p.boundary_loops}, {"components", p.components},
+                 {"genus", p.genus}});
+  return a;
+}
+
+nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r,
+                           const whet::LoadedModel& model) {
+  const auto& o = args.options;
+  nlohmann::json j;
+  j["input"] = args.input;
+  j["output"] = args.output;
+  j["parameters"] = {
+      {"mean_edge", r.mean_edge},
+      {"recognition",
+       {{"sigma_c_rel", o.recognition.sigma_c_rel}, {"sigma_s_rel", o.recognition.sigma_s_rel},
+        {"cos_theta", o.recognition.cos_theta},
+        {"mollification_passes", o.recognition.mollification_passes}}},
+      {"sigma_c_rel", o.sigma_c_rel}, {"sigma_s_rel", o.sigma_s_rel},
+      {"sigma_c", r.params.sigma_c}, {"sigma_s", r.params.sigma_s},
+      {"geometry_passes", o.geometry_passes}, {"relaxation_passes", o.relaxation_passes},
+      {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
+      {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
+      {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
+      {"noise_threshold_deg", o.noise_threshold_deg}};
+  j["recognition"] = {{"sharp_points", r.sharp_points},
+                      {"sharp_region_edges", r.sharp_region_edges},
+                      {"sharp_region_faces", r.sharp_region_faces},
+                      {"unmarked_by_area", r.recognition.unmarked_by_area},
+                      {"degenerate_faces", r.recognition.degenerate_faces}};
+  j["geometry_recovering"] = {{"passes", r.geometry.passes},
+                              {"filtered_points", r.geometry.filtered_points},
+                              {"max_displacement", r.geometry.max_displacement},
+                              {"mean_displacement", r.geometry.mean_displacement}};
+  j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
+                     {"clamped", r.relaxation.clamped}};
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const auto& rr : r.rounds)
+    rounds.push_back({{"sharpen", {{"moves", rr.sharpen.moves}, {"clamped", rr.sharpen.clamped},
+                                   {"blocked", rr.sharpen.blocked},
+                                   {"last_max_step", rr.sharpen.last_max_step}}},
+                      {"slicing", {{"caps", rr.slicing.caps}, {"sliced", rr.slicing.sliced}}},
+                      {"collapse", {{"candidates", rr.collapse.candidates},
+                                    {"collapsed", rr.collapse.collapsed},
+                                    {"refused_topology", rr.collapse.refused_topology},
+                                    {"refused_flip", rr.collapse.refused_flip}}}});
+  j["rounds"] = rounds;
+  j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
+                        {"blocked", r.final_sharpen.blocked}};
+  j["post_filter"] = {{"noise_deg", r.noise_deg}, {"applied", r.post_filtered}};
+  j["counts"] = {{"input_points", r.input_points}, {"input_faces", r.input_faces},
+                 {"output_points", r.output_points}, {"output_faces", r.output_faces},
+                 {"patches", model.complex.num_patches()}};
+  j["sharp_edges"] = {{"input", r.input_sharp_edges}, {"output", r.output_sharp_edges}};
+  j["topology"] = {{"unchanged", r.topology_unchanged}, {"valid", r.valid},
+                   {"input", topology_json(r.input_topology)},
+                   {"output", topology_json(r.output_topology)}};
+  const auto& s = r.seconds;
+  j["seconds"] = {{"recognition", s.recognition}, {"geometry", s.geometry},
+                  {"relaxation", s.relaxation},   {"sharpen", s.sharpen},
+                  {"slicing", s.slicing},         {"collapse", s.collapse},
+                  {"compaction", s.compaction},   {"post_filter", s.post_filter},
+                  {"checks", s.checks},           {"total", s.total}};
+  return j;
+}
+
+const bool registered = whet::app::register_command("recover", [](CLI::App& root) {
+  auto args = std::make_shared<RecoverArgs>();
+  auto* sub = root.add_subcommand(
+      "recover", "Recover single-wide sharp edges and corners (bilateral recovering, Sec. 3-4)");
+  sub->add_option("input", args->input, "Mesh (.obj .off .ply .stl) or scene (.json)")->required();
+  whet::app::add_output_option(sub, args->output);
+  sub->add_option("--report", args->report, "Write a JSON report of the run to this file");
+  whet::app::add_weld_option(sub, args->weld);
+  auto& o = args->options;
+  sub->add_option("--sigma-c", args->sigma_c,
+                  "sigma_c / mean edge for recognition and recovering (default 1.5)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--sigma-s", args->sigma_s,
+                  "sigma_s / mean edge for recognition and recovering (default 0.5)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--cos-theta", o.recognition.cos_theta,
+                  "Sharp vertex when tau(v) < this (Eq. 8, default 0.75)")
+      ->check(CLI::Range(-1.0, 1.0));
+  sub->add_option("--mollification-passes", o.recognition.mollification_passes,
+                  "Bilateral passes before Eq. 8 (default 10)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--geometry-passes", o.geometry_passes,
+                  "Filter passes of geometry recovering (default 10)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--relaxation-passes", o.relaxation_passes,
+                  "Laplacian relaxation passes (default 3)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--rounds", o.rounds, "Rounds of {VertexSharpen, MeshSlicing, EdgeCollapse} (default 4)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--alpha", o.alpha, "EdgeCollapse length limit alpha * sigma_c (default 0.4)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--post-filter", args->post_filter,
+                  "Post-filter on the non-sharp vertices: auto (when noisy), on, off")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  sub->add_option("--noise-threshold", o.noise_threshold_deg,
+                  "auto post-filter: noisy when the median smooth dihedral exceeds DEG (default 8)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
+  sub->callback([args] {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto& opt = args->options;
+    if (args->sigma_c) opt.sigma_c_rel = opt.recognition.sigma_c_rel = *args->sigma_c;
+    if (args->sigma_s) opt.sigma_s_rel = opt.recognition.sigma_s_rel = *args->sigma_s;
+    opt.post_filter = args->post_filter == "on"    ? whet::PostFilter::Always
+                      : args->post_filter == "off" ? whet::PostFilter::Never
+                                                   : whet::PostFilter::Automatic;
+    whet::LoadOptions load;
+    load.weld_tolerance_rel = args->weld;
+    whet::LoadedModel model = whet::load_model(args->input, load);
+    whet::app::print_warnings(model.warnings);
+    if (model.empty())
+      throw whet::InvalidInput(args->input +
+                               ": the scene has no mesh patches (sample its implicit solids first)");
+    whet::app::check_outputs(args->output, model.inputs);
+    if (!args->report.empty()) whet::app::check_outputs(args->report, model.inputs);
+
+    whet::app::Progress progress;
+    opt.progress = [&](const std::string& step, double fraction) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (elapsed < 1.0) return;
+      std::ostringstream s;
+      s << "recover: " << static_cast<int>(std::lround(100.0 * fraction)) << "% " << step;
+      progress.status(s.str());
+    };
+    const whet::RecoverReport report = whet::recover_sharp_edges(model.complex, opt);
+    progress.clear();
+
+    whet::SaveOptions save;
+    save.materials = model.materials;
+    whet::app::print_warnings(whet::save_model(args->output, model.complex, save));
+    if (!args->report.empty())
+      whet::write_file_atomically(args->report, report_json(*args, report, model).dump(2) + "\n");
+    if (!args->quiet) {
+      std::cout << "recovered " << args->input << " -> " << args->output << ": "
+                << report.sharp_points << " sharp vertices, sharp edges " << report.input_sharp_edges
+                << " -> " << report.output_sharp_edges << ", faces " << report.input_faces << " -> "
+                << report.output_faces << ", " << model.complex.num_patches() << " patch"
+                << (model.complex.num_patches() == 1 ? "" : "es") << ", topology "
+                << (report.topology_unchanged ? "unchanged" : "CHANGED")
+                << (report.post_filtered ? ", post-filtered (noisy input)" : "") << ", "
+                << report.seconds.total << " s\n";
+    }
+    if (!report.topology_unchanged) throw whet::app::ExitCode{1};
+  });
+});
+
+}  // namespace

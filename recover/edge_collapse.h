@@ -1,0 +1,49 @@
+#pragma once
+// EdgeCollapse (Sec. 4.2 of the paper): removes the needles among the sharp-region
+// triangles by collapsing short sharp-region edges, shortest first (min-heap by length),
+// while the edge at the top is no longer than alpha * sigma_c. A collapse happens only
+// when it keeps the topology (link condition, all-or-nothing across patches: the kernel's
+// PatchComplex::is_collapse_ok) and flips no adjacent triangle against its recorded
+// normal.
+#include "kernel/patch_complex.h"
+#include "recover/vertex_sharpen.h"
+
+namespace whet {
+
+/// Options of EdgeCollapse. Lengths in model units.
+struct EdgeCollapseOptions {
+  double max_length = 0.0;  ///< alpha * sigma_c (the paper: alpha = 0.4)
+  double min_area = 0.0;    ///< smallest area a remaining triangle may keep (model units^2)
+};
+
+/// What EdgeCollapse did.
+struct EdgeCollapseReport {
+  std::size_t candidates = 0;       ///< sharp-region edges no longer than max_length
+  std::size_t collapsed = 0;
+  std::size_t refused_topology = 0; ///< link condition / patch rule failed both ways
+  std::size_t refused_flip = 0;     ///< the merged position would flip or squash a triangle
+};
+
+/// Where a collapse of {a, b} puts the surviving point, and which point survives.
+struct CollapsePlan {
+  PointId from = kInvalid;  ///< removed
+  PointId to = kInvalid;    ///< kept
+  Vec3 position = Vec3::Zero();
+};
+
+/// Plans the collapse of the edge {a, b}: the more constrained end survives at its own
+/// position (a non-sharp point is the keel; a point on an open boundary or shared by
+/// more patches stays on its boundary/junction/corner); two equally constrained ends
+/// merge at the midpoint (the paper's rule). Returns false when no direction is allowed
+/// by the topology (link condition, patches around `from` a subset of those around `to`)
+/// or when every allowed one would flip a triangle.
+bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
+                   PointId b, double min_area, CollapsePlan& plan, bool* topology_refused = nullptr);
+
+/// Runs EdgeCollapse on the sharp-region edges of `state` (updated: the removed point's
+/// sharp-region edges move to the survivor, which keeps its own sharp/non-sharp mark). Leaves deleted elements in the complex: call garbage_collection() and
+/// state.compact() afterwards.
+EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringState& state,
+                                        const EdgeCollapseOptions& options);
+
+}  // namespace whet

@@ -1,0 +1,151 @@
+#include "recover/vertex_sharpen.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernel/measures.h"
+
+namespace whet {
+
+bool MeshRecoveringState::is_sharp_face(const PatchComplex& complex, FaceRef f) const {
+  const Tri t = complex.face_points(f);
+  return is_sharp_edge(t[0], t[1]) && is_sharp_edge(t[1], t[2]) && is_sharp_edge(t[2], t[0]);
+}
+
+bool MeshRecoveringState::is_pseudo_sharp_face(const PatchComplex& complex, FaceRef f) const {
+  const Tri t = complex.face_points(f);
+  return is_sharp_point(t[0]) && is_sharp_point(t[1]) && is_sharp_point(t[2]);
+}
+
+Vec3 MeshRecoveringState::normal(FaceRef f) const {
+  if (f.patch < 0 || static_cast<std::size_t>(f.patch) >= recorded_normal.size()) return Vec3::Zero();
+  const auto& n = recorded_normal[static_cast<std::size_t>(f.patch)];
+  if (f.face < 0 || static_cast<std::size_t>(f.face) >= n.size()) return Vec3::Zero();
+  return n[static_cast<std::size_t>(f.face)];
+}
+
+void MeshRecoveringState::record_normals(const PatchComplex& complex) {
+  recorded_normal.assign(static_cast<std::size_t>(complex.num_patches()), {});
+  const auto& x = complex.positions();
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    auto& out = recorded_normal[static_cast<std::size_t>(i)];
+    out.assign(static_cast<std::size_t>(m.faces_size()), Vec3::Zero());
+    for (FaceId f = 0; f < m.faces_size(); ++f) {
+      if (m.is_deleted_face(f)) continue;
+      const Tri t = m.face_points(f);
+      out[static_cast<std::size_t>(f)] =
+          triangle_normal(x[static_cast<std::size_t>(t[0])], x[static_cast<std::size_t>(t[1])],
+                          x[static_cast<std::size_t>(t[2])]);
+    }
+  }
+}
+
+void MeshRecoveringState::compact(const CompactionMaps& maps) {
+  sharp_point = compact_by_map(sharp_point, maps.point_map);
+  std::unordered_set<std::uint64_t> edges;
+  edges.reserve(sharp_edges.size());
+  for (const std::uint64_t k : sharp_edges) {
+    const auto a = static_cast<std::size_t>(k >> 32);
+    const auto b = static_cast<std::size_t>(k & 0xffffffffu);
+    if (a >= maps.point_map.size() || b >= maps.point_map.size()) continue;
+    const PointId na = maps.point_map[a], nb = maps.point_map[b];
+    if (na != kInvalid && nb != kInvalid) edges.insert(edge_key(na, nb));
+  }
+  sharp_edges = std::move(edges);
+  for (std::size_t i = 0; i < recorded_normal.size() && i < maps.face_map.size(); ++i)
+    recorded_normal[i] = compact_by_map(recorded_normal[i], maps.face_map[i]);
+}
+
+namespace {
+
+// Calls fn(FaceRef, Tri) for every live face around point p in every patch.
+template <class Fn>
+void for_each_face_around(const PatchComplex& complex, PointId p, Fn&& fn) {
+  for (const VertexRef& r : complex.users(p)) {
+    const PatchMesh& m = complex.patch(r.patch);
+    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+      const FaceId f = m.face(h);
+      if (f != kInvalid) fn(FaceRef{r.patch, f}, m.face_points(f));
+    });
+  }
+}
+
+}  // namespace
+
+bool move_keeps_orientation(const PatchComplex& complex, const MeshRecoveringState& state,
+                            PointId p, const Vec3& x, double min_area) {
+  bool ok = true;
+  const auto& pos = complex.positions();
+  for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
+    if (!ok) return;
+    const Vec3& a = t[0] == p ? x : pos[static_cast<std::size_t>(t[0])];
+    const Vec3& b = t[1] == p ? x : pos[static_cast<std::size_t>(t[1])];
+    const Vec3& c = t[2] == p ? x : pos[static_cast<std::size_t>(t[2])];
+    const Vec3 cr = triangle_cross(a, b, c);
+    const double len = cr.norm();
+    const Vec3 n = state.normal(f);
+    if (!(0.5 * len > min_area)) ok = false;
+    else if (!n.isZero(0.0) && !(cr.dot(n) > state.min_normal_cos * len)) ok = false;
+  });
+  return ok;
+}
+
+Vec3 flip_safe_position(const PatchComplex& complex, const MeshRecoveringState& state,
+                        PointId p, const Vec3& target, double min_area, int steps) {
+  if (move_keeps_orientation(complex, state, p, target, min_area)) return target;
+  const Vec3 v = complex.position(p);
+  double lo = 0.0, hi = 1.0;  // lo: known safe (the current position is assumed safe)
+  for (int s = 0; s < steps; ++s) {
+    const double mid = 0.5 * (lo + hi);
+    if (move_keeps_orientation(complex, state, p, v + mid * (target - v), min_area))
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return v + lo * (target - v);
+}
+
+VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollection& field,
+                                   const MeshRecoveringState& state,
+                                   const VertexSharpenOptions& options) {
+  VertexSharpenReport rep;
+  std::vector<PointId> movers;
+  std::vector<std::vector<PatchId>> support;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (!state.is_sharp_point(p)) continue;
+    const PointKind k = complex.kind(p);
+    if (k == PointKind::Unused || k == PointKind::Boundary) continue;
+    movers.push_back(p);
+    support.push_back(support_patches(complex, p));
+  }
+  const double radius = 2.0 * options.params.sigma_c;
+  std::vector<HermiteUnit> scratch;
+  std::vector<std::int32_t> index_scratch;
+  for (int pass = 0; pass < options.passes; ++pass) {
+    double max_step = 0.0;
+    for (std::size_t k = 0; k < movers.size(); ++k) {
+      const PointId p = movers[k];
+      const Vec3 v = complex.position(p);
+      scratch.clear();
+      field.gather(v, radius, support[k], scratch, index_scratch);
+      if (scratch.empty()) continue;
+      const Vec3 target = bilateral_predict(v, scratch, options.params);
+      if (!target.allFinite() || target == v) continue;
+      const Vec3 x = flip_safe_position(complex, state, p, target, options.min_area,
+                                        options.bisection_steps);
+      if (x == target)
+        ++rep.moves;
+      else if (x == v)
+        ++rep.blocked;
+      else
+        ++rep.clamped;
+      max_step = std::max(max_step, (x - v).norm());
+      complex.set_position(p, x);
+    }
+    rep.last_max_step = max_step;
+  }
+  return rep;
+}
+
+}  // namespace whet

@@ -1,0 +1,93 @@
+#pragma once
+// VertexSharpen (Sec. 4.2 of the paper): moves every sharp vertex to the position the
+// bilateral filter (Eq. 4) predicts from the recorded Hermite data units within 2 sigma_c,
+// with flip prevention by binary search along v -> v' against the normals recorded
+// after Laplacian relaxation (never updated). Also holds the state that the three
+// mesh-recovering operators share.
+#include <cstdint>
+#include <span>
+#include <unordered_set>
+#include <vector>
+
+#include "kernel/patch_complex.h"
+#include "recover/bilateral_filter.h"
+#include "recover/hermite.h"
+
+namespace whet {
+
+/// The state shared by VertexSharpen, MeshSlicing and EdgeCollapse: which points are
+/// sharp, which geometric edges are sharp-region edges (Sec. 3; a face is a sharp-region
+/// triangle when its three edges are), and the recorded normal of every face
+/// ([patch][face], unit length, copied to the faces a split creates). Keyed by point
+/// ids and face ids; call compact() after PatchComplex::garbage_collection().
+struct MeshRecoveringState {
+  std::vector<char> sharp_point;
+  std::unordered_set<std::uint64_t> sharp_edges;
+  std::vector<std::vector<Vec3>> recorded_normal;
+  /// A moved triangle counts as flipped when the cosine between its normal and its
+  /// recorded normal is not above this (0: the paper's strict flip; larger values also
+  /// refuse triangles that stand up on edge, the "fins" a sharp edge can grow).
+  double min_normal_cos = 0.0;
+
+  static std::uint64_t edge_key(PointId a, PointId b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+           static_cast<std::uint32_t>(b);
+  }
+  bool is_sharp_point(PointId p) const {
+    return static_cast<std::size_t>(p) < sharp_point.size() && sharp_point[static_cast<std::size_t>(p)];
+  }
+  bool is_sharp_edge(PointId a, PointId b) const { return sharp_edges.count(edge_key(a, b)) > 0; }
+  void add_sharp_edge(PointId a, PointId b) { sharp_edges.insert(edge_key(a, b)); }
+  void remove_sharp_edge(PointId a, PointId b) { sharp_edges.erase(edge_key(a, b)); }
+  /// A sharp-region triangle: all three of its edges are sharp-region edges.
+  bool is_sharp_face(const PatchComplex& complex, FaceRef f) const;
+  /// A pseudo-sharp triangle (Sec. 3): its three points are sharp, so VertexSharpen
+  /// moves all of its corners.
+  bool is_pseudo_sharp_face(const PatchComplex& complex, FaceRef f) const;
+  /// The recorded normal of a face (zero when none was recorded).
+  Vec3 normal(FaceRef f) const;
+  /// Records the current unit normals of every face (after Laplacian relaxation).
+  void record_normals(const PatchComplex& complex);
+  /// Keeps the state aligned after garbage collection (points renumbered, faces compacted).
+  void compact(const CompactionMaps& maps);
+};
+
+/// True when moving point p to x leaves every triangle around p (in every patch) with
+/// an area of at least `min_area` and a normal whose cosine with its recorded normal
+/// exceeds state.min_normal_cos (not flipped).
+bool move_keeps_orientation(const PatchComplex& complex, const MeshRecoveringState& state,
+                            PointId p, const Vec3& x, double min_area);
+
+/// The position on the segment from the current position of p towards `target` closest
+/// to `target` that flips no triangle: `target` itself when that is safe, else the end of
+/// a binary search with `steps` halvings (the current position when nothing is safe).
+Vec3 flip_safe_position(const PatchComplex& complex, const MeshRecoveringState& state,
+                        PointId p, const Vec3& target, double min_area, int steps);
+
+/// Options of VertexSharpen. Lengths in model units.
+struct VertexSharpenOptions {
+  BilateralParams params{};  ///< sigma_c, sigma_s (model units); support is 2 sigma_c
+  int passes = 10;           ///< runs of the operator (10 in the loop, 2 at the end)
+  int bisection_steps = 12;  ///< halvings of the flip-preventing binary search
+  double min_area = 0.0;     ///< smallest area a moved triangle may keep (model units^2)
+};
+
+/// What VertexSharpen did (summed over passes).
+struct VertexSharpenReport {
+  std::size_t moves = 0;     ///< vertex moves to the full prediction v'
+  std::size_t clamped = 0;   ///< moves shortened by the binary search to v*
+  std::size_t blocked = 0;   ///< vertices that could not move at all
+  double last_max_step = 0;  ///< largest displacement in the last pass (model units)
+};
+
+/// Sec. 4.2: moves each sharp point `options.passes` times (Gauss-Seidel order) to Eq. 4
+/// evaluated on the Hermite units of `field` within 2 sigma_c of it, from the patches
+/// around it (Sec. 2.1), with flip prevention. Points on an open patch boundary do not
+/// move. Never flips a triangle against its recorded normal. Pre-condition:
+/// state.sharp_point and state.recorded_normal are sized for the complex.
+VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollection& field,
+                                   const MeshRecoveringState& state,
+                                   const VertexSharpenOptions& options);
+
+}  // namespace whet
