@@ -1,0 +1,197 @@
+// `whet sample MESH|SCENE --res N [--rounded] [--noise S --seed K] -o OUT`: feature-
+// insensitive sampling of a model on a regular grid (the inputs of the paper's
+// experiments). A scene with an implicit description is sampled into material labels and
+// extracted by multi-material marching cubes; a mesh (or a scene of mesh patches) is
+// turned into one signed distance field per material and extracted the same way, or by
+// plain marching cubes when it has a single material. docs/multi-material.md.
+#include <chrono>
+#include <iostream>
+#include <memory>
+
+#include "apps/whet/cli_common.h"
+#include "apps/whet/command_registry.h"
+#include "io/implicit_scene.h"
+#include "io/model_io.h"
+#include "kernel/cell_relaxation.h"
+#include "kernel/errors.h"
+#include "kernel/implicit.h"
+#include "kernel/marching_cubes.h"
+#include "kernel/measures.h"
+#include "kernel/multi_material.h"
+#include "kernel/noise.h"
+#include "kernel/signed_distance.h"
+
+namespace {
+
+struct SampleArgs {
+  std::string input, output, encoding = "binary";
+  int res = 64;
+  int margin = 2;
+  bool rounded = false;
+  double noise = 0.0;
+  std::uint64_t seed = 1;
+  bool along_normals = false;
+  bool quiet = false;
+};
+
+// The materials of a labelled soup other than "outside", in order of first use.
+std::vector<std::string> soup_materials(const whet::MeshSoup& soup) {
+  std::vector<std::string> out;
+  for (const auto& p : soup.patches)
+    for (const auto& m : {p.back_material, p.front_material})
+      if (m != "outside" && std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  return out;
+}
+
+// Per-material signed distance fields of a labelled mesh, then multi-material extraction.
+// Material priority = order of `materials`.
+whet::MeshSoup sample_mesh_materials(const whet::MeshSoup& soup, const std::vector<std::string>& materials,
+                                     const whet::GridSpec& spec, bool rounded) {
+  whet::LabelGrid labels;
+  labels.spec = spec;
+  labels.material_names = {"outside"};
+  labels.material_names.insert(labels.material_names.end(), materials.begin(), materials.end());
+  std::vector<whet::ScalarGrid> fields(materials.size() + 1);
+  std::vector<double> earlier(spec.num_nodes(), std::numeric_limits<double>::infinity());
+  labels.labels.assign(spec.num_nodes(), 0);
+  for (std::size_t m = 0; m < materials.size(); ++m) {
+    whet::MeshSoup part;
+    part.positions = soup.positions;
+    for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
+      const auto& info = soup.patches[std::size_t(soup.triangle_patch[t])];
+      const whet::Tri& tri = soup.triangles[t];
+      if (info.back_material == materials[m] && info.front_material != materials[m]) part.triangles.push_back(tri);
+      else if (info.front_material == materials[m] && info.back_material != materials[m])
+        part.triangles.push_back(whet::Tri{tri[0], tri[2], tri[1]});
+    }
+    if (part.triangles.empty()) throw whet::InvalidInput("material '" + materials[m] + "' has no triangles");
+    whet::ScalarGrid d = whet::signed_distance_grid(part, spec);
+    fields[m + 1].spec = spec;
+    fields[m + 1].values.resize(spec.num_nodes());
+    for (std::size_t i = 0; i < spec.num_nodes(); ++i) {
+      fields[m + 1].values[i] = std::max(d.values[i], -earlier[i]);
+      if (labels.labels[i] == 0 && d.values[i] < 0.0) labels.labels[i] = static_cast<std::int32_t>(m + 1);
+      earlier[i] = std::min(earlier[i], d.values[i]);
+    }
+  }
+  fields[0].spec = spec;
+  fields[0].values.resize(spec.num_nodes());
+  for (std::size_t i = 0; i < spec.num_nodes(); ++i) fields[0].values[i] = -earlier[i];
+  whet::MultiMaterialOptions opt;
+  opt.rounded = rounded;
+  return whet::extract_multi_material(labels, fields, opt);
+}
+
+const bool registered = whet::app::register_command("sample", [](CLI::App& root) {
+  auto args = std::make_shared<SampleArgs>();
+  auto* sub = root.add_subcommand(
+      "sample", "Sample a mesh or a scene on a regular grid and extract it again (marching cubes)");
+  sub->add_option("input", args->input, "Mesh (.obj .off .ply .stl) or scene (.json, implicit or mesh patches)")
+      ->required();
+  sub->add_option("--res", args->res, "Cells along the longest side of the bounding box (paper: 64..256)")
+      ->check(CLI::Range(4, 2048));
+  sub->add_option("--margin", args->margin, "Empty cells around the model on every side")->check(CLI::Range(1, 64));
+  sub->add_flag("--rounded", args->rounded, "Relax vertices inside their cells (rounded edges, Fig. 1a)");
+  sub->add_option("--noise", args->noise, "Gaussian noise sigma relative to the mean edge length (paper: 0.2)")
+      ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--seed", args->seed, "Seed of the noise");
+  sub->add_flag("--along-normals", args->along_normals, "Noise along vertex normals instead of isotropic");
+  sub->add_flag("-q,--quiet", args->quiet, "No summary line");
+  whet::app::add_output_option(sub, args->output);
+  whet::app::add_encoding_option(sub, args->encoding);
+  sub->callback([args] {
+    if (!whet::mesh_format_from_extension(args->output))
+      throw whet::IoError(args->output, 0, "unknown output extension (expected .obj, .off, .ply or .stl)");
+    const auto t0 = std::chrono::steady_clock::now();
+    whet::app::Progress progress;
+    progress.status("reading " + args->input);
+    std::vector<std::filesystem::path> inputs;
+    std::vector<whet::MaterialSpec> materials;
+    whet::MeshSoup soup;
+    std::string method;
+    whet::GridSpec spec;
+    std::optional<whet::ImplicitScene> implicit;
+    if (whet::is_scene_path(args->input)) {
+      const whet::Scene scene = whet::load_scene(args->input);
+      materials = scene.materials;
+      inputs.push_back(args->input);
+      if (!scene.ground_truth.implicit.is_null() && scene.patches.empty()) {
+        try {
+          implicit = whet::parse_implicit_scene(scene.ground_truth.implicit, "/ground_truth/implicit");
+          implicit->check();
+        } catch (const whet::InvalidInput& e) {
+          throw whet::IoError(args->input, 0, e.what());
+        }
+      }
+    }
+    if (implicit) {
+      const whet::Bounds b = whet::scene_bounds(*implicit);
+      if (b.empty())
+        throw whet::InvalidInput(args->input + ": the implicit scene is unbounded (intersect half-spaces with a box)");
+      spec = whet::grid_for_bounds(b.min, b.max, args->res, args->margin);
+      progress.status("sampling labels");
+      const whet::LabelGrid labels = whet::sample_scene_labels(*implicit, spec);
+      whet::MultiMaterialOptions opt;
+      opt.rounded = args->rounded;
+      opt.label_function = [&](const whet::Vec3& p) { return implicit->label_at(p); };
+      progress.status("extracting");
+      soup = whet::extract_multi_material(labels, opt);
+      method = "implicit labels + multi-material marching cubes";
+    } else {
+      const whet::LoadedModel model = whet::load_model(args->input);
+      if (model.empty()) throw whet::InvalidInput(args->input + ": nothing to sample");
+      inputs = model.inputs;
+      if (materials.empty()) materials = model.materials;
+      whet::app::print_warnings(model.warnings);
+      const whet::MeshSoup in = model.complex.to_soup();
+      const whet::BoundingBox bb = whet::bounding_box(in);
+      spec = whet::grid_for_bounds(bb.min, bb.max, args->res, args->margin);
+      const std::vector<std::string> mats = soup_materials(in);
+      progress.status("signed distance");
+      if (mats.size() <= 1) {
+        whet::MeshSoup all = in;
+        all.triangle_patch.clear();
+        all.patches.clear();
+        // orient every triangle with the material behind it
+        for (std::size_t t = 0; t < in.triangles.size() && in.labelled(); ++t)
+          if (in.patches[std::size_t(in.triangle_patch[t])].front_material != "outside")
+            std::swap(all.triangles[t][1], all.triangles[t][2]);
+        whet::MarchingCubesOptions mc;
+        if (!mats.empty()) mc.patch = whet::PatchInfo{"outside|" + mats[0], "outside", mats[0]};
+        soup = whet::marching_cubes(whet::signed_distance_grid(all, spec), 0.0, mc);
+        if (args->rounded) whet::relax_in_cells(soup, spec, 10);
+        method = "signed distance + marching cubes";
+      } else {
+        soup = sample_mesh_materials(in, mats, spec, args->rounded);
+        method = "per-material signed distance + multi-material marching cubes";
+      }
+    }
+    if (args->noise > 0.0) {
+      whet::NoiseOptions n;
+      n.sigma_rel = args->noise;
+      n.seed = args->seed;
+      n.along_normals = args->along_normals;
+      whet::add_gaussian_noise(soup, n);
+    }
+    if (soup.triangles.empty()) throw whet::InvalidInput(args->input + ": the sampled surface is empty (grid too coarse?)");
+    progress.status("building");
+    const whet::PatchComplex complex = whet::PatchComplex::from_soup(soup);
+    whet::app::check_outputs(args->output, inputs);
+    progress.status("writing " + args->output);
+    whet::SaveOptions save;
+    save.write.encoding = whet::app::parse_encoding(args->encoding);
+    save.materials = materials;
+    const auto warnings = whet::save_model(args->output, complex, save);
+    progress.clear();
+    whet::app::print_warnings(warnings);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!args->quiet)
+      std::cout << args->output << ": " << complex.num_faces() << " triangles, " << complex.num_patches()
+                << " patches; grid " << spec.dims[0] << "x" << spec.dims[1] << "x" << spec.dims[2] << " nodes, spacing "
+                << spec.spacing << "; " << method << (args->rounded ? ", rounded" : "")
+                << (args->noise > 0.0 ? ", noise " + std::to_string(args->noise) : std::string()) << "; "
+                << seconds << " s\n";
+  });
+});
+
+}  // namespace
