@@ -32,7 +32,7 @@ struct RecognitionOptions {
   /// when at least this many other normals of the support lie within
   /// acos(agree_cos) of it, so a single tilted triangle cannot make v sharp. 0 = the
   /// paper's plain min over all pairs.
-  int tau_min_agreeing = 3;
+  int tau_min_agreeing = 0;
   double agree_cos = 0.94;  ///< cos 20 degrees
   /// Pruning (ours): a sharp vertex with fewer than this many other sharp vertices
   /// within sigma_c is unmarked (its tau is kept). 0 = no pruning.

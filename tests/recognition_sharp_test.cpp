@@ -36,7 +36,7 @@ void check_regions(const PatchComplex& c, const SharpRegions& r) {
         CHECK(r.is_sharp_region_edge(t[2], t[0]));
       }
   for (PointId p = 0; p < c.points_size(); ++p)
-    CHECK(r.sharp_point[static_cast<std::size_t>(p)] == (r.tau[static_cast<std::size_t>(p)] < 0.75 ? 1 : 0));
+    if (r.sharp_point[static_cast<std::size_t>(p)]) CHECK(r.tau[static_cast<std::size_t>(p)] < 0.75);
 }
 
 }  // namespace
@@ -142,6 +142,15 @@ TEST_CASE("recognition: bad options throw InvalidInput") {
   o = {};
   o.degenerate_max_angle_deg = 30.0;
   CHECK_THROWS_AS(recognize_sharp_features(c, o), InvalidInput);
+  o = {};
+  o.tau_min_agreeing = -1;
+  CHECK_THROWS_AS(recognize_sharp_features(c, o), InvalidInput);
+  o = {};
+  o.min_sharp_neighbours = -2;
+  CHECK_THROWS_AS(recognize_sharp_features(c, o), InvalidInput);
+  o = {};
+  o.normal_smoothing_rel = -0.5;
+  CHECK_THROWS_AS(recognize_sharp_features(c, o), InvalidInput);
   CHECK_THROWS_AS(recognize_sharp_features(PatchComplex{}), InvalidInput);
 }
 
@@ -166,4 +175,58 @@ TEST_CASE("recognition: baselines on a sharp box and on a marching-cubes cube") 
   CHECK(f.size() == static_cast<std::size_t>(c.points_size()));
   CHECK(std::count(f.begin(), f.end(), 1) > 0);
   CHECK_THROWS_AS(coverage_purity(c, std::vector<char>(3, 0), {}, 0.1, 1.0, 1.0), InvalidInput);
+}
+
+TEST_CASE("recognition: robust tau ignores one tilted triangle; pruning drops an isolated sharp vertex") {
+  // A flat plane with one vertex lifted: its triangles tilt, the plain min of Eq. 8 sees
+  // them, the robust variant (normals need agreeing neighbours) does not.
+  auto plane = testmesh::plane(12, 1.0);
+  PointId centre = 0;
+  double best = 1e9;
+  Vec3 mid = Vec3::Zero();
+  for (const Vec3& x : plane.positions) mid += x;
+  mid /= static_cast<double>(plane.positions.size());
+  for (std::size_t i = 0; i < plane.positions.size(); ++i)
+    if ((plane.positions[i] - mid).norm() < best) best = (plane.positions[i] - mid).norm(), centre = static_cast<PointId>(i);
+  plane.positions[static_cast<std::size_t>(centre)].z() += 0.6;
+  const PatchComplex c = PatchComplex::from_soup(plane);
+  const double e = mean_edge_length(c);
+  TauOptions plain;
+  plain.degenerate_min_angle_deg = 0.0;
+  plain.degenerate_max_angle_deg = 180.0;
+  const auto t0 = compute_tau(c, 1.5 * e, plain);
+  CHECK(t0[static_cast<std::size_t>(centre)] < 0.75);
+  TauOptions robust = plain;
+  robust.min_agreeing = 3;
+  robust.agree_cos = std::cos(20.0 * 3.14159265358979 / 180.0);
+  const auto t1 = compute_tau(c, 1.5 * e, robust);
+  for (PointId p = 0; p < c.points_size(); ++p) {
+    CHECK(t1[static_cast<std::size_t>(p)] >= t0[static_cast<std::size_t>(p)] - 1e-12);  // fewer pairs
+    if ((c.position(p) - c.position(centre)).norm() > 3.0 * e) CHECK(t1[static_cast<std::size_t>(p)] > 0.999);
+  }
+  CHECK(t1[static_cast<std::size_t>(centre)] >= 0.75);  // no longer sharp
+  // The old overload equals the options overload with defaults.
+  CHECK(compute_tau(c, 1.5 * e, 0.0, 180.0) == t0);
+  // Pruning: the bump's few sharp vertices are a small cluster; a requirement of more
+  // sharp neighbours than the cluster has removes all of them.
+  RecognitionOptions o;
+  o.mollification_passes = 0;
+  o.degenerate_min_angle_deg = 0.0;
+  o.degenerate_max_angle_deg = 180.0;
+  RecognitionReport rep;
+  const SharpRegions r0 = recognize_sharp_features(c, o, &rep);
+  const std::size_t n0 = r0.num_sharp_points();
+  REQUIRE(n0 > 0);
+  o.min_sharp_neighbours = static_cast<int>(n0);
+  const SharpRegions r1 = recognize_sharp_features(c, o, &rep);
+  CHECK(r1.num_sharp_points() == 0);
+  CHECK(rep.pruned_points == n0);
+  CHECK(r1.tau == r0.tau);
+  check_regions(c, r1);
+  // A box's edges are long clusters: pruning with a small requirement keeps them.
+  const PatchComplex b = PatchComplex::from_soup(testmesh::box(6, 6, 6, 1.0));
+  RecognitionOptions ob;
+  const std::size_t nb = recognize_sharp_features(b, ob).num_sharp_points();
+  ob.min_sharp_neighbours = 2;
+  CHECK(recognize_sharp_features(b, ob).num_sharp_points() == nb);
 }
