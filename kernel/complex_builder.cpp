@@ -18,24 +18,11 @@
 
 #include "kernel/errors.h"
 #include "kernel/patch_complex.h"
+#include "kernel/union_find.h"
 
 namespace whet {
 
 namespace {
-
-struct UnionFind {
-  std::vector<std::int32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  std::int32_t find(std::int32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(std::int32_t a, std::int32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // smallest index is the root
-  }
-};
 
 std::uint64_t edge_key(std::int32_t a, std::int32_t b) {
   if (a > b) std::swap(a, b);
