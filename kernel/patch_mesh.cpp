@@ -211,8 +211,10 @@ bool PatchMesh::is_collapse_ok(HalfedgeId v0v1) const {
     if (ok && vv != v1 && vv != vl && vv != vr && find_halfedge(vv, v1) != kInvalid) ok = false;
   });
   if (!ok) return false;
-  // A closed patch that is a tetrahedron (or smaller) would degenerate.
-  if (!is_boundary_vertex(v0) && !is_boundary_vertex(v1) && num_vertices() <= 4) return false;
+  // An interior vl or vr of valence 3 would be left with valence 2: its two faces would
+  // share all their edges (a fold, e.g. a tetrahedral component collapsing to a pillow).
+  for (const VertexId w : {vl, vr})
+    if (w != kInvalid && !is_boundary_vertex(w) && valence(w) <= 3) return false;
   return true;
 }
 
@@ -442,6 +444,7 @@ void PatchMesh::validate(std::size_t num_points) const {
     if (bad_h(h) || he_face_[h] != f) fail(name, "face " + std::to_string(f) + " has a bad half-edge");
   }
   std::vector<int> seen_count(nv, 0);
+  std::vector<VertexId> neighbours;
   for (HalfedgeId h = 0; h < nh; ++h)
     if (!edge_deleted_[edge(h)]) ++seen_count[he_to_[opposite(h)]];
   for (VertexId v = 0; v < nv; ++v) {
@@ -459,15 +462,22 @@ void PatchMesh::validate(std::size_t num_points) const {
     // boundary vertex must store its boundary half-edge.
     int count = 0, boundary = 0;
     HalfedgeId h = start;
+    neighbours.clear();
     do {
       if (bad_h(h) || from_vertex(h) != v) fail(name, vs + ": broken rotation");
       ++count;
       if (is_boundary(h)) ++boundary;
+      neighbours.push_back(he_to_[h]);
       h = cw_rotated(h);
       if (count > seen_count[v]) fail(name, vs + ": rotation does not close");
     } while (h != start);
+    // Two edges between the same two vertices (a fold of two faces onto each other).
+    std::sort(neighbours.begin(), neighbours.end());
+    if (std::adjacent_find(neighbours.begin(), neighbours.end()) != neighbours.end())
+      fail(name, vs + " has two edges to the same neighbour (multi-edge)");
     if (count != seen_count[v]) fail(name, vs + " is not a single fan (non-manifold vertex)");
     if (boundary > 1) fail(name, vs + " has several boundary gaps (non-manifold vertex)");
+    if (boundary == 0 && count < 3) fail(name, vs + " is an interior vertex of valence " + std::to_string(count) + " (folded faces)");
     if (boundary == 1 && !is_boundary(start))
       fail(name, vs + " is a boundary vertex but its half-edge is not the boundary one");
   }

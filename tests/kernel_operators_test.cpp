@@ -246,3 +246,24 @@ TEST_CASE("kernel: garbage collection keeps per-element data aligned") {
   for (PointId p = 0; p < c.points_size(); ++p) CHECK(data[p] == c.position(p));
   CHECK(patch_topology(c, 0).euler_characteristic == 2);
 }
+
+TEST_CASE("kernel: collapses that would fold a small component are refused") {
+  // Regression: a tetrahedral component inside a larger patch used to collapse into a
+  // two-face "pillow", after which a split made a multi-edge and a collapse a loop edge.
+  MeshSoup s = test::cube_soup(2);
+  const auto base = static_cast<std::int32_t>(s.positions.size());
+  s.positions.insert(s.positions.end(), {{5, 0, 0}, {6, 0, 0}, {5, 1, 0}, {5, 0, 1}});
+  for (const Tri& t : std::vector<Tri>{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})
+    s.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+  s.patches = {PatchInfo{"all"}};
+  s.triangle_patch.assign(s.triangles.size(), 0);
+  PatchComplex c = PatchComplex::from_soup(s);
+  REQUIRE(c.num_patches() == 1);  // two components, one patch
+  for (PointId a = base; a < base + 4; ++a)
+    for (PointId b = base; b < base + 4; ++b) CHECK_FALSE(c.is_collapse_ok(a, b));
+  // The cube itself still collapses: the rule only refuses folds.
+  int allowed = 0;
+  for (const auto& e : all_edges(c))
+    if (e[0] < base && e[1] < base) allowed += c.is_collapse_ok(e[0], e[1]);
+  CHECK(allowed > 0);
+}
