@@ -16,6 +16,9 @@
 #include <vector>
 
 #include "kernel/patch_complex.h"
+#include "recover/bilateral_filter.h"
+#include "recover/parameters.h"
+#include "recover/recover_sharp_edges.h"
 
 namespace whet::bench {
 
@@ -27,6 +30,12 @@ struct QualityMethod {
 inline std::vector<QualityMethod> quality_methods() {
   return {
       {"input", [](PatchComplex&) {}},  // the sampled mesh itself
+      // The paper's Fig. 14e baseline: 30 passes of the bilateral filter on every vertex.
+      {"bilateral30",
+       [](PatchComplex& c) {
+         bilateral_passes(c, absolute_parameters(c, RelativeParameters{}), 30);
+       }},
+      {"recover", [](PatchComplex& c) { recover_sharp_edges(c); }},  // ours, default options
   };
 }
 
