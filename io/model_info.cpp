@@ -42,7 +42,7 @@ ModelInfo describe_model(const LoadedModel& model, const std::string& file) {
   info.box = bounding_box(c);
   info.mean_edge_length = mean_edge_length(c);
   for (PatchId i = 0; i < c.num_patches(); ++i) {
-    PatchSummary s;
+    ModelPatchSummary s;
     s.name = c.patch(i).name;
     s.front_material = c.patch(i).front_material;
     s.back_material = c.patch(i).back_material;

@@ -13,7 +13,7 @@
 
 namespace whet {
 
-struct PatchSummary {
+struct ModelPatchSummary {
   std::string name, front_material, back_material;
   PatchTopology topology;
   double area = 0.0;
@@ -43,7 +43,7 @@ struct ModelInfo {
   BuildReport build;
   BoundingBox box;
   double mean_edge_length = 0.0;
-  std::vector<PatchSummary> patches;
+  std::vector<ModelPatchSummary> patches;
   std::vector<ShellSummary> shells;
   bool all_closed = false;
   std::vector<MaterialVolume> material_volumes;  ///< only when every shell is closed
