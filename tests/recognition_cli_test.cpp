@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "io/mesh_io.h"
+#include "tests/cli_test_support.h"
 #include "kernel/measures.h"
 #include "recover/baselines.h"
 #include "tests/recognition_sampled.h"
@@ -19,22 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Scratch {
-  fs::path dir = fs::temp_directory_path() / ("whet_detect_cli_" + std::to_string(::getpid()));
-  Scratch() { fs::create_directories(dir); }
-  ~Scratch() { fs::remove_all(dir); }
+using test::run_whet;
+using test::slurp;
+struct Scratch : test::Scratch {
+  Scratch() : test::Scratch("whet_detect_cli") {}
 };
-
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(WHET_BINARY_PATH) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+int run(const std::string& args, const fs::path& log) { return run_whet(args, log); }
 
 const std::vector<int>* find_prop(const std::vector<std::pair<std::string, std::vector<int>>>& props,
                                   const std::string& name) {
