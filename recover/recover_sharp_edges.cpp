@@ -42,6 +42,8 @@ void check_options(const RecoverOptions& o) {
   non_negative(o.sharpen_passes, "sharpen_passes");
   non_negative(o.final_sharpen_passes, "final_sharpen_passes");
   non_negative(o.bisection_steps, "bisection_steps");
+  non_negative(o.post_filter_mollification_passes, "post_filter_mollification_passes");
+  non_negative(o.post_filter_passes, "post_filter_passes");
   if (!(o.relaxation_lambda > 0.0 && o.relaxation_lambda <= 1.0))
     throw InvalidInput("RecoverOptions.relaxation_lambda must be in (0, 1], got " +
                        std::to_string(o.relaxation_lambda));
@@ -72,14 +74,15 @@ class Recoverer {
     report_.mean_edge = mean_edge_length(complex_);
     if (!(report_.mean_edge > 0.0))
       throw InvalidInput("recover_sharp_edges: the model has no edges (mean edge length 0)");
-    report_.params = absolute_parameters(report_.mean_edge,
-                                         RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
-    min_area_ = options_.min_area_rel * report_.mean_edge * report_.mean_edge;
     report_.input_points = static_cast<std::size_t>(complex_.num_points());
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 7.0 + options_.rounds * 3.0;
+    total_steps_ = 9.0 + options_.rounds * 3.0;
+    remove_slivers();
+    report_.params = absolute_parameters(report_.mean_edge,
+                                         RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
+    min_area_ = options_.min_area_rel * report_.mean_edge * report_.mean_edge;
 
     recognize();
     const HermiteCollection field = recover_geometry_step();
@@ -94,6 +97,7 @@ class Recoverer {
       checkpoint("final VertexSharpen");
     }
     if (options_.final_cleanup) cleanup();
+    final_slivers();
     post_filter();
     const auto t0 = Clock::now();
     complex_.validate();
@@ -126,6 +130,27 @@ class Recoverer {
       report_.seconds.checks += seconds_since(t0);
     }
     progress(step);
+  }
+
+  // Sampler slivers go first so that nothing downstream sees their arbitrary normals.
+  // The filter parameters use the mean edge of the cleaned mesh.
+  void remove_slivers() {
+    const auto t0 = Clock::now();
+    report_.slivers = collapse_slivers(complex_, report_.mean_edge, options_.slivers);
+    if (complex_.has_garbage()) complex_.garbage_collection();
+    report_.mean_edge = mean_edge_length(complex_);
+    report_.seconds.slivers = seconds_since(t0);
+    checkpoint("sliver clean-up");
+  }
+
+  // The operators can leave a few slivers of their own (a collapse or a clamped move
+  // that ends next to a vertex); the same clean-up removes them at the end.
+  void final_slivers() {
+    const auto t0 = Clock::now();
+    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, options_.slivers);
+    if (complex_.has_garbage()) state_.compact(complex_.garbage_collection());
+    report_.seconds.slivers += seconds_since(t0);
+    checkpoint("final sliver clean-up");
   }
 
   void recognize() {
@@ -236,7 +261,15 @@ class Recoverer {
         mask[static_cast<std::size_t>(p)] =
             !state_.is_sharp_point(p) && (k == PointKind::Inner || k == PointKind::Common);
       }
-      bilateral_pass(complex_, report_.params, mask);
+      PostFilterOptions pf;
+      pf.params = report_.params;
+      pf.mollification_passes = options_.post_filter_mollification_passes;
+      for (int i = 0; i < options_.post_filter_passes; ++i) {
+        const PostFilterReport r = post_filter_pass(complex_, mask, pf);
+        report_.post_filter.moved += r.moved;
+        report_.post_filter.max_displacement = std::max(report_.post_filter.max_displacement, r.max_displacement);
+        report_.post_filter.mean_displacement += r.mean_displacement;
+      }
       report_.post_filtered = true;
     }
     report_.seconds.post_filter = seconds_since(t0);

@@ -17,7 +17,9 @@
 #include "recover/laplacian_relaxation.h"
 #include "recover/mesh_slicing.h"
 #include "recover/parameters.h"
+#include "recover/post_filter.h"
 #include "recover/recognition.h"
+#include "recover/sliver_cleanup.h"
 #include "recover/vertex_sharpen.h"
 
 namespace whet {
@@ -31,6 +33,9 @@ enum class PostFilter {
 
 /// Options of recover_sharp_edges(). Lengths are relative to the mean edge length ||e||.
 struct RecoverOptions {
+  /// Before everything (ours): collapse the sampler's sliver edges (see
+  /// recover/sliver_cleanup.h); max_edge_rel = 0 turns it off.
+  SliverCleanupOptions slivers{};
   /// Sec. 3 (its own sigma_c_rel / sigma_s_rel / cos_theta / mollification passes).
   RecognitionOptions recognition{};
   /// The filter of Sec. 4 (geometry recovering, VertexSharpen, post-filter).
@@ -54,6 +59,11 @@ struct RecoverOptions {
   /// Smallest area a moved triangle may keep, relative to ||e||^2.
   double min_area_rel = 1e-6;
   PostFilter post_filter = PostFilter::Automatic;
+  /// Plain bilateral passes on a copy that give the post-filter its mollified normals
+  /// (see recover/post_filter.h; 0 = the triangles' own normals, the paper's plain pass).
+  int post_filter_mollification_passes = 3;
+  /// Passes of the post-filter (the paper: one).
+  int post_filter_passes = 1;
   /// Automatic post-filter: the input counts as noisy when the median angle between the
   /// normals of adjacent triangles away from the sharp regions exceeds this (degrees).
   double noise_threshold_deg = 8.0;
@@ -73,7 +83,7 @@ struct RecoverRoundReport {
 
 /// Seconds spent per step.
 struct RecoverTimings {
-  double recognition = 0, geometry = 0, relaxation = 0, sharpen = 0, slicing = 0,
+  double slivers = 0, recognition = 0, geometry = 0, relaxation = 0, sharpen = 0, slicing = 0,
          collapse = 0, compaction = 0, post_filter = 0, checks = 0, total = 0;
 };
 
@@ -81,6 +91,8 @@ struct RecoverTimings {
 struct RecoverReport {
   double mean_edge = 0.0;  ///< ||e|| of the input (model units)
   BilateralParams params;  ///< absolute sigma_c, sigma_s of Sec. 4
+  SliverCleanupReport slivers;        ///< before recognition
+  SliverCleanupReport final_slivers;  ///< after the last operator
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;
   GeometryRecoveringReport geometry;
@@ -90,6 +102,7 @@ struct RecoverReport {
   RecoverRoundReport cleanup;  ///< the final MeshSlicing / EdgeCollapse (sharpen unused)
   double noise_deg = 0.0;       ///< the median non-sharp dihedral angle measured
   bool post_filtered = false;
+  PostFilterReport post_filter;
   std::size_t input_points = 0, input_faces = 0, output_points = 0, output_faces = 0;
   std::size_t input_sharp_edges = 0, output_sharp_edges = 0;  ///< by dihedral, cos_theta
   std::vector<PatchTopology> input_topology, output_topology;

@@ -276,20 +276,27 @@ TEST_CASE("recover: a noisy input moves its non-sharp region only by the post-fi
   CHECK_FALSE(ra.post_filtered);
   CHECK(ra.noise_deg > never.noise_threshold_deg);  // the automatic rule sees the noise
   REQUIRE(ra.sharp_point.size() == static_cast<std::size_t>(a.points_size()));
-  // Without the post-filter no non-sharp point moved at all.
+  // Without the post-filter no non-sharp point moved at all; the only new ones are the
+  // feet of the flat caps the sliver clean-up split (points on input edges).
   std::vector<char> non_sharp(static_cast<std::size_t>(a.points_size()), 0);
+  std::size_t new_points = 0;
   for (PointId p = 0; p < a.points_size(); ++p) {
     if (ra.sharp_point[static_cast<std::size_t>(p)] || a.kind(p) == PointKind::Unused) continue;
     non_sharp[static_cast<std::size_t>(p)] = 1;
     const Vec3& x = a.position(p);
-    CHECK(input_positions.count({x.x(), x.y(), x.z()}) == 1);
+    new_points += input_positions.count({x.x(), x.y(), x.z()}) == 0;
   }
-  // With it, the result is exactly that one bilateral pass over the non-sharp points.
+  CHECK(new_points <= ra.slivers.caps_split + ra.final_slivers.caps_split);
+  // With it, the result is exactly that one post-filter pass (bilateral, mollified
+  // normals) over the non-sharp points.
   PatchComplex b = input;
   const RecoverReport rb = recover_sharp_edges(b);  // automatic: noisy, so it runs
   CHECK(rb.post_filtered);
   CHECK(rb.sharp_point == ra.sharp_point);
-  bilateral_pass(a, ra.params, non_sharp);
+  PostFilterOptions pf;
+  pf.params = ra.params;
+  pf.mollification_passes = never.post_filter_mollification_passes;
+  post_filter_pass(a, non_sharp, pf);
   REQUIRE(a.points_size() == b.points_size());
   int moved = 0;
   for (PointId p = 0; p < a.points_size(); ++p) {

@@ -57,6 +57,15 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
       {"noise_threshold_deg", o.noise_threshold_deg}};
+  j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
+                  {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
+                  {"refused_topology", r.slivers.refused_topology},
+                  {"refused_flip", r.slivers.refused_flip}, {"caps_split", r.slivers.caps_split},
+                  {"final", {{"caps_split", r.final_slivers.caps_split},
+                             {"candidates", r.final_slivers.candidates},
+                             {"collapsed", r.final_slivers.collapsed},
+                             {"refused_topology", r.final_slivers.refused_topology},
+                             {"refused_flip", r.final_slivers.refused_flip}}}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
@@ -90,7 +99,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                    {"input", topology_json(r.input_topology)},
                    {"output", topology_json(r.output_topology)}};
   const auto& s = r.seconds;
-  j["seconds"] = {{"recognition", s.recognition}, {"geometry", s.geometry},
+  j["seconds"] = {{"slivers", s.slivers}, {"recognition", s.recognition}, {"geometry", s.geometry},
                   {"relaxation", s.relaxation},   {"sharpen", s.sharpen},
                   {"slicing", s.slicing},         {"collapse", s.collapse},
                   {"compaction", s.compaction},   {"post_filter", s.post_filter},
@@ -117,7 +126,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Sharp vertex when tau(v) < this (Eq. 8, default 0.75)")
       ->check(CLI::Range(-1.0, 1.0));
   sub->add_option("--mollification-passes", o.recognition.mollification_passes,
-                  "Bilateral passes before Eq. 8 (default 10)")
+                  "Bilateral passes before Eq. 8 (default 5)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--geometry-passes", o.geometry_passes,
                   "Filter passes of geometry recovering (default 10)")
@@ -135,6 +144,18 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--noise-threshold", o.noise_threshold_deg,
                   "auto post-filter: noisy when the median smooth dihedral exceeds DEG (default 8)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--sliver-edge", o.slivers.max_edge_rel,
+                  "Collapse sampler slivers: edges shorter than this x mean edge, before anything "
+                  "else (default 0.05, 0 = off)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
+                  "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
+                  "paper's plain min)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--min-normal-cos", o.min_normal_cos,
+                  "Flip prevention: a moved triangle stays within acos(this) of its recorded "
+                  "normal (default 0 = only true flips refused)")
+      ->check(CLI::Range(0.0, 0.999));
   sub->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   sub->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();

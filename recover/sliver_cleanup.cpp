@@ -1,0 +1,174 @@
+// Sliver clean-up before recognition. See recover/sliver_cleanup.h.
+#include "recover/sliver_cleanup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <queue>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "kernel/errors.h"
+#include "kernel/measures.h"
+
+namespace whet {
+namespace {
+
+int constraint_rank(const PatchComplex& complex, PointId p) {
+  const PointKind k = complex.kind(p);
+  int r = static_cast<int>(complex.users(p).size());
+  if (k == PointKind::Boundary) r += 100;
+  if (k == PointKind::Common) r += 200;
+  return r;
+}
+
+// Visits every live face around point p in every patch: fn(patch, face, points).
+template <class Fn>
+void for_each_face_around(const PatchComplex& complex, PointId p, Fn&& fn) {
+  for (const VertexRef& r : complex.users(p)) {
+    const PatchMesh& m = complex.patch(r.patch);
+    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+      const FaceId f = m.face(h);
+      if (f != kInvalid) fn(r.patch, f, m.face_points(f));
+    });
+  }
+}
+
+// True when collapsing `from` into `to` (which keeps its position) leaves every surviving
+// triangle around `from` with area > min_area and an orientation that agrees with its old
+// normal when the old triangle was not itself a sliver, or else with the mean normal of
+// the non-sliver triangles of its patch around the two ends (a sliver's own normal is
+// noise). Per patch, because across a junction or a sharp edge the sides disagree.
+bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, double min_area,
+                       double sliver_area) {
+  std::vector<std::pair<PatchId, Vec3>> local;  // per patch: summed non-sliver normals
+  auto local_of = [&](PatchId i) -> Vec3& {
+    for (auto& [p, n] : local)
+      if (p == i) return n;
+    local.emplace_back(i, Vec3::Zero());
+    return local.back().second;
+  };
+  for (const PointId q : {from, to})
+    for_each_face_around(complex, q, [&](PatchId i, FaceId, const Tri& t) {
+      const Vec3 cr =
+          triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      if (0.5 * cr.norm() > sliver_area) local_of(i) += cr;
+    });
+  bool ok = true;
+  for_each_face_around(complex, from, [&](PatchId i, FaceId, const Tri& t) {
+    if (!ok) return;
+    bool has_to = false;
+    for (const PointId q : t) has_to |= q == to;
+    if (has_to) return;  // removed by the collapse
+    std::array<Vec3, 3> c;
+    for (std::size_t k = 0; k < 3; ++k) c[k] = complex.position(t[k] == from ? to : t[k]);
+    const Vec3 after = triangle_cross(c[0], c[1], c[2]);
+    const Vec3 before =
+        triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    const Vec3 reference = 0.5 * before.norm() > sliver_area ? before : local_of(i);
+    if (!(0.5 * after.norm() > min_area)) ok = false;
+    else if (reference.squaredNorm() > 0.0 && !(after.dot(reference) > 0.0)) ok = false;
+  });
+  return ok;
+}
+
+// Splits every cap whose largest angle exceeds cap_min_angle_deg and whose apex is closer
+// than `limit` to its longest edge, at the apex's foot on that edge.
+void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_deg,
+                     SliverCleanupReport& rep) {
+  if (cap_min_angle_deg >= 180.0) return;
+  const double min_angle = cap_min_angle_deg * std::numbers::pi / 180.0;
+  std::vector<FaceRef> caps;
+  auto is_flat_cap = [&](FaceRef f) {
+    const Tri t = complex.face_points(f);
+    const Vec3 &a = complex.position(t[0]), &b = complex.position(t[1]), &c = complex.position(t[2]);
+    const auto ang = triangle_angles(a, b, c);
+    const double hi = std::max({ang[0], ang[1], ang[2]});
+    if (!(hi > min_angle)) return false;
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const double height = longest > 0.0 ? 2.0 * triangle_area(a, b, c) / longest : 0.0;
+    return height < limit;
+  };
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (FaceId f = 0; f < m.faces_size(); ++f)
+      if (!m.is_deleted_face(f) && is_flat_cap(FaceRef{i, f})) caps.push_back(FaceRef{i, f});
+  }
+  // A split changes the neighbour across the long edge, so each cap is checked again.
+  for (const FaceRef f : caps) {
+    if (complex.patch(f.patch).is_deleted_face(f.face) || !is_flat_cap(f)) continue;
+    if (!complex.is_triangle_split_ok(f)) continue;
+    complex.split_triangle(f);
+    ++rep.caps_split;
+  }
+}
+
+}  // namespace
+
+SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
+                                     const SliverCleanupOptions& options) {
+  if (!(mean_edge > 0.0) || !std::isfinite(mean_edge))
+    throw InvalidInput("collapse_slivers: mean edge length must be finite and > 0, got " +
+                       std::to_string(mean_edge));
+  if (!(options.max_edge_rel >= 0.0) || !std::isfinite(options.max_edge_rel))
+    throw InvalidInput("SliverCleanupOptions.max_edge_rel must be finite and >= 0");
+  if (!(options.min_area_rel >= 0.0) || !std::isfinite(options.min_area_rel))
+    throw InvalidInput("SliverCleanupOptions.min_area_rel must be finite and >= 0");
+  if (!(options.cap_min_angle_deg > 90.0 && options.cap_min_angle_deg <= 180.0))
+    throw InvalidInput("SliverCleanupOptions.cap_min_angle_deg must be in (90, 180]");
+  SliverCleanupReport rep;
+  const double limit = options.max_edge_rel * mean_edge;
+  if (limit <= 0.0) return rep;
+  const double min_area = options.min_area_rel * mean_edge * mean_edge;
+  // A triangle whose area is below that of a right triangle with two sides at the
+  // limit is itself a sliver: its normal carries no information.
+  const double sliver_area = 0.5 * limit * mean_edge;
+
+  split_flat_caps(complex, limit, options.cap_min_angle_deg, rep);
+
+  using Item = std::tuple<double, PointId, PointId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  auto length = [&](PointId a, PointId b) {
+    return (complex.position(a) - complex.position(b)).norm();
+  };
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (EdgeId e = 0; e < m.edges_size(); ++e) {
+      if (m.is_deleted_edge(e)) continue;
+      const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
+      const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
+      const double l = length(a, b);
+      if (l < limit) heap.emplace(l, std::min(a, b), std::max(a, b));
+    }
+  }
+  rep.candidates = heap.size();
+  while (!heap.empty()) {
+    const auto [l, a, b] = heap.top();
+    heap.pop();
+    if (complex.kind(a) == PointKind::Unused || complex.kind(b) == PointKind::Unused) continue;
+    if (complex.edge_copies(a, b).empty()) continue;
+    if (!(length(a, b) < limit)) continue;
+    const int ra = constraint_rank(complex, a), rb = constraint_rank(complex, b);
+    bool topology_ok = false, done = false;
+    for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+      const int rf = from == a ? ra : rb, rt = from == a ? rb : ra;
+      if (rf > rt) continue;
+      if (!complex.is_collapse_ok(from, to)) continue;
+      topology_ok = true;
+      if (!keeps_orientation(complex, from, to, min_area, sliver_area)) continue;
+      complex.collapse(from, to, complex.position(to));
+      ++rep.collapsed;
+      for (const PointId q : complex.point_neighbours(to)) {
+        const double lq = length(to, q);
+        if (lq < limit) heap.emplace(lq, std::min(to, q), std::max(to, q));
+      }
+      done = true;
+      break;
+    }
+    if (!done) ++(topology_ok ? rep.refused_flip : rep.refused_topology);
+  }
+  return rep;
+}
+
+}  // namespace whet

@@ -1,0 +1,46 @@
+#pragma once
+// Sliver clean-up (ours, before Sec. 3): collapses the very short edges that samplers leave
+// where the surface passes through or near a grid vertex. Marching cubes implementations
+// either put several vertices at one grid vertex (zero-area triangles) or clamp them a
+// fraction of a cell apart, as ours does; either way the tiny triangles have arbitrary
+// normals, so they read as spurious sharp edges that no later step would touch (the
+// method leaves the non-sharp region alone). An edge shorter than a small fraction of
+// the mean edge is collapsed into its more constrained end, which keeps its position,
+// so no surviving point moves and the surface changes by at most that length.
+#include <cstddef>
+
+#include "kernel/patch_complex.h"
+
+namespace whet {
+
+/// Options of collapse_slivers(). Lengths relative to the mean edge length ||e||.
+struct SliverCleanupOptions {
+  double max_edge_rel = 0.05;  ///< edges shorter than this x ||e|| are collapsed (>= 0)
+  /// A triangle that survives a collapse must keep an area of at least this x ||e||^2.
+  double min_area_rel = 1e-6;
+  /// Caps (one angle above this, degrees) whose apex lies closer than max_edge_rel x ||e||
+  /// to the opposite edge are first split at the apex's foot, so that the short edge
+  /// apex-foot can be collapsed like any other. 180 = caps are left alone.
+  double cap_min_angle_deg = 160.0;
+};
+
+/// What collapse_slivers() did.
+struct SliverCleanupReport {
+  std::size_t caps_split = 0;        ///< flat caps split at their apex's foot
+  std::size_t candidates = 0;        ///< edges shorter than the limit (after the splits)
+  std::size_t collapsed = 0;
+  std::size_t refused_topology = 0;  ///< link condition / patch rule failed both ways
+  std::size_t refused_flip = 0;      ///< the collapse would flip or squash a triangle
+};
+
+/// Splits the flat caps (see SliverCleanupOptions::cap_min_angle_deg), then collapses every edge shorter than options.max_edge_rel x mean_edge, shortest first,
+/// each into the end that is more constrained (common > boundary > inner; the other end
+/// is removed) when PatchComplex::is_collapse_ok allows it and no surviving triangle
+/// flips: a triangle's new normal must agree with its old one when the old triangle was
+/// not itself a sliver, and with the local surface normal (area-weighted mean over the
+/// two one-rings) always. Surviving points keep their positions. Leaves deleted elements:
+/// call garbage_collection() afterwards. `mean_edge` in model units, > 0.
+SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
+                                     const SliverCleanupOptions& options = {});
+
+}  // namespace whet

@@ -1,0 +1,137 @@
+// Tests of the sliver clean-up and of the post-filter with mollified normals.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "kernel/measures.h"
+#include "kernel/patch_complex.h"
+#include "recover/bilateral_filter.h"
+#include "recover/parameters.h"
+#include "recover/post_filter.h"
+#include "recover/recover_sharp_edges.h"
+#include "recover/sliver_cleanup.h"
+#include "test_shapes.h"
+
+using namespace whet;
+
+namespace {
+
+/// The square [0,n]^2 at z = 0 as n x n quads (two triangles each), unit edges.
+MeshSoup flat_grid(int n) {
+  MeshSoup s;
+  test::LatticePoints P(s, 1.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      test::add_quad(s, P(i, j, 0), P(i + 1, j, 0), P(i + 1, j + 1, 0), P(i, j + 1, 0));
+  return s;
+}
+
+double rms_z(const PatchComplex& c, const std::vector<char>& mask) {
+  double s = 0.0;
+  int n = 0;
+  for (PointId p = 0; p < c.points_size(); ++p)
+    if (mask[static_cast<std::size_t>(p)]) {
+      s += c.position(p).z() * c.position(p).z();
+      ++n;
+    }
+  return std::sqrt(s / n);
+}
+
+}  // namespace
+
+TEST_CASE("recover: sliver clean-up removes sampler slivers and moves no surviving point") {
+  PatchComplex c = PatchComplex::from_soup(flat_grid(8));
+  // Slivers as a marching-cubes clamp leaves them next to grid vertices: points a
+  // hundredth of an edge from an interior vertex, lifted off the plane.
+  int made = 0;
+  for (PointId v : {20, 40}) {
+    const std::vector<PointId> nb = c.point_neighbours(v);
+    const PointId w = nb.front();
+    const Vec3 x = c.position(v) + 0.01 * (c.position(w) - c.position(v)).normalized() +
+                   Vec3(0.0, 0.0, 0.02);
+    c.split_edge(v, w, x);
+    ++made;
+  }
+  REQUIRE(made == 2);
+  REQUIRE(count_sharp_edges(c) > 0);  // the tilted slivers read as sharp edges
+  std::set<std::array<double, 3>> before;
+  for (PointId p = 0; p < c.points_size(); ++p)
+    before.insert({c.position(p).x(), c.position(p).y(), c.position(p).z()});
+  const auto topo = patch_topology(c, 0);
+
+  const double e = mean_edge_length(c);
+  const SliverCleanupReport r = collapse_slivers(c, e);
+  CHECK(r.collapsed == 2);
+  c.garbage_collection();
+  c.validate();
+  CHECK(same_topology(patch_topology(c, 0), topo));
+  CHECK(count_sharp_edges(c) == 0);
+  const PatchMesh& m = c.patch(0);
+  for (EdgeId k = 0; k < m.edges_size(); ++k) {
+    const HalfedgeId h = PatchMesh::edge_halfedge(k, 0);
+    CHECK((c.position(m.point(m.from_vertex(h))) - c.position(m.point(m.to_vertex(h)))).norm() >=
+          0.05 * e);
+  }
+  for (PointId p = 0; p < c.points_size(); ++p)
+    CHECK(before.count({c.position(p).x(), c.position(p).y(), c.position(p).z()}) == 1);
+}
+
+TEST_CASE("recover: sliver clean-up splits a flat cap and collapses it away") {
+  PatchComplex c = PatchComplex::from_soup(flat_grid(6));
+  // A point pushed onto (almost) the opposite edge of its neighbours makes flat caps.
+  const PointId v = 17;  // interior vertex (2, 3) of the 7 x 7 lattice
+  REQUIRE(c.kind(v) == PointKind::Inner);
+  const std::vector<PointId> nb = c.point_neighbours(v);
+  c.set_position(v, c.position(v) + Vec3(0.499, 0.0, 0.0));
+  const double e = mean_edge_length(c);
+  SliverCleanupOptions o;
+  o.max_edge_rel = 0.05;
+  const SliverCleanupReport r = collapse_slivers(c, e, o);
+  c.garbage_collection();
+  c.validate();
+  double min_angle = 180.0;
+  double max_angle = 0.0;
+  for (FaceId f = 0; f < c.patch(0).faces_size(); ++f) {
+    const Tri t = c.patch(0).face_points(f);
+    for (double a : triangle_angles(c.position(t[0]), c.position(t[1]), c.position(t[2]))) {
+      min_angle = std::min(min_angle, a * 180.0 / std::numbers::pi);
+      max_angle = std::max(max_angle, a * 180.0 / std::numbers::pi);
+    }
+  }
+  INFO("caps split " << r.caps_split << ", collapsed " << r.collapsed);
+  CHECK(max_angle < 160.0);
+  CHECK(min_angle > 0.0);
+}
+
+TEST_CASE("recover: the post-filter denoises more than a plain pass and holds masked points") {
+  MeshSoup s = flat_grid(24);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.2);
+  for (auto& x : s.positions) x.z() += noise(rng);
+  const PatchComplex input = PatchComplex::from_soup(s);
+  std::vector<char> mask(static_cast<std::size_t>(input.points_size()), 0);
+  std::vector<char> inner(mask.size(), 0);
+  for (PointId p = 0; p < input.points_size(); ++p) {
+    const Vec3& x = input.position(p);
+    mask[static_cast<std::size_t>(p)] = input.kind(p) == PointKind::Inner;
+    // Away from the border, where both filters see a full support.
+    inner[static_cast<std::size_t>(p)] = x.x() > 4 && x.x() < 20 && x.y() > 4 && x.y() < 20;
+  }
+  const BilateralParams params = absolute_parameters(input, RelativeParameters{});
+  PatchComplex plain = input, jones = input;
+  bilateral_pass(plain, params, mask);
+  PostFilterOptions o;
+  o.params = params;
+  const PostFilterReport r = post_filter_pass(jones, mask, o);
+  CHECK(r.moved > 0);
+  const double before = rms_z(input, inner), after_plain = rms_z(plain, inner),
+               after = rms_z(jones, inner);
+  INFO("rms z: input " << before << ", plain pass " << after_plain << ", post-filter " << after);
+  CHECK(after < 0.5 * after_plain);
+  CHECK(after < 0.3 * before);
+  for (PointId p = 0; p < input.points_size(); ++p)
+    if (!mask[static_cast<std::size_t>(p)]) CHECK(jones.position(p) == input.position(p));
+  jones.validate();
+}
