@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   auto run = [&](const char* name, whet::RenderOptions o, bool error) {
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpu0 = std::clock();
-    whet::RenderModel m{&mesh, {}, {}};
+    whet::RenderModel m{&mesh, {}, {}, {}};
     if (error) m.vertex_error = whet::distances_to_mesh(mesh, smooth, threads);
     whet::RenderReport rep;
     last = whet::render({m}, o, &rep);

@@ -351,7 +351,8 @@ ColorMode parse_color_mode(const std::string& text) {
   if (text == "sharp") return ColorMode::Sharp;
   if (text == "patch") return ColorMode::Patch;
   if (text == "error") return ColorMode::Error;
-  throw InvalidInput("color '" + text + "': expected material, sharp, patch or error");
+  if (text == "regions") return ColorMode::Regions;
+  throw InvalidInput("color '" + text + "': expected material, sharp, patch, error or regions");
 }
 
 EdgeMode parse_edge_mode(const std::string& text) {
@@ -382,6 +383,12 @@ RgbImage render(const std::vector<RenderModel>& panels, const RenderOptions& opt
   const bool error_mode = options.color == ColorMode::Error;
   const int ss = options.supersample;
   const unsigned threads = worker_count(options.threads);
+  if (options.color == ColorMode::Regions)
+    for (std::size_t k = 0; k < panels.size(); ++k)
+      if (panels[k].face_flag.size() != panels[k].mesh->triangles.size())
+        throw InvalidInput("render: panel " + std::to_string(k) + " needs one region flag per triangle (" +
+                           std::to_string(panels[k].mesh->triangles.size()) + "), got " +
+                           std::to_string(panels[k].face_flag.size()));
 
   // Error range over every used vertex of every panel.
   double err_lo = 0.0, err_hi = 0.0;
@@ -469,6 +476,7 @@ RgbImage render(const std::vector<RenderModel>& panels, const RenderOptions& opt
     };
     const Color tint = srgb_to_linear(Color(0.97f, 0.58f, 0.24f));
     const Color neutral = srgb_to_linear(Color(0.80f, 0.81f, 0.83f));
+    const Color light_tint = srgb_to_linear(Color(0.98f, 0.80f, 0.60f));
     d.colors.resize(m.triangles.size());
     for (std::size_t f = 0; f < m.triangles.size(); ++f) {
       std::array<Color, 3> corner_base;
@@ -480,6 +488,11 @@ RgbImage render(const std::vector<RenderModel>& panels, const RenderOptions& opt
           break;
         }
         case ColorMode::Sharp: corner_base.fill(d.edges.face_on_sharp[f] ? tint : neutral); break;
+        case ColorMode::Regions: {
+          const int flag = panels[k].face_flag[f];
+          corner_base.fill(flag >= 2 ? tint : flag == 1 ? light_tint : neutral);
+          break;
+        }
         case ColorMode::Error:
           for (int c = 0; c < 3; ++c) {
             const double e = panels[k].vertex_error[static_cast<std::size_t>(m.triangles[f][static_cast<std::size_t>(c)])];

@@ -82,11 +82,13 @@ struct MaterialColor {
 /// colour, or palette_color(k); names not in the list follow it in order of appearance.
 std::vector<Color> material_face_colors(const MeshSoup& soup, const std::vector<MaterialColor>& materials);
 
-enum class ColorMode { Material, Sharp, Patch, Error };
+/// Regions: faces by RenderModel::face_flag: 0 neutral grey, 1 light orange, 2 or more
+/// orange (e.g. pseudo-sharp and sharp-region faces of `whet detect`).
+enum class ColorMode { Material, Sharp, Patch, Error, Regions };
 enum class EdgeMode { Sharp, All, None };
 enum class ShadingMode { Flat, Smooth };
 
-/// Parsers for the CLI words (material|sharp|patch|error, sharp|all|none, flat|smooth);
+/// Parsers for the CLI words (material|sharp|patch|error|regions, sharp|all|none, flat|smooth);
 /// throw InvalidInput for anything else.
 ColorMode parse_color_mode(const std::string& text);
 EdgeMode parse_edge_mode(const std::string& text);
@@ -117,6 +119,8 @@ struct RenderModel {
   std::vector<MaterialColor> materials;  ///< palette order for ColorMode::Material
   /// ColorMode::Error: a value (distance, model units) per position of `mesh`.
   std::vector<double> vertex_error;
+  /// ColorMode::Regions: a flag per triangle of `mesh` (0 plain, 1 light tint, 2+ tint).
+  std::vector<int> face_flag;
 };
 
 struct RenderReport {
@@ -134,7 +138,7 @@ struct RenderReport {
 /// Deterministic: the same inputs give the same pixels for any thread count.
 /// Throws InvalidInput for no panels, a null mesh, bad options (size < 1 or too large,
 /// supersample outside 1..4, sharp_cos outside [-1, 1], empty or inverted error range)
-/// or a missing/mis-sized vertex_error in Error mode.
+/// a missing/mis-sized vertex_error in Error mode, or a mis-sized face_flag in Regions mode.
 RgbImage render(const std::vector<RenderModel>& panels, const RenderOptions& options,
                 RenderReport* report = nullptr);
 

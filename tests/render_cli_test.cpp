@@ -136,6 +136,27 @@ TEST_CASE("render: whet render writes the same PNG on repeated runs") {
   CHECK(dir.entries() == 5);  // two inputs, three pictures, no temporaries
 }
 
+TEST_CASE("render: --color regions shows the sharp regions of a whet detect PLY") {
+  TempDir dir;
+  write_text(dir.path / "cube.obj", cube_obj(1.0));
+  const std::string in = "'" + (dir.path / "cube.obj").string() + "'";
+  const std::string ply = "'" + (dir.path / "regions.ply").string() + "'";
+  REQUIRE(run_whet("detect " + in + " -o " + ply) == 0);
+  const fs::path out = dir.path / "regions.png";
+  REQUIRE(run_whet("render " + ply + " -o '" + out.string() + "' --size 120x90 --color regions --side-by-side " +
+                   ply) == 0);
+  const Decoded d = decode(read_bytes(out));
+  CHECK(d.w == 120);
+  CHECK(d.h == 90);
+  // Anything but a PLY with a per-face `sharp_region` property is refused, naming the file.
+  std::string err;
+  CHECK(run_whet("render " + in + " -o '" + (dir.path / "x.png").string() + "' --color regions", &err,
+                 dir.path / "err.txt") == 1);
+  CHECK(err.find("cube.obj") != std::string::npos);
+  CHECK(err.find("sharp_region") != std::string::npos);
+  CHECK(!fs::exists(dir.path / "x.png"));
+}
+
 TEST_CASE("render: bad options exit 2, failed jobs exit 1, and no output is left") {
   TempDir dir;
   write_text(dir.path / "cube.obj", cube_obj(1.0));

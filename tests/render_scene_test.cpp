@@ -172,7 +172,7 @@ TEST_CASE("render: a unit cube's silhouette matches its analytic projection with
     o.height_px = 120;
     o.view = parse_view(view);
     o.edges = EdgeMode::None;
-    const RgbImage img = render({RenderModel{&cube, {}, {}}}, o);
+    const RgbImage img = render({RenderModel{&cube, {}, {}, {}}}, o);
     const RgbImage bg = render_background(o);
     REQUIRE(img.width == 160);
     REQUIRE(img.height == 120);
@@ -203,7 +203,7 @@ TEST_CASE("render: cube faces are shaded in the order of their light, the key-li
   o.height_px = 200;
   o.edges = EdgeMode::None;
   RenderReport rep;
-  const RgbImage img = render({RenderModel{&cube, {}, {}}}, o, &rep);
+  const RgbImage img = render({RenderModel{&cube, {}, {}, {}}}, o, &rep);
   // The iso view sees +x, -y and +z.
   const Lighting light;
   const std::array<Vec3, 3> normals{Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, 1)};
@@ -245,16 +245,16 @@ TEST_CASE("render: the same input gives the same pixels, for any thread count") 
   std::vector<RgbImage> images;
   for (unsigned t : {1u, 2u, 3u, 1u}) {
     o.threads = t;
-    images.push_back(render({RenderModel{&sphere, {}, err}, RenderModel{&cube, {}, distances_to_mesh(cube, cube)}}, o));
+    images.push_back(render({RenderModel{&sphere, {}, err, {}}, RenderModel{&cube, {}, distances_to_mesh(cube, cube), {}}}, o));
   }
   for (const RgbImage& img : images) CHECK(img.pixels == images[0].pixels);
   o.color = ColorMode::Sharp;
   o.edges = EdgeMode::Sharp;
   o.shading = ShadingMode::Flat;
   o.threads = 1;
-  const RgbImage a = render({RenderModel{&sphere, {}, {}}}, o);
+  const RgbImage a = render({RenderModel{&sphere, {}, {}, {}}}, o);
   o.threads = 4;
-  const RgbImage b = render({RenderModel{&sphere, {}, {}}}, o);
+  const RgbImage b = render({RenderModel{&sphere, {}, {}, {}}}, o);
   CHECK(a.pixels == b.pixels);
 }
 
@@ -296,7 +296,7 @@ TEST_CASE("render: error maps draw a viridis colour bar with min and max labels"
   o.height_px = 300;
   o.color = ColorMode::Error;
   RenderReport rep;
-  const RgbImage img = render({RenderModel{&sphere, {}, err}}, o, &rep);
+  const RgbImage img = render({RenderModel{&sphere, {}, err, {}}}, o, &rep);
   CHECK(rep.error_min == doctest::Approx(-0.75));
   CHECK(rep.error_max == doctest::Approx(1.25));
   CHECK(rep.panel_width_px < 400);  // the bar strip is reserved
@@ -321,11 +321,11 @@ TEST_CASE("render: error maps draw a viridis colour bar with min and max labels"
   CHECK(ink_near(by + bh - 1) > 10);
   // A fixed range is honoured; a mis-sized error array is rejected.
   o.error_range = std::make_pair(0.0, 2.0);
-  render({RenderModel{&sphere, {}, err}}, o, &rep);
+  render({RenderModel{&sphere, {}, err, {}}}, o, &rep);
   CHECK(rep.error_max == 2.0);
-  CHECK_THROWS_AS(render({RenderModel{&sphere, {}, {1.0}}}, o), InvalidInput);
+  CHECK_THROWS_AS(render({RenderModel{&sphere, {}, {1.0}, {}}}, o), InvalidInput);
   o.error_range = std::make_pair(1.0, 1.0);
-  CHECK_THROWS_AS(render({RenderModel{&sphere, {}, err}}, o), InvalidInput);
+  CHECK_THROWS_AS(render({RenderModel{&sphere, {}, err, {}}}, o), InvalidInput);
 }
 
 TEST_CASE("render: sharp colouring tints faces next to sharp edges, lines darken them") {
@@ -335,35 +335,62 @@ TEST_CASE("render: sharp colouring tints faces next to sharp edges, lines darken
   o.height_px = 120;
   o.color = ColorMode::Sharp;
   RenderReport rep;
-  const RgbImage img = render({RenderModel{&cube, {}, {}}}, o, &rep);
+  const RgbImage img = render({RenderModel{&cube, {}, {}, {}}}, o, &rep);
   CHECK(rep.sharp_edges == 12);  // the face diagonals are flat
   o.edges = EdgeMode::None;
-  const RgbImage no_lines = render({RenderModel{&cube, {}, {}}}, o);
+  const RgbImage no_lines = render({RenderModel{&cube, {}, {}, {}}}, o);
   // The vertical front edge of the iso view (corner (1,0,*)) is dark with lines only.
   const Vec3 q = rep.camera.project(Vec3(1, 0, 0.5));
   const int x = static_cast<int>(q.x()), y = static_cast<int>(q.y());
   CHECK(luminance(img, x, y) < luminance(no_lines, x, y) - 100);
   o.sharp_cos = 1.1;
-  CHECK_THROWS_AS(render({RenderModel{&cube, {}, {}}}, o), InvalidInput);
+  CHECK_THROWS_AS(render({RenderModel{&cube, {}, {}, {}}}, o), InvalidInput);
+}
+
+TEST_CASE("render: region colouring tints exactly the flagged faces") {
+  const MeshSoup cube = unit_cube();
+  RenderOptions o;
+  o.width_px = 160;
+  o.height_px = 160;
+  o.color = ColorMode::Regions;
+  o.edges = EdgeMode::None;
+  RenderModel panel{&cube, {}, {}, std::vector<int>(12, 0)};
+  panel.face_flag[2] = panel.face_flag[3] = 2;  // the two triangles of the top face z = 1: tint
+  panel.face_flag[10] = panel.face_flag[11] = 1;  // the face x = 1: light tint
+  RenderReport rep;
+  const RgbImage img = render({panel}, o, &rep);
+  auto warmth = [&](const Vec3& p) {  // red minus blue at the projection of p
+    const Vec3 q = rep.camera.project(p);
+    const auto c = img.at(static_cast<int>(q.x()), static_cast<int>(q.y()));
+    return static_cast<int>(c[0]) - static_cast<int>(c[2]);
+  };
+  const int top = warmth(Vec3(0.5, 0.5, 1.0)), right = warmth(Vec3(1.0, 0.5, 0.5));
+  CHECK(top > 60);                                    // top: orange
+  CHECK(right > 20);                                  // +x: light orange
+  CHECK(right < top);
+  CHECK(std::abs(warmth(Vec3(0.5, 0.0, 0.5))) < 15);  // -y: neutral grey
+  panel.face_flag.pop_back();
+  CHECK_THROWS_WITH_AS(render({panel}, o), doctest::Contains("region flag per triangle"), InvalidInput);
+  CHECK(parse_color_mode("regions") == ColorMode::Regions);
 }
 
 TEST_CASE("render: bad options and inputs are rejected") {
   const MeshSoup cube = unit_cube();
   RenderOptions o;
   CHECK_THROWS_AS(render({}, o), InvalidInput);
-  CHECK_THROWS_AS(render({RenderModel{nullptr, {}, {}}}, o), InvalidInput);
+  CHECK_THROWS_AS(render({RenderModel{nullptr, {}, {}, {}}}, o), InvalidInput);
   o.width_px = 0;
-  CHECK_THROWS_WITH_AS(render({RenderModel{&cube, {}, {}}}, o), doctest::Contains("0x1200"), InvalidInput);
+  CHECK_THROWS_WITH_AS(render({RenderModel{&cube, {}, {}, {}}}, o), doctest::Contains("0x1200"), InvalidInput);
   o.width_px = 100;
   o.supersample = 5;
-  CHECK_THROWS_AS(render({RenderModel{&cube, {}, {}}}, o), InvalidInput);
+  CHECK_THROWS_AS(render({RenderModel{&cube, {}, {}, {}}}, o), InvalidInput);
   o.supersample = 2;
   o.view.elevation_deg = 100;
-  CHECK_THROWS_AS(render({RenderModel{&cube, {}, {}}}, o), InvalidInput);
+  CHECK_THROWS_AS(render({RenderModel{&cube, {}, {}, {}}}, o), InvalidInput);
   MeshSoup broken = cube;
   broken.triangles[3][1] = 99;
   o.view = ViewAngles{};
-  CHECK_THROWS_WITH_AS(render({RenderModel{&broken, {}, {}}}, o), doctest::Contains("triangle 3"), InvalidInput);
+  CHECK_THROWS_WITH_AS(render({RenderModel{&broken, {}, {}, {}}}, o), doctest::Contains("triangle 3"), InvalidInput);
 }
 
 TEST_CASE("render: the bitmap font draws digits and sizes text") {

@@ -1,5 +1,5 @@
 // `whet render MESH|SCENE -o OUT.png [--size WxH] [--view iso|front|top|side|AZ,EL]
-// [--color material|sharp|patch|error --against GT] [--edges sharp|all|none]
+// [--color material|sharp|patch|error|regions --against GT] [--edges sharp|all|none]
 // [--shading flat|smooth] [--side-by-side OTHER] ...`: a picture of a model with the
 // headless software renderer (kernel/render_scene.h, docs/render.md).
 #include <cmath>
@@ -9,8 +9,10 @@
 
 #include "apps/whet/cli_common.h"
 #include "apps/whet/command_registry.h"
+#include "io/mesh_io.h"
 #include "io/model_io.h"
 #include "io/png_write.h"
+#include "io/weld.h"
 #include "kernel/errors.h"
 #include "kernel/render_scene.h"
 
@@ -77,6 +79,52 @@ whet::LoadedModel load_nonempty(const std::string& path, const std::optional<dou
   return model;
 }
 
+/// The name of the per-face PLY property `whet detect` writes and `--color regions` shows.
+constexpr const char* kRegionProperty = "sharp_region";
+
+/// A mesh for `--color regions`: read as it is (no patch decomposition, so the triangles
+/// keep the file's order and stay aligned with its per-face `sharp_region` property),
+/// welded like load_model, and one flag per triangle: 2 for a sharp-region face, 1 for
+/// a face whose three corners have the vertex property `sharp` (pseudo-sharp, Sec. 3),
+/// else 0. Throws InvalidInput naming the file when it has no triangles or no
+/// `sharp_region` property.
+struct RegionMesh {
+  whet::MeshSoup soup;
+  std::vector<int> flags;
+  std::vector<std::filesystem::path> inputs;
+};
+
+RegionMesh load_regions(const std::string& path, const std::optional<double>& weld) {
+  whet::ReadInfo info;
+  RegionMesh out;
+  out.soup = whet::read_mesh(path, &info);
+  out.inputs = info.files;
+  if (out.soup.triangles.empty()) throw whet::InvalidInput(path + ": nothing to render (no triangles)");
+  for (auto& [name, values] : info.ply_extras.face_int)
+    if (name == kRegionProperty) out.flags = std::move(values);
+  if (out.flags.size() != out.soup.triangles.size())
+    throw whet::InvalidInput(path + ": --color regions needs a PLY with the per-face int property '" +
+                             std::string(kRegionProperty) + "' (written by `whet detect IN -o OUT.ply`)");
+  const std::vector<int>* sharp = nullptr;
+  for (const auto& [name, values] : info.ply_extras.vertex_int)
+    if (name == "sharp" && values.size() == out.soup.positions.size()) sharp = &values;
+  for (std::size_t f = 0; f < out.flags.size(); ++f) {
+    if (out.flags[f] != 0) {
+      out.flags[f] = 2;
+      continue;
+    }
+    if (!sharp) continue;
+    const auto& t = out.soup.triangles[f];
+    bool all = true;
+    for (int c = 0; c < 3; ++c) all = all && (*sharp)[static_cast<std::size_t>(t[static_cast<std::size_t>(c)])] != 0;
+    out.flags[f] = all ? 1 : 0;
+  }
+  whet::WeldOptions wo;
+  wo.tolerance_rel = weld.value_or(0.0);
+  whet::weld(out.soup, wo);
+  return out;
+}
+
 const bool registered = whet::app::register_command("render", [](CLI::App& root) {
   auto args = std::make_shared<RenderArgs>();
   auto* sub = root.add_subcommand("render", "Render a mesh or scene to a PNG picture (headless, docs/render.md)");
@@ -102,8 +150,9 @@ const bool registered = whet::app::register_command("render", [](CLI::App& root)
             }
           },
           "VIEW", "view"));
-  sub->add_option("--color", args->color, "material (default), sharp, patch or error (needs --against)")
-      ->check(CLI::IsMember({"material", "sharp", "patch", "error"}));
+  sub->add_option("--color", args->color,
+                  "material (default), sharp, patch, error (needs --against) or regions (a PLY from whet detect)")
+      ->check(CLI::IsMember({"material", "sharp", "patch", "error", "regions"}));
   sub->add_option("--against", args->against, "Ground truth (mesh or scene) for --color error");
   sub->add_option("--edges", args->edges, "Edge lines: sharp (default), all, none")
       ->check(CLI::IsMember({"sharp", "all", "none"}));
@@ -149,6 +198,36 @@ const bool registered = whet::app::register_command("render", [](CLI::App& root)
     if (ext != ".png") throw CLI::ValidationError("-o", "the picture must be a .png file, got '" + args->output + "'");
 
     whet::app::Progress progress;
+    if (opts.color == whet::ColorMode::Regions) {
+      std::vector<RegionMesh> meshes;
+      for (const std::string* path : {&args->input, &args->other}) {
+        if (path->empty()) continue;
+        progress.status("reading " + *path);
+        meshes.push_back(load_regions(*path, args->weld));
+      }
+      std::vector<std::filesystem::path> inputs;
+      for (const auto& m : meshes) inputs.insert(inputs.end(), m.inputs.begin(), m.inputs.end());
+      whet::app::check_outputs(out, inputs);
+      std::vector<whet::RenderModel> panels;
+      std::size_t flagged = 0;
+      for (const auto& m : meshes) {
+        whet::RenderModel p;
+        p.mesh = &m.soup;
+        p.face_flag = m.flags;
+        for (int f : m.flags) flagged += f >= 2 ? 1 : 0;
+        panels.push_back(std::move(p));
+      }
+      progress.status("rendering");
+      whet::RenderReport report;
+      const whet::RgbImage image = whet::render(panels, opts, &report);
+      progress.status("writing " + args->output);
+      whet::write_png(out, image);
+      progress.clear();
+      std::cout << "wrote " << args->output << " (" << image.width << "x" << image.height << ", "
+                << report.triangles << " triangles, " << flagged << " sharp-region faces, " << report.sharp_edges
+                << " sharp edges)\n";
+      return;
+    }
     progress.status("reading " + args->input);
     std::vector<whet::LoadedModel> models;
     models.push_back(load_nonempty(args->input, args->weld));
