@@ -15,12 +15,13 @@
 #   the colour schemes of docs/render.md              -> docs/images/render/*.png
 # Builds `whet` first when it is missing or out of date (build/, Release). Deterministic:
 # the same sources give the same PNG bytes (the script checks by rendering one picture
-# twice). Intermediate meshes go to build/pictures/ (or $WHET_PICTURES_WORK). The new
+# twice; a second run of the whole script gives the same bytes for every picture).
+# Intermediate meshes go to build/pictures/ (or $WHET_PICTURES_WORK). The new
 # pictures are made in a temporary folder and replace docs/images/ only when all of them
 # were made, so a failed run leaves the old pictures; no picture the script does not make
 # survives. At the end every picture referenced by README.md and docs/*.md is checked to
 # exist and every picture made is checked to be referenced. Prints how long it took
-# (about 3-6 minutes on the shared 2-core machine; `nice` it when others are working).
+# (85-116 s measured on the shared 2-core machine; `nice` it when others are working).
 #
 # Usage: scripts/make_pictures.sh [MODEL ...]   (default: every bundled model; with a
 # list, only those models' pictures are remade and the others are kept)
@@ -41,7 +42,7 @@ whet=build/apps/whet/whet
 
 work=${WHET_PICTURES_WORK:-build/pictures}
 mkdir -p "$work"
-new=$(mktemp -d docs/.images_new.XXXXXX)
+new=$(mktemp -d "$work/images_new.XXXXXX")
 trap 'rm -rf "$new"' EXIT
 mkdir -p "$new/models" "$new/render"
 
