@@ -52,6 +52,8 @@ void check_options(const RecoverOptions& o) {
                        std::to_string(o.cap_min_angle_deg));
   if (!(o.min_area_rel >= 0.0) || !std::isfinite(o.min_area_rel))
     throw InvalidInput("RecoverOptions.min_area_rel must be finite and >= 0");
+  if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
+    throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
@@ -136,7 +138,12 @@ class Recoverer {
   // The filter parameters use the mean edge of the cleaned mesh.
   void remove_slivers() {
     const auto t0 = Clock::now();
-    report_.slivers = collapse_slivers(complex_, report_.mean_edge, options_.slivers);
+    // Noise is judged on the input as it came (the median ignores the few sharp edges).
+    report_.noise_deg = median_smooth_dihedral_deg(complex_, {});
+    report_.noisy = report_.noise_deg > options_.noise_threshold_deg;
+    sliver_options_ = options_.slivers;
+    if (report_.noisy) sliver_options_.max_edge_rel = options_.noisy_sliver_edge_rel;
+    report_.slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_);
     if (complex_.has_garbage()) complex_.garbage_collection();
     report_.mean_edge = mean_edge_length(complex_);
     report_.seconds.slivers = seconds_since(t0);
@@ -147,7 +154,7 @@ class Recoverer {
   // that ends next to a vertex); the same clean-up removes them at the end.
   void final_slivers() {
     const auto t0 = Clock::now();
-    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, options_.slivers);
+    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_);
     if (complex_.has_garbage()) state_.compact(complex_.garbage_collection());
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("final sliver clean-up");
@@ -163,8 +170,6 @@ class Recoverer {
     report_.sharp_region_edges = regions.sharp_region_edges.size();
     for (const auto& faces : regions.sharp_region_face)
       report_.sharp_region_faces += static_cast<std::size_t>(std::count(faces.begin(), faces.end(), 1));
-    // Noise is judged on the input, away from the sharp regions.
-    report_.noise_deg = median_smooth_dihedral_deg(complex_, state_.sharp_point);
     report_.seconds.recognition = seconds_since(t0);
     progress("recognition");
   }
@@ -253,13 +258,13 @@ class Recoverer {
     const auto t0 = Clock::now();
     bool run = options_.post_filter == PostFilter::Always;
     if (options_.post_filter == PostFilter::Automatic)
-      run = report_.noise_deg > options_.noise_threshold_deg;
+      run = report_.noisy;
     if (run) {
       std::vector<char> mask(static_cast<std::size_t>(complex_.points_size()), 0);
       for (PointId p = 0; p < complex_.points_size(); ++p) {
         const PointKind k = complex_.kind(p);
-        mask[static_cast<std::size_t>(p)] =
-            !state_.is_sharp_point(p) && (k == PointKind::Inner || k == PointKind::Common);
+        const bool held = !options_.post_filter_all_points && state_.is_sharp_point(p);
+        mask[static_cast<std::size_t>(p)] = !held && (k == PointKind::Inner || k == PointKind::Common);
       }
       PostFilterOptions pf;
       pf.params = report_.params;
@@ -280,6 +285,7 @@ class Recoverer {
   const RecoverOptions& options_;
   MeshRecoveringState state_;
   RecoverReport report_;
+  SliverCleanupOptions sliver_options_;
   double min_area_ = 0.0;
   double total_steps_ = 1.0;
   double done_steps_ = 0.0;

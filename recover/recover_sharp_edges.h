@@ -54,19 +54,30 @@ struct RecoverOptions {
   double cap_min_angle_deg = 150.0;  ///< MeshSlicing: a cap has an angle above this
   int bisection_steps = 12;       ///< flip-preventing binary search halvings
   /// Flip prevention: a triangle may not turn further than acos(this) from its normal
-  /// recorded after relaxation (0 = only true flips are refused).
-  double min_normal_cos = 0.0;
+  /// recorded after relaxation (0 = only true flips are refused). 0.4 (66 degrees) lets
+  /// a chamfer triangle turn onto either side of an edge up to ~130 degrees of turn and
+  /// refuses the folds that made self-intersections (measured: docs/decisions.md).
+  double min_normal_cos = 0.4;
   /// Smallest area a moved triangle may keep, relative to ||e||^2.
   double min_area_rel = 1e-6;
   PostFilter post_filter = PostFilter::Automatic;
   /// Plain bilateral passes on a copy that give the post-filter its mollified normals
   /// (see recover/post_filter.h; 0 = the triangles' own normals, the paper's plain pass).
   int post_filter_mollification_passes = 3;
+  /// The post-filter moves every inner and common point (ours; the recovered edges hold
+  /// because their points lie on the planes of both sides), not only the non-sharp ones
+  /// as in the paper (false), which leaves the scattered points that recognition marks
+  /// on noisy input as creases.
+  bool post_filter_all_points = true;
   /// Passes of the post-filter (the paper: one).
   int post_filter_passes = 1;
-  /// Automatic post-filter: the input counts as noisy when the median angle between the
-  /// normals of adjacent triangles away from the sharp regions exceeds this (degrees).
+  /// The input counts as noisy when the median angle between the normals of adjacent
+  /// triangles exceeds this (degrees, measured on the input before anything changes).
+  /// A noisy input gets the automatic post-filter and the coarser sliver clean-up below.
   double noise_threshold_deg = 8.0;
+  /// Sliver clean-up edge limit for noisy input (x ||e||; replaces slivers.max_edge_rel):
+  /// edges shorter than a few noise amplitudes carry no shape, only random normals.
+  double noisy_sliver_edge_rel = 0.6;
   /// Check validate() and every patch's topology after every operator (slow; tests).
   bool validate_each_step = false;
   /// Called after each step with its name and the fraction of the job done, for
@@ -100,7 +111,8 @@ struct RecoverReport {
   std::vector<RecoverRoundReport> rounds;
   VertexSharpenReport final_sharpen;
   RecoverRoundReport cleanup;  ///< the final MeshSlicing / EdgeCollapse (sharpen unused)
-  double noise_deg = 0.0;       ///< the median non-sharp dihedral angle measured
+  double noise_deg = 0.0;       ///< the median dihedral angle of the input (degrees)
+  bool noisy = false;           ///< noise_deg > RecoverOptions::noise_threshold_deg
   bool post_filtered = false;
   PostFilterReport post_filter;
   std::size_t input_points = 0, input_faces = 0, output_points = 0, output_faces = 0;

@@ -293,10 +293,14 @@ TEST_CASE("recover: a noisy input moves its non-sharp region only by the post-fi
   const RecoverReport rb = recover_sharp_edges(b);  // automatic: noisy, so it runs
   CHECK(rb.post_filtered);
   CHECK(rb.sharp_point == ra.sharp_point);
+  // The post-filter moves every inner and common point (post_filter_all_points).
+  std::vector<char> filtered(static_cast<std::size_t>(a.points_size()), 0);
+  for (PointId p = 0; p < a.points_size(); ++p)
+    filtered[static_cast<std::size_t>(p)] = a.kind(p) == PointKind::Inner || a.kind(p) == PointKind::Common;
   PostFilterOptions pf;
   pf.params = ra.params;
   pf.mollification_passes = never.post_filter_mollification_passes;
-  post_filter_pass(a, non_sharp, pf);
+  post_filter_pass(a, filtered, pf);
   REQUIRE(a.points_size() == b.points_size());
   int moved = 0;
   for (PointId p = 0; p < a.points_size(); ++p) {

@@ -56,7 +56,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
       {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
-      {"noise_threshold_deg", o.noise_threshold_deg}};
+      {"noise_threshold_deg", o.noise_threshold_deg},
+      {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
+      {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -90,7 +92,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["rounds"] = rounds;
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
                         {"blocked", r.final_sharpen.blocked}};
-  j["post_filter"] = {{"noise_deg", r.noise_deg}, {"applied", r.post_filtered}};
+  j["post_filter"] = {{"noise_deg", r.noise_deg}, {"noisy", r.noisy}, {"applied", r.post_filtered},
+                      {"moved", r.post_filter.moved}};
   j["counts"] = {{"input_points", r.input_points}, {"input_faces", r.input_faces},
                  {"output_points", r.output_points}, {"output_faces", r.output_faces},
                  {"patches", model.complex.num_patches()}};
@@ -148,13 +151,16 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Collapse sampler slivers: edges shorter than this x mean edge, before anything "
                   "else (default 0.05, 0 = off)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--noisy-sliver-edge", o.noisy_sliver_edge_rel,
+                  "Sliver clean-up edge limit x mean edge when the input is noisy (default 0.6)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
                   "paper's plain min)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
-                  "normal (default 0 = only true flips refused)")
+                  "normal (default 0.4; 0 = only true flips refused)")
       ->check(CLI::Range(0.0, 0.999));
   sub->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   sub->callback([args] {
