@@ -14,6 +14,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Parallel loops (kernel/parallel.h); Debian's libtbb-dev.
+find_package(TBB REQUIRED)
 
 include(cmake/whet_target_options.cmake)
 

@@ -6,4 +6,4 @@ set_target_properties(whet_kernel PROPERTIES EXPORT_NAME kernel POSITION_INDEPEN
 target_include_directories(whet_kernel PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                            $<INSTALL_INTERFACE:include/whetstone>)
 whet_target_options(whet_kernel)
-target_link_libraries(whet_kernel PUBLIC Eigen3::Eigen Threads::Threads)
+target_link_libraries(whet_kernel PUBLIC Eigen3::Eigen Threads::Threads TBB::tbb)

@@ -72,6 +72,8 @@ std::array<int, 3> SpatialGrid::cell_of(const Vec3& p) const {
 void SpatialGrid::build(const PatchComplex& complex) {
   face_refs_.clear();
   face_cells_.clear();
+  face_boxes_.clear();
+  face_tris_.clear();
   cell_start_.clear();
   cell_items_.clear();
   face_refs_.reserve(static_cast<std::size_t>(complex.num_faces()));
@@ -92,9 +94,13 @@ void SpatialGrid::build(const PatchComplex& complex) {
       box.extend(fb.max);
       face_refs_.push_back(FaceRef{i, f});
       face_boxes.push_back(fb);
+      face_tris_.push_back(t);
     }
   }
-  cell_width_ = requested_width_;
+  // Cells of half the requested (query) width: a query of radius r = requested width
+  // then scans a cube of about 2.5 r instead of 3 r on a side (4^3..5^3 small cells
+  // instead of 2^3..3^3 large ones), which halves the candidates on a surface mesh.
+  cell_width_ = 0.5 * requested_width_;
   if (face_refs_.empty()) {
     origin_ = Vec3::Zero();
     dims_ = {0, 0, 0};
@@ -110,6 +116,10 @@ void SpatialGrid::build(const PatchComplex& complex) {
       static_cast<std::size_t>(dims_[2]);
 
   face_cells_.resize(face_refs_.size());
+  face_boxes_.resize(face_refs_.size());
+  for (std::size_t k = 0; k < face_refs_.size(); ++k)
+    face_boxes_[k] = {face_boxes[k].min.x(), face_boxes[k].min.y(), face_boxes[k].min.z(),
+                      face_boxes[k].max.x(), face_boxes[k].max.y(), face_boxes[k].max.z()};
   std::vector<std::int64_t> counts(ncells + 1, 0);
   for (std::size_t k = 0; k < face_refs_.size(); ++k) {
     const auto lo = cell_of(face_boxes[k].min);
@@ -162,7 +172,7 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
             continue;
           const FaceRef f = face_refs_[k];
           if (!patch_selected(only_patches, f.patch)) continue;
-          if (accept(f)) out.push_back(f);
+          if (accept(k)) out.push_back(f);
         }
       }
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
@@ -174,10 +184,33 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
 void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, double r,
                                std::vector<FaceRef>& out,
                                std::span<const PatchId> only_patches) const {
-  query(p, r, out, only_patches, [&](const FaceRef& f) {
-    const Tri t = complex.face_points(f);
-    return point_triangle_distance(p, complex.position(t[0]), complex.position(t[1]),
-                                   complex.position(t[2])) < r;
+  // Cheap bounds first, the exact distance only when they cannot decide. The margins
+  // (relative 1e-9 on r^2) keep every decision the bounds take equal to the exact test's
+  // even with rounding, so the result is the same set as testing every candidate exactly.
+  const double r2 = r * r;
+  const double reject2 = r2 * (1.0 + 1e-9);
+  const double accept2 = r2 * (1.0 - 1e-9);
+  const auto& x = complex.positions();
+  query(p, r, out, only_patches, [&](std::size_t k) {
+    // The box contains the triangle: box distance >= r means face distance >= r.
+    const auto& b = face_boxes_[k];
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double lo = b[static_cast<std::size_t>(i)] - p[i];
+      const double hi = p[i] - b[static_cast<std::size_t>(i) + 3];
+      const double d = std::max({lo, hi, 0.0});
+      d2 += d * d;
+    }
+    if (d2 > reject2) return false;
+    // A corner within r means the face is within r.
+    const Tri& t = face_tris_[k];
+    const Vec3& a = x[static_cast<std::size_t>(t[0])];
+    const Vec3& bb = x[static_cast<std::size_t>(t[1])];
+    const Vec3& c = x[static_cast<std::size_t>(t[2])];
+    if ((a - p).squaredNorm() < accept2 || (bb - p).squaredNorm() < accept2 ||
+        (c - p).squaredNorm() < accept2)
+      return true;
+    return point_triangle_distance(p, a, bb, c) < r;
   });
 }
 
@@ -185,10 +218,12 @@ void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const 
                                              double r, std::vector<FaceRef>& out,
                                              std::span<const PatchId> only_patches) const {
   const double r2 = r * r;
-  query(p, r, out, only_patches, [&](const FaceRef& f) {
-    const Tri t = complex.face_points(f);
-    const Vec3 c = triangle_centroid(complex.position(t[0]), complex.position(t[1]),
-                                     complex.position(t[2]));
+  const auto& x = complex.positions();
+  query(p, r, out, only_patches, [&](std::size_t k) {
+    const Tri& t = face_tris_[k];
+    const Vec3 c = triangle_centroid(x[static_cast<std::size_t>(t[0])],
+                                     x[static_cast<std::size_t>(t[1])],
+                                     x[static_cast<std::size_t>(t[2])]);
     return (c - p).squaredNorm() < r2;
   });
 }
@@ -196,8 +231,8 @@ void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const 
 // ---------------------------------------------------------------- PointGrid
 
 PointGrid::PointGrid(std::span<const Vec3> points, double cell_width)
-    : cell_width_(cell_width), points_(points.begin(), points.end()) {
-  check_width(cell_width, "PointGrid");
+    : cell_width_(0.5 * cell_width), points_(points.begin(), points.end()) {
+  check_width(cell_width, "PointGrid");  // half-width cells: see SpatialGrid::build()
   BoundingBox box;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     if (!points_[i].allFinite())

@@ -1,9 +1,10 @@
 #pragma once
 // Uniform spatial grids for the range queries of the paper's Sec. 3 and 4.1: the space
-// bounding the model is cut into cubic voxels of a given width (sigma_c for the
-// sharp-vertex detector, 2 sigma_c for the bilateral filter); a triangle belongs to every
-// voxel its bounding box overlaps, and a query around p visits the voxels overlapping the
-// cube [p - r, p + r] (the 27 voxels around p when r <= the cell width).
+// bounding the model is cut into cubic voxels of half a requested width (the query
+// radius: sigma_c for the sharp-vertex detector, 2 sigma_c for the bilateral filter); a
+// triangle belongs to every voxel its bounding box overlaps, and a query around p visits
+// the voxels overlapping the cube [p - r, p + r] (at most 125 when r <= the requested
+// width; half-width voxels halve the candidates of a query, see docs/performance.md).
 //
 // Storage is flat (CSR: one offset per cell, one entry per (cell, item)), queries are
 // const and allocate nothing when the output vector has capacity, so several threads may
@@ -33,7 +34,8 @@ class SpatialGrid {
   /// requested cell width.
   void rebuild(const PatchComplex& complex);
 
-  /// The width actually used (>= the requested one).
+  /// The cell width actually used: half the requested one, or more when the grid had to
+  /// be coarsened.
   double cell_width() const { return cell_width_; }
   /// Number of faces inserted.
   std::size_t num_faces() const { return face_refs_.size(); }
@@ -41,7 +43,9 @@ class SpatialGrid {
   /// Appends to `out` every inserted face whose exact Euclidean distance to p is < r,
   /// optionally only faces of the patches listed in `only_patches` (sorted ascending;
   /// empty = all patches). Results appended are sorted by (patch, face) and unique.
-  /// Exact for any r >= 0; visits at most 27 cells when r <= cell_width().
+  /// Exact for any r >= 0; visits at most 125 cells when r <= 2 cell_width(). Faces are
+  /// first tested against their bounding box and corners, the exact distance only when
+  /// those cannot decide (same result as the exact test alone).
   /// Pre-condition: the complex is the one the grid was (re)built from, positions unchanged.
   void faces_within(const PatchComplex& complex, const Vec3& p, double r,
                     std::vector<FaceRef>& out,
@@ -68,6 +72,10 @@ class SpatialGrid {
   std::vector<std::int32_t> cell_items_;      ///< indices into face_refs_
   std::vector<FaceRef> face_refs_;            ///< inserted faces, sorted by (patch, face)
   std::vector<std::array<int, 6>> face_cells_;  ///< per item: lo and hi cell of its box
+  /// Per item: its bounding box (min x y z, max x y z) and corner points at build time,
+  /// for the cheap distance bounds of faces_within() (no half-edge walk per candidate).
+  std::vector<std::array<double, 6>> face_boxes_;
+  std::vector<Tri> face_tris_;
 };
 
 /// Grid over a fixed set of points (e.g. the centers of Hermite data units, Sec. 4.2).
@@ -78,6 +86,7 @@ class PointGrid {
   /// Non-finite points throw InvalidInput naming the index.
   PointGrid(std::span<const Vec3> points, double cell_width);
 
+  /// The cell width used: half the requested one (or more when coarsened).
   double cell_width() const { return cell_width_; }
   std::size_t size() const { return points_.size(); }
 

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <thread>
 
 #include "kernel/errors.h"
 #include "kernel/measures.h"
+#include "kernel/parallel.h"
 
 namespace whet {
 namespace {
@@ -35,10 +35,54 @@ struct Accumulator {
   Vec3 result(const Vec3& v) const { return k > 0.0 ? Vec3(sum / k) : v; }
 };
 
-int resolve_threads(int threads) {
-  if (threads > 0) return threads;
-  const unsigned h = std::thread::hardware_concurrency();
-  return h == 0 ? 1 : static_cast<int>(h);
+/// The plane of every face slot at the current positions, computed once per pass (the
+/// same arithmetic as bilateral_predict(complex, ...) so the sums are bit for bit equal).
+struct FacePlanes {
+  std::vector<std::size_t> offset;  ///< per patch: first slot; size patches + 1
+  std::vector<Vec3> center, normal;
+  std::vector<double> area;  ///< 0 for a degenerate or deleted face (no weight)
+
+  explicit FacePlanes(const PatchComplex& complex, int threads) {
+    offset.assign(static_cast<std::size_t>(complex.num_patches()) + 1, 0);
+    for (PatchId i = 0; i < complex.num_patches(); ++i)
+      offset[static_cast<std::size_t>(i) + 1] =
+          offset[static_cast<std::size_t>(i)] + static_cast<std::size_t>(complex.patch(i).faces_size());
+    center.resize(offset.back());
+    normal.resize(offset.back());
+    area.assign(offset.back(), 0.0);
+    for (PatchId i = 0; i < complex.num_patches(); ++i) {
+      const PatchMesh& m = complex.patch(i);
+      const std::size_t base = offset[static_cast<std::size_t>(i)];
+      parallel_for(static_cast<std::size_t>(m.faces_size()), threads, [&](std::size_t b, std::size_t e) {
+        for (std::size_t f = b; f < e; ++f) {
+          if (m.is_deleted_face(static_cast<FaceId>(f))) continue;
+          const Tri t = m.face_points(static_cast<FaceId>(f));
+          const Vec3& a = complex.position(t[0]);
+          const Vec3& bb = complex.position(t[1]);
+          const Vec3& c = complex.position(t[2]);
+          const Vec3 cr = triangle_cross(a, bb, c);
+          const double n2 = cr.norm();
+          if (!(n2 > 0.0)) continue;
+          center[base + f] = triangle_centroid(a, bb, c);
+          normal[base + f] = cr / n2;
+          area[base + f] = 0.5 * n2;
+        }
+      }, 1024);
+    }
+  }
+  std::size_t slot(FaceRef f) const {
+    return offset[static_cast<std::size_t>(f.patch)] + static_cast<std::size_t>(f.face);
+  }
+};
+
+/// support_patches() without allocating: the sorted, unique patches of p's users.
+void support_patches_into(const PatchComplex& complex, PointId p, std::vector<PatchId>& out) {
+  out.clear();
+  for (const VertexRef& r : complex.users(p)) out.push_back(r.patch);
+  if (out.size() > 1) {
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
 }
 
 }  // namespace
@@ -81,7 +125,8 @@ std::vector<PatchId> support_patches(const PatchComplex& complex, PointId p) {
 
 void support_faces(const PatchComplex& complex, const SpatialGrid& grid, PointId p,
                    double radius, std::vector<FaceRef>& out) {
-  const std::vector<PatchId> patches = support_patches(complex, p);
+  thread_local std::vector<PatchId> patches;  // no allocation per query
+  support_patches_into(complex, p, patches);
   if (patches.empty()) return;
   grid.faces_within(complex, complex.position(p), radius, out, patches);
 }
@@ -106,36 +151,33 @@ FilterPassReport bilateral_pass(PatchComplex& complex, const BilateralParams& pa
 
   const double radius = 2.0 * params.sigma_c;
   const SpatialGrid grid(complex, radius);
+  const FacePlanes planes(complex, options.threads);
   std::vector<Vec3> predicted(selected.size());
   std::vector<char> supported(selected.size(), 0);
 
   const PatchComplex& cc = complex;
-  auto work = [&](std::size_t begin, std::size_t end) {
+  // Jacobi: every prediction reads the positions from before the pass and writes its
+  // own slot, so the chunking (and the thread count) cannot change the result.
+  parallel_for(selected.size(), options.threads, [&](std::size_t begin, std::size_t end) {
     std::vector<FaceRef> faces;
+    std::vector<PatchId> patches;
     faces.reserve(256);
     for (std::size_t k = begin; k < end; ++k) {
       const PointId p = selected[k];
       faces.clear();
-      support_faces(cc, grid, p, radius, faces);
+      support_patches_into(cc, p, patches);
+      const Vec3& v = cc.position(p);
+      if (!patches.empty()) grid.faces_within(cc, v, radius, faces, patches);
       supported[k] = faces.empty() ? 0 : 1;
-      predicted[k] = bilateral_predict(cc, cc.position(p), faces, params);
+      Accumulator acc(params);
+      for (const FaceRef f : faces) {
+        const std::size_t q = planes.slot(f);
+        if (!(planes.area[q] > 0.0)) continue;
+        acc.add(v, planes.center[q], planes.normal[q], planes.area[q]);
+      }
+      predicted[k] = acc.result(v);
     }
-  };
-  const int threads =
-      std::min<int>(resolve_threads(options.threads), static_cast<int>(selected.size()));
-  if (threads <= 1) {
-    work(0, selected.size());
-  } else {
-    std::vector<std::thread> pool;
-    const std::size_t chunk = (selected.size() + static_cast<std::size_t>(threads) - 1) /
-                              static_cast<std::size_t>(threads);
-    for (int t = 0; t < threads; ++t) {
-      const std::size_t b = static_cast<std::size_t>(t) * chunk;
-      const std::size_t e = std::min(selected.size(), b + chunk);
-      if (b < e) pool.emplace_back(work, b, e);
-    }
-    for (auto& th : pool) th.join();
-  }
+  });
 
   double total = 0.0;
   for (std::size_t k = 0; k < selected.size(); ++k) {

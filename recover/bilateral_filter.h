@@ -43,7 +43,7 @@ std::vector<PatchId> support_patches(const PatchComplex& complex, PointId p);
 /// The faces supporting point p: faces of support_patches(p) whose exact distance to p's
 /// position is < radius (2 sigma_c for the filter, sigma_c for tau of Eq. 8). Appends to
 /// `out`, sorted by (patch, face). `grid` must be built on `complex` at its current
-/// positions with a cell width >= radius for the 27-cell bound (any width is exact).
+/// positions with a requested cell width >= radius for the 125-cell bound (any width is exact).
 void support_faces(const PatchComplex& complex, const SpatialGrid& grid, PointId p,
                    double radius, std::vector<FaceRef>& out);
 

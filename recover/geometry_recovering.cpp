@@ -36,6 +36,7 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
   if (options.passes > 0 && rep.filtered_points > 0) {
     FilterPassOptions pass;
     pass.move_mask = move;
+    pass.threads = options.threads;
     bilateral_passes(complex, params, options.passes, pass);
     rep.passes = options.passes;
   }

@@ -15,6 +15,8 @@ namespace whet {
 /// Options of geometry recovering.
 struct GeometryRecoveringOptions {
   int passes = 10;  ///< filter passes on the sharp vertices ("several passes", Sec. 4.1)
+  /// Threads for the filter passes (0 = all cores); the result does not depend on it.
+  int threads = 1;
 };
 
 /// What geometry recovering did.

@@ -11,6 +11,7 @@
 
 #include "kernel/errors.h"
 #include "kernel/measures.h"
+#include "kernel/parallel.h"
 #include "kernel/spatial_grid.h"
 #include "recover/bilateral_filter.h"
 
@@ -28,21 +29,11 @@ int resolve_threads(int threads) {
   return h == 0 ? 1 : static_cast<int>(h);
 }
 
-/// Runs fn(begin, end) over [0, n) in `threads` contiguous chunks.
+/// Runs fn(begin, end) over sub-ranges of [0, n) (kernel/parallel.h; every caller writes
+/// per-index outputs, so the result does not depend on the thread count).
 template <class Fn>
 void parallel_chunks(std::size_t n, int threads, Fn&& fn) {
-  const std::size_t t = static_cast<std::size_t>(std::max(1, threads));
-  if (t <= 1 || n < 2 * t) {
-    fn(std::size_t{0}, n);
-    return;
-  }
-  const std::size_t chunk = (n + t - 1) / t;
-  std::vector<std::thread> pool;
-  for (std::size_t i = 0; i < t; ++i) {
-    const std::size_t b = i * chunk, e = std::min(n, b + chunk);
-    if (b < e) pool.emplace_back([&fn, b, e] { fn(b, e); });
-  }
-  for (auto& th : pool) th.join();
+  parallel_for(n, threads, std::forward<Fn>(fn), 64);
 }
 
 void check_option(bool ok, const std::string& message) {

@@ -42,6 +42,7 @@ void check_options(const RecoverOptions& o) {
   non_negative(o.sharpen_passes, "sharpen_passes");
   non_negative(o.final_sharpen_passes, "final_sharpen_passes");
   non_negative(o.bisection_steps, "bisection_steps");
+  non_negative(o.threads, "threads");
   if (!(o.relaxation_lambda > 0.0 && o.relaxation_lambda <= 1.0))
     throw InvalidInput("RecoverOptions.relaxation_lambda must be in (0, 1], got " +
                        std::to_string(o.relaxation_lambda));
@@ -130,7 +131,9 @@ class Recoverer {
 
   void recognize() {
     const auto t0 = Clock::now();
-    SharpRegions regions = recognize_sharp_features(complex_, options_.recognition, &report_.recognition);
+    RecognitionOptions ro = options_.recognition;
+    ro.threads = options_.threads;
+    SharpRegions regions = recognize_sharp_features(complex_, ro, &report_.recognition);
     state_.sharp_point = regions.sharp_point;
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const auto& e : regions.sharp_region_edges) state_.add_sharp_edge(e[0], e[1]);
@@ -148,6 +151,7 @@ class Recoverer {
     const auto t0 = Clock::now();
     GeometryRecoveringOptions g;
     g.passes = options_.geometry_passes;
+    g.threads = options_.threads;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     report_.seconds.geometry = seconds_since(t0);
@@ -173,6 +177,7 @@ class Recoverer {
     v.passes = passes;
     v.bisection_steps = options_.bisection_steps;
     v.min_area = min_area_;
+    v.threads = options_.threads;
     return vertex_sharpen(complex_, field, state_, v);
   }
 
@@ -236,7 +241,10 @@ class Recoverer {
         mask[static_cast<std::size_t>(p)] =
             !state_.is_sharp_point(p) && (k == PointKind::Inner || k == PointKind::Common);
       }
-      bilateral_pass(complex_, report_.params, mask);
+      FilterPassOptions pass;
+      pass.move_mask = mask;
+      pass.threads = options_.threads;
+      bilateral_pass(complex_, report_.params, pass);
       report_.post_filtered = true;
     }
     report_.seconds.post_filter = seconds_since(t0);

@@ -59,6 +59,10 @@ struct RecoverOptions {
   double noise_threshold_deg = 8.0;
   /// Check validate() and every patch's topology after every operator (slow; tests).
   bool validate_each_step = false;
+  /// Worker threads for the parallel loops (0 = all cores). The result does not depend
+  /// on it, bit for bit (docs/performance.md). Used for every step, so it overrides
+  /// recognition.threads.
+  int threads = 0;
   /// Called after each step with its name and the fraction of the job done, for
   /// progress output. May be empty.
   std::function<void(const std::string& step, double fraction)> progress;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "kernel/measures.h"
+#include "kernel/parallel.h"
 
 namespace whet {
 
@@ -120,21 +121,34 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
     support.push_back(support_patches(complex, p));
   }
   const double radius = 2.0 * options.params.sigma_c;
-  std::vector<HermiteUnit> scratch;
-  std::vector<std::int32_t> index_scratch;
+  // The prediction of a mover depends on its own position only (the units are fixed),
+  // and each mover moves once per pass, so all predictions of a pass can be computed in
+  // parallel before the Gauss-Seidel moves; the flip-safe moves stay sequential in the
+  // original order, so the result is the same as the one-thread loop bit for bit.
+  std::vector<Vec3> target(movers.size());
+  std::vector<char> has_target(movers.size(), 0);
   for (int pass = 0; pass < options.passes; ++pass) {
+    parallel_for(movers.size(), options.threads, [&](std::size_t b, std::size_t e) {
+      std::vector<HermiteUnit> scratch;
+      std::vector<std::int32_t> index_scratch;
+      for (std::size_t k = b; k < e; ++k) {
+        const Vec3 v = complex.position(movers[k]);
+        scratch.clear();
+        field.gather(v, radius, support[k], scratch, index_scratch);
+        has_target[k] = 0;
+        if (scratch.empty()) continue;
+        target[k] = bilateral_predict(v, scratch, options.params);
+        has_target[k] = target[k].allFinite() && target[k] != v;
+      }
+    }, 32);
     double max_step = 0.0;
     for (std::size_t k = 0; k < movers.size(); ++k) {
+      if (!has_target[k]) continue;
       const PointId p = movers[k];
       const Vec3 v = complex.position(p);
-      scratch.clear();
-      field.gather(v, radius, support[k], scratch, index_scratch);
-      if (scratch.empty()) continue;
-      const Vec3 target = bilateral_predict(v, scratch, options.params);
-      if (!target.allFinite() || target == v) continue;
-      const Vec3 x = flip_safe_position(complex, state, p, target, options.min_area,
+      const Vec3 x = flip_safe_position(complex, state, p, target[k], options.min_area,
                                         options.bisection_steps);
-      if (x == target)
+      if (x == target[k])
         ++rep.moves;
       else if (x == v)
         ++rep.blocked;

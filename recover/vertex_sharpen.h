@@ -71,6 +71,8 @@ struct VertexSharpenOptions {
   int passes = 10;           ///< runs of the operator (10 in the loop, 2 at the end)
   int bisection_steps = 12;  ///< halvings of the flip-preventing binary search
   double min_area = 0.0;     ///< smallest area a moved triangle may keep (model units^2)
+  /// Threads for the predictions (0 = all cores); the result does not depend on it.
+  int threads = 1;
 };
 
 /// What VertexSharpen did (summed over passes).

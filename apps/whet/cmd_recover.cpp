@@ -135,6 +135,9 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--noise-threshold", o.noise_threshold_deg,
                   "auto post-filter: noisy when the median smooth dihedral exceeds DEG (default 8)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--threads", o.threads,
+                  "Worker threads (default 0 = all cores); the output does not depend on it")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   sub->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();
