@@ -17,6 +17,7 @@
 #include "kernel/bvh.h"
 #include "kernel/errors.h"
 #include "kernel/measures.h"
+#include "kernel/parallel.h"
 #include "kernel/patch_complex.h"
 #include "kernel/triangle_intersection.h"
 
@@ -25,36 +26,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-unsigned thread_count(unsigned requested) {
-  if (requested > 0) return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw > 0 ? hw : 1;
-}
-
-/// Calls fn(begin, end) on contiguous chunks of [0, n) from up to `threads` threads.
-/// Callers write results per index, so the outcome does not depend on the thread count.
-void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t, std::size_t)>& fn) {
-  const std::size_t t = std::min<std::size_t>(thread_count(threads), std::max<std::size_t>(1, n / 256));
-  if (t <= 1) {
-    fn(0, n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  for (std::size_t k = 0; k < t; ++k) {
-    const std::size_t b = n * k / t, e = n * (k + 1) / t;
-    pool.emplace_back([&, b, e] {
-      try {
-        fn(b, e);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    });
-  }
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+/// Calls fn(begin, end) on sub-ranges of [0, n) (kernel/parallel.h, TBB) from up to
+/// `threads` threads (0 = all cores). Callers write results per index, so the outcome
+/// does not depend on the thread count; an exception thrown by fn reaches the caller.
+void run_parallel(std::size_t n, unsigned threads, const std::function<void(std::size_t, std::size_t)>& fn) {
+  whet::parallel_for(n, static_cast<int>(threads), fn, 256);
 }
 
 const Vec3& pos(const MeshSoup& s, std::int32_t i) { return s.positions[static_cast<std::size_t>(i)]; }
@@ -98,7 +74,7 @@ Vec3 face_centroid(const MeshSoup& s, std::size_t f) {
 std::vector<double> normal_angles_deg(const MeshSoup& mesh, const MeshSoup& gt_surface,
                                       const TriangleBvh& gt_bvh, unsigned threads) {
   std::vector<double> out(mesh.triangles.size(), std::nan(""));
-  parallel_for(mesh.triangles.size(), threads, [&](std::size_t b, std::size_t e) {
+  run_parallel(mesh.triangles.size(), threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f) {
       const Vec3 n = face_normal(mesh, f);
       if (n == Vec3::Zero()) continue;
@@ -145,7 +121,7 @@ struct Distances {
 /// Distances from `points` to the mesh of `bvh`, reduced in index order.
 Distances distances_to(const std::vector<Vec3>& points, const TriangleBvh& bvh, unsigned threads) {
   std::vector<double> d(points.size());
-  parallel_for(points.size(), threads, [&](std::size_t b, std::size_t e) {
+  run_parallel(points.size(), threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) d[i] = bvh.distance(points[i]);
   });
   Distances out;
@@ -274,7 +250,7 @@ std::size_t count_self_intersections(const MeshSoup& soup, unsigned threads,
   }
   const AabbTree tree(boxes);
   std::vector<std::vector<FaceId>> hits(n);
-  parallel_for(n, threads, [&](std::size_t b, std::size_t e) {
+  run_parallel(n, threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       if (degenerate[i]) continue;
       const Tri& ti = soup.triangles[i];
@@ -388,7 +364,7 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
   const AabbTree sharp_tree = segment_tree(result, sharp);
   const std::vector<EdgeSample> gt_samples = edge_samples(gt, features, spacing);
   std::vector<char> recalled(gt_samples.size(), 0);
-  parallel_for(gt_samples.size(), threads, [&](std::size_t b, std::size_t e) {
+  run_parallel(gt_samples.size(), threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       const EdgeSample& s = gt_samples[i];
       const double need = options.recall_turn_fraction * features[s.edge].turn_deg;
@@ -409,7 +385,7 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
   const AabbTree feature_tree = segment_tree(gt, features);
   const std::vector<EdgeSample> r_samples = edge_samples(result, sharp, spacing);
   std::vector<char> precise(r_samples.size(), 0);
-  parallel_for(r_samples.size(), threads, [&](std::size_t b, std::size_t e) {
+  run_parallel(r_samples.size(), threads, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) {
       const Vec3& p = r_samples[i].point;
       const Nearest nn = feature_tree.nearest(p, [&](std::int32_t k) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "kernel/errors.h"
+#include "kernel/parallel.h"
 
 namespace whet {
 
@@ -170,20 +171,11 @@ class WindingTree {
   std::vector<Node> nodes_;
 };
 
+/// body(begin, end) on sub-ranges of [0, count) (kernel/parallel.h); results must not
+/// depend on the split. At least `min_grain` items per range.
 template <class F>
-void parallel_for(int threads, std::size_t count, F&& body) {
-  // body(begin, end) on contiguous chunks; results must not depend on the split.
-  if (threads <= 1 || count < 1024) {
-    body(std::size_t(0), count);
-    return;
-  }
-  std::vector<std::thread> pool;
-  const std::size_t chunk = (count + std::size_t(threads) - 1) / std::size_t(threads);
-  for (int t = 0; t < threads; ++t) {
-    const std::size_t b = std::min(count, std::size_t(t) * chunk), e = std::min(count, b + chunk);
-    if (b < e) pool.emplace_back([&body, b, e] { body(b, e); });
-  }
-  for (auto& th : pool) th.join();
+void run_parallel(int threads, std::size_t count, F&& body, std::size_t min_grain = 1024) {
+  whet::parallel_for(count, threads, std::forward<F>(body), min_grain);
 }
 
 }  // namespace
@@ -238,7 +230,9 @@ ScalarGrid signed_distance_grid(const MeshSoup& mesh, const GridSpec& spec,
   //    grown by the band. Threads own slabs of z, triangles are visited in order and a
   //    strictly smaller distance wins, so ties go to the lowest triangle index.
   const double band = options.band_cells * h;
-  parallel_for(threads, std::size_t(nz), [&](std::size_t z0, std::size_t z1) {
+  // Slabs of z (a few per thread): every slab scans the triangle list (a cheap box
+  // test each) and owns its nodes. Before: a 1024-item minimum made this loop serial.
+  run_parallel(threads, std::size_t(nz), [&](std::size_t z0, std::size_t z1) {
     for (std::size_t t = 0; t < tris.size(); ++t) {
       const Triangle& tr = tris[t];
       const Vec3 lo = tr.a.cwiseMin(tr.b).cwiseMin(tr.c) - Vec3::Constant(band) - spec.origin;
@@ -261,7 +255,7 @@ ScalarGrid signed_distance_grid(const MeshSoup& mesh, const GridSpec& spec,
             }
           }
     }
-  });
+  }, std::max<std::size_t>(1, std::size_t(nz) / std::size_t(4 * threads)));
   const auto t_band = std::chrono::steady_clock::now();
   const double band2 = band * band;
   const double sign_band2 = std::pow(options.sign_band_cells * h, 2);
@@ -281,7 +275,7 @@ ScalarGrid signed_distance_grid(const MeshSoup& mesh, const GridSpec& spec,
   std::vector<std::int8_t> sign(count, 0);
   const WindingTree tree(tris, options.winding_beta);
   const std::size_t winding_nodes = queue.size();
-  parallel_for(threads, queue.size(), [&](std::size_t b, std::size_t e) {
+  run_parallel(threads, queue.size(), [&](std::size_t b, std::size_t e) {
     for (std::size_t m = b; m < e; ++m) {
       const std::size_t n = queue[m];
       const int i = int(n % std::size_t(nx)), j = int((n / std::size_t(nx)) % std::size_t(ny)),
