@@ -44,6 +44,7 @@ void check_options(const RecoverOptions& o) {
   non_negative(o.bisection_steps, "bisection_steps");
   non_negative(o.post_filter_mollification_passes, "post_filter_mollification_passes");
   non_negative(o.post_filter_passes, "post_filter_passes");
+  non_negative(o.threads, "threads");
   if (!(o.relaxation_lambda > 0.0 && o.relaxation_lambda <= 1.0))
     throw InvalidInput("RecoverOptions.relaxation_lambda must be in (0, 1], got " +
                        std::to_string(o.relaxation_lambda));
@@ -162,7 +163,9 @@ class Recoverer {
 
   void recognize() {
     const auto t0 = Clock::now();
-    SharpRegions regions = recognize_sharp_features(complex_, options_.recognition, &report_.recognition);
+    RecognitionOptions ro = options_.recognition;
+    ro.threads = options_.threads;
+    SharpRegions regions = recognize_sharp_features(complex_, ro, &report_.recognition);
     state_.sharp_point = regions.sharp_point;
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const auto& e : regions.sharp_region_edges) state_.add_sharp_edge(e[0], e[1]);
@@ -178,6 +181,7 @@ class Recoverer {
     const auto t0 = Clock::now();
     GeometryRecoveringOptions g;
     g.passes = options_.geometry_passes;
+    g.threads = options_.threads;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     report_.seconds.geometry = seconds_since(t0);
@@ -203,6 +207,7 @@ class Recoverer {
     v.passes = passes;
     v.bisection_steps = options_.bisection_steps;
     v.min_area = min_area_;
+    v.threads = options_.threads;
     return vertex_sharpen(complex_, field, state_, v);
   }
 
@@ -269,6 +274,7 @@ class Recoverer {
       PostFilterOptions pf;
       pf.params = report_.params;
       pf.mollification_passes = options_.post_filter_mollification_passes;
+      pf.threads = options_.threads;
       for (int i = 0; i < options_.post_filter_passes; ++i) {
         const PostFilterReport r = post_filter_pass(complex_, mask, pf);
         report_.post_filter.moved += r.moved;

@@ -162,6 +162,9 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")
       ->check(CLI::Range(0.0, 0.999));
+  sub->add_option("--threads", o.threads,
+                  "Worker threads (default 0 = all cores); the output does not depend on it")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   sub->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();
