@@ -44,15 +44,22 @@ struct CompactionMaps {
 };
 
 /// Applies an old->new map to per-element data so it stays aligned after
-/// garbage_collection(): out[map[i]] = data[i] for every kept i.
+/// garbage_collection(): out[map[i]] = data[i] for every kept i; kept elements beyond the
+/// end of `data` (made after the data was last sized) get `fill`. Pass an explicit fill
+/// for Eigen types, whose default constructor leaves them uninitialised.
 template <class T>
-std::vector<T> compact_by_map(const std::vector<T>& data, const std::vector<std::int32_t>& map) {
+std::vector<T> compact_by_map(const std::vector<T>& data, const std::vector<std::int32_t>& map,
+                              const T& fill) {
   std::int32_t n = 0;
   for (auto m : map) n = std::max(n, m + 1);
-  std::vector<T> out(static_cast<std::size_t>(n));
+  std::vector<T> out(static_cast<std::size_t>(n), fill);
   for (std::size_t i = 0; i < map.size() && i < data.size(); ++i)
     if (map[i] != kInvalid) out[static_cast<std::size_t>(map[i])] = data[i];
   return out;
+}
+template <class T>
+std::vector<T> compact_by_map(const std::vector<T>& data, const std::vector<std::int32_t>& map) {
+  return compact_by_map(data, map, T{});
 }
 
 class PatchComplex {

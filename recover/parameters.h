@@ -10,6 +10,11 @@ namespace whet {
 /// Default sigma_c / ||e||: Fig. 3 of the paper uses 1.5 (Table 1's sigma headers are
 /// read swapped; see docs/recognition.md).
 inline constexpr double kDefaultSigmaCRel = 1.5;
+/// Default sigma_c / ||e|| of recognition (Sec. 3: the mollifier and the support of tau in
+/// Eq. 8). Smaller than the recovering filter's: measured on the bundled models at 64^3
+/// (docs/decisions.md), 1.0 tells a chamfered crease from a tight fillet that 1.5 marks
+/// too, and gives better edges on every variant (mean f1 0.91 -> 0.97 clean).
+inline constexpr double kDefaultRecognitionSigmaCRel = 1.0;
 /// Default sigma_s / ||e||.
 inline constexpr double kDefaultSigmaSRel = 0.5;
 

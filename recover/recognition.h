@@ -17,7 +17,7 @@ namespace whet {
 
 /// Options of recognize_sharp_features(). Lengths are relative to the mean edge length.
 struct RecognitionOptions {
-  double sigma_c_rel = kDefaultSigmaCRel;  ///< sigma_c / ||e|| (support of tau: sigma_c)
+  double sigma_c_rel = kDefaultRecognitionSigmaCRel;  ///< sigma_c / ||e|| (support of tau: sigma_c)
   double sigma_s_rel = kDefaultSigmaSRel;  ///< sigma_s / ||e|| of the mollifier
   double cos_theta = 0.75;                 ///< sharp when tau(v) < cos_theta (Eq. 8)
   int mollification_passes = 5;            ///< bilateral passes before Eq. 8 (>= 0)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <limits>
 #include <unordered_map>
 
 #include "kernel/errors.h"
@@ -81,7 +82,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 9.0 + options_.rounds * 3.0;
+    total_steps_ = 10.0 + options_.rounds * 3.0;
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -101,6 +102,7 @@ class Recoverer {
     }
     if (options_.final_cleanup) cleanup();
     final_slivers();
+    untangle();
     post_filter();
     const auto t0 = Clock::now();
     complex_.validate();
@@ -146,6 +148,7 @@ class Recoverer {
     if (report_.noisy) sliver_options_.max_edge_rel = options_.noisy_sliver_edge_rel;
     report_.slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_);
     if (complex_.has_garbage()) complex_.garbage_collection();
+    reference_ = complex_.positions();  // where every point starts, for the untangling
     report_.mean_edge = mean_edge_length(complex_);
     report_.seconds.slivers = seconds_since(t0);
     checkpoint("sliver clean-up");
@@ -156,9 +159,32 @@ class Recoverer {
   void final_slivers() {
     const auto t0 = Clock::now();
     report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_);
-    if (complex_.has_garbage()) state_.compact(complex_.garbage_collection());
+    compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("final sliver clean-up");
+  }
+
+  // Garbage collection keeping the shared state and the reference positions aligned
+  // (points made by splits have no reference: NaN).
+  void compact() {
+    if (!complex_.has_garbage()) return;
+    reference_.resize(static_cast<std::size_t>(complex_.points_size()),
+                      Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+    const CompactionMaps maps = complex_.garbage_collection();
+    state_.compact(maps);
+    reference_ = compact_by_map(reference_, maps.point_map,
+                                Vec3::Constant(std::numeric_limits<double>::quiet_NaN()).eval());
+  }
+
+  // Self-intersections the operators let through go back towards the input.
+  void untangle() {
+    const auto t0 = Clock::now();
+    UntangleOptions u;
+    u.min_area = min_area_;
+    u.threads = options_.threads;
+    if (options_.untangle) report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);
+    report_.seconds.untangle = seconds_since(t0);
+    checkpoint("untangling");
   }
 
   void recognize() {
@@ -232,7 +258,7 @@ class Recoverer {
     rr.collapse = collapse_short_edges(complex_, state_, c);
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
-    if (complex_.has_garbage()) state_.compact(complex_.garbage_collection());
+    compact();
     report_.seconds.compaction += seconds_since(t0);
     checkpoint("EdgeCollapse (round " + std::to_string(r + 1) + ")");
     report_.rounds.push_back(rr);
@@ -254,7 +280,7 @@ class Recoverer {
     report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
-    if (complex_.has_garbage()) state_.compact(complex_.garbage_collection());
+    compact();
     report_.seconds.compaction += seconds_since(t0);
     checkpoint("final EdgeCollapse");
   }
@@ -292,6 +318,7 @@ class Recoverer {
   MeshRecoveringState state_;
   RecoverReport report_;
   SliverCleanupOptions sliver_options_;
+  std::vector<Vec3> reference_;
   double min_area_ = 0.0;
   double total_steps_ = 1.0;
   double done_steps_ = 0.0;

@@ -20,6 +20,7 @@
 #include "recover/post_filter.h"
 #include "recover/recognition.h"
 #include "recover/sliver_cleanup.h"
+#include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
 
 namespace whet {
@@ -60,6 +61,9 @@ struct RecoverOptions {
   double min_normal_cos = 0.4;
   /// Smallest area a moved triangle may keep, relative to ||e||^2.
   double min_area_rel = 1e-6;
+  /// Move points back towards the input where the recovered surface intersects itself
+  /// (recover/untangle.h), before the post-filter.
+  bool untangle = true;
   PostFilter post_filter = PostFilter::Automatic;
   /// Plain bilateral passes on a copy that give the post-filter its mollified normals
   /// (see recover/post_filter.h; 0 = the triangles' own normals, the paper's plain pass).
@@ -99,7 +103,7 @@ struct RecoverRoundReport {
 /// Seconds spent per step.
 struct RecoverTimings {
   double slivers = 0, recognition = 0, geometry = 0, relaxation = 0, sharpen = 0, slicing = 0,
-         collapse = 0, compaction = 0, post_filter = 0, checks = 0, total = 0;
+         collapse = 0, compaction = 0, untangle = 0, post_filter = 0, checks = 0, total = 0;
 };
 
 /// What recover_sharp_edges() did.
@@ -108,6 +112,7 @@ struct RecoverReport {
   BilateralParams params;  ///< absolute sigma_c, sigma_s of Sec. 4
   SliverCleanupReport slivers;        ///< before recognition
   SliverCleanupReport final_slivers;  ///< after the last operator
+  UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;
   GeometryRecoveringReport geometry;

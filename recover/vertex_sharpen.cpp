@@ -55,7 +55,7 @@ void MeshRecoveringState::compact(const CompactionMaps& maps) {
   }
   sharp_edges = std::move(edges);
   for (std::size_t i = 0; i < recorded_normal.size() && i < maps.face_map.size(); ++i)
-    recorded_normal[i] = compact_by_map(recorded_normal[i], maps.face_map[i]);
+    recorded_normal[i] = compact_by_map(recorded_normal[i], maps.face_map[i], Vec3::Zero().eval());
 }
 
 namespace {

@@ -241,7 +241,7 @@ TEST_CASE("kernel: garbage collection keeps per-element data aligned") {
   CHECK_FALSE(c.has_garbage());
   CHECK(c.num_faces() == faces);
   CHECK(c.points_size() == 56 - 5);
-  data = compact_by_map(data, maps.point_map);
+  data = compact_by_map(data, maps.point_map, Vec3::Zero().eval());
   REQUIRE(data.size() == static_cast<std::size_t>(c.points_size()));
   for (PointId p = 0; p < c.points_size(); ++p) CHECK(data[p] == c.position(p));
   CHECK(patch_topology(c, 0).euler_characteristic == 2);

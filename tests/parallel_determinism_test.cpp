@@ -72,6 +72,10 @@ TEST_CASE("perf: recover_sharp_edges gives the same output for 1 and 2 threads")
   o.threads = 2;
   const RecoverReport r2 = recover_sharp_edges(two, o);
   CHECK(r1.valid);
+  INFO("untangle 1 thread: " << r1.untangle.pairs_before << " -> " << r1.untangle.pairs_after << " in "
+       << r1.untangle.moves << " moves; 2 threads: " << r2.untangle.pairs_before << " -> "
+       << r2.untangle.pairs_after << " in " << r2.untangle.moves);
+  CHECK(r1.untangle.moves == r2.untangle.moves);
   CHECK(r1.sharp_points > 0);
   CHECK(r1.sharp_points == r2.sharp_points);
   CHECK(r1.output_faces == r2.output_faces);

@@ -12,6 +12,7 @@
 #include "recover/post_filter.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/sliver_cleanup.h"
+#include "recover/untangle.h"
 #include "test_shapes.h"
 
 using namespace whet;
@@ -134,4 +135,29 @@ TEST_CASE("recover: the post-filter denoises more than a plain pass and holds ma
   for (PointId p = 0; p < input.points_size(); ++p)
     if (!mask[static_cast<std::size_t>(p)]) CHECK(jones.position(p) == input.position(p));
   jones.validate();
+}
+
+TEST_CASE("recover: untangling moves a point pushed through another sheet back") {
+  MeshSoup a = flat_grid(4);
+  const MeshSoup b = flat_grid(4);
+  const auto offset = static_cast<std::int32_t>(a.positions.size());
+  for (Vec3 x : b.positions) a.positions.push_back(x + Vec3(0.0, 0.0, 0.3));
+  for (Tri t : b.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  PatchComplex c = PatchComplex::from_soup(a);
+  const std::vector<Vec3> reference = c.positions();
+  MeshRecoveringState state;
+  state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 0);
+  state.record_normals(c);
+  // An inner point of the upper sheet, pushed down through the lower one.
+  const PointId p = offset + 12;  // lattice (2, 2) of the upper 5 x 5 points
+  REQUIRE(c.kind(p) == PointKind::Inner);
+  c.set_position(p, c.position(p) - Vec3(0.0, 0.0, 0.5));
+  const UntangleReport r = untangle_self_intersections(c, state, reference);
+  INFO("pairs " << r.pairs_before << " -> " << r.pairs_after << ", moves " << r.moves);
+  CHECK(r.pairs_before > 0);
+  CHECK(r.pairs_after == 0);
+  CHECK(c.position(p).z() > 0.0);   // back above the lower sheet
+  CHECK(c.position(p).z() < 0.3);   // but only as far as needed
+  for (PointId q = 0; q < c.points_size(); ++q)
+    if (q != p) CHECK(c.position(q) == reference[static_cast<std::size_t>(q)]);
 }

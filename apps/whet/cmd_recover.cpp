@@ -23,7 +23,6 @@ struct RecoverArgs {
   std::string input, output, report;
   std::optional<double> weld;
   whet::RecoverOptions options;
-  std::optional<double> sigma_c, sigma_s;  // set both stages when given
   std::string post_filter = "auto";
   bool quiet = false;
 };
@@ -92,6 +91,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["rounds"] = rounds;
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
                         {"blocked", r.final_sharpen.blocked}};
+  j["untangle"] = {{"pairs_before", r.untangle.pairs_before},
+                   {"pairs_after", r.untangle.pairs_after}, {"moves", r.untangle.moves}};
   j["post_filter"] = {{"noise_deg", r.noise_deg}, {"noisy", r.noisy}, {"applied", r.post_filtered},
                       {"moved", r.post_filter.moved}};
   j["counts"] = {{"input_points", r.input_points}, {"input_faces", r.input_faces},
@@ -105,7 +106,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["seconds"] = {{"slivers", s.slivers}, {"recognition", s.recognition}, {"geometry", s.geometry},
                   {"relaxation", s.relaxation},   {"sharpen", s.sharpen},
                   {"slicing", s.slicing},         {"collapse", s.collapse},
-                  {"compaction", s.compaction},   {"post_filter", s.post_filter},
+                  {"compaction", s.compaction}, {"untangle", s.untangle},   {"post_filter", s.post_filter},
                   {"checks", s.checks},           {"total", s.total}};
   return j;
 }
@@ -119,11 +120,17 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--report", args->report, "Write a JSON report of the run to this file");
   whet::app::add_weld_option(sub, args->weld);
   auto& o = args->options;
-  sub->add_option("--sigma-c", args->sigma_c,
-                  "sigma_c / mean edge for recognition and recovering (default 1.5)")
+  sub->add_option("--sigma-c", o.sigma_c_rel,
+                  "sigma_c / mean edge of the recovering filter (Sec. 4, default 1.5)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--sigma-s", args->sigma_s,
-                  "sigma_s / mean edge for recognition and recovering (default 0.5)")
+  sub->add_option("--sigma-s", o.sigma_s_rel,
+                  "sigma_s / mean edge of the recovering filter (Sec. 4, default 0.5)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--recognition-sigma-c", o.recognition.sigma_c_rel,
+                  "sigma_c / mean edge of recognition: mollifier and tau support (Sec. 3, default 1.0)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--recognition-sigma-s", o.recognition.sigma_s_rel,
+                  "sigma_s / mean edge of recognition's mollifier (default 0.5)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--cos-theta", o.recognition.cos_theta,
                   "Sharp vertex when tau(v) < this (Eq. 8, default 0.75)")
@@ -169,8 +176,6 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();
     auto& opt = args->options;
-    if (args->sigma_c) opt.sigma_c_rel = opt.recognition.sigma_c_rel = *args->sigma_c;
-    if (args->sigma_s) opt.sigma_s_rel = opt.recognition.sigma_s_rel = *args->sigma_s;
     opt.post_filter = args->post_filter == "on"    ? whet::PostFilter::Always
                       : args->post_filter == "off" ? whet::PostFilter::Never
                                                    : whet::PostFilter::Automatic;
