@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
+#include <string>
 #include <numeric>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "kernel/shape_generators.h"
 #include "kernel/signed_distance.h"
 #include "recover/recover_sharp_edges.h"
+#include "tests/cli_test_support.h"
 
 using namespace whet;
 
@@ -107,4 +110,22 @@ TEST_CASE("perf: compare_quality and signed-distance sampling do not depend on t
   const ScalarGrid g2 = signed_distance_grid(fine, spec, sd);
   CHECK(g1.values.size() == spec.num_nodes());
   CHECK(same_bits(g1.values, g2.values));
+}
+
+TEST_CASE("perf: whet recover --threads 1 and --threads 2 write the same file; bad counts are usage errors") {
+  namespace fs = std::filesystem;
+  const test::Scratch s("whet_perf_threads");
+  const std::string model = std::string(WHET_SOURCE_DIR) + "/models/rotated_cube.json";
+  const fs::path in = s.dir / "cube.obj";
+  REQUIRE(test::run_whet("sample " + model + " --res 20 -q -o " + in.string(), s.dir / "log") == 0);
+  const fs::path one = s.dir / "one.obj", two = s.dir / "two.obj";
+  REQUIRE(test::run_whet("recover " + in.string() + " -q --threads 1 -o " + one.string(), s.dir / "log") == 0);
+  REQUIRE(test::run_whet("recover " + in.string() + " -q --threads 2 -o " + two.string(), s.dir / "log") == 0);
+  const std::string a = test::slurp(one), b = test::slurp(two);
+  CHECK(a.size() > 1000);
+  // Line 2 names the material library after the output file; the rest must match.
+  CHECK(a.substr(a.find("\nv ")) == b.substr(b.find("\nv ")));
+  CHECK(test::run_whet("recover " + in.string() + " --threads -1 -o " + (s.dir / "bad.obj").string(),
+                       s.dir / "log") == 2);
+  CHECK_FALSE(fs::exists(s.dir / "bad.obj"));
 }
