@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const MeshSoup input = make_input(96);
+  const MeshSoup input = make_input(106);  // ~35k triangles (96 gave 28.5k)
   Vec3 lo = Vec3::Constant(1e300), hi = -lo;
   for (const Vec3& p : input.positions) {
     lo = lo.cwiseMin(p);
