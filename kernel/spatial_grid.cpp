@@ -120,29 +120,32 @@ void SpatialGrid::build(const PatchComplex& complex) {
   for (std::size_t k = 0; k < face_refs_.size(); ++k)
     face_boxes_[k] = {face_boxes[k].min.x(), face_boxes[k].min.y(), face_boxes[k].min.z(),
                       face_boxes[k].max.x(), face_boxes[k].max.y(), face_boxes[k].max.z()};
-  std::vector<std::int64_t> counts(ncells + 1, 0);
+  // CSR in one offsets array (no count / cursor copies, so a rebuild reuses the memory
+  // of the last build): counts at c + 2, prefix sums, then the scatter moves each cell's
+  // cursor cell_start_[c + 1] from its begin to its end, which is the next cell's begin.
+  cell_start_.assign(ncells + 2, 0);
+  auto cell_index = [&](int x, int y, int z) {
+    return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
+  };
   for (std::size_t k = 0; k < face_refs_.size(); ++k) {
     const auto lo = cell_of(face_boxes[k].min);
     const auto hi = cell_of(face_boxes[k].max);
     face_cells_[k] = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
     for (int z = lo[2]; z <= hi[2]; ++z)
       for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int x = lo[0]; x <= hi[0]; ++x)
-          ++counts[(static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x + 1];
+        for (int x = lo[0]; x <= hi[0]; ++x) ++cell_start_[cell_index(x, y, z) + 2];
   }
-  for (std::size_t c = 0; c < ncells; ++c) counts[c + 1] += counts[c];
-  cell_start_ = counts;
-  cell_items_.resize(static_cast<std::size_t>(cell_start_.back()));
-  std::vector<std::int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t c = 2; c < ncells + 2; ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_items_.resize(static_cast<std::size_t>(cell_start_[ncells + 1]));
   for (std::size_t k = 0; k < face_refs_.size(); ++k) {
     const auto& fc = face_cells_[k];
     for (int z = fc[2]; z <= fc[5]; ++z)
       for (int y = fc[1]; y <= fc[4]; ++y)
         for (int x = fc[0]; x <= fc[3]; ++x)
-          cell_items_[static_cast<std::size_t>(
-              fill[(static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x]++)] =
+          cell_items_[static_cast<std::size_t>(cell_start_[cell_index(x, y, z) + 1]++)] =
               static_cast<std::int32_t>(k);
   }
+  cell_start_.pop_back();  // now begin(c) = cell_start_[c], end(c) = cell_start_[c + 1]
 }
 
 template <class Accept>
@@ -256,14 +259,14 @@ PointGrid::PointGrid(std::span<const Vec3> points, double cell_width)
     const int z = clamp_cell(q.z(), origin_.z(), cell_width_, dims_[2]);
     return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
   };
-  cell_start_.assign(ncells + 1, 0);
-  for (const Vec3& q : points_) ++cell_start_[cell_index(q) + 1];
-  for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_start_.assign(ncells + 2, 0);  // the one-array CSR of SpatialGrid::build()
+  for (const Vec3& q : points_) ++cell_start_[cell_index(q) + 2];
+  for (std::size_t c = 2; c < ncells + 2; ++c) cell_start_[c] += cell_start_[c - 1];
   cell_items_.resize(points_.size());
-  std::vector<std::int64_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < points_.size(); ++i)
-    cell_items_[static_cast<std::size_t>(fill[cell_index(points_[i])]++)] =
+    cell_items_[static_cast<std::size_t>(cell_start_[cell_index(points_[i]) + 1]++)] =
         static_cast<std::int32_t>(i);
+  cell_start_.pop_back();
 }
 
 void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>& out) const {

@@ -131,8 +131,24 @@ void support_faces(const PatchComplex& complex, const SpatialGrid& grid, PointId
   grid.faces_within(complex, complex.position(p), radius, out, patches);
 }
 
+namespace {
+
+/// One pass; `grid` (may be null) is rebuilt in place instead of constructed, so the
+/// passes of bilateral_passes() reuse its memory.
+FilterPassReport filter_pass(PatchComplex& complex, const BilateralParams& params,
+                             const FilterPassOptions& options, SpatialGrid* grid);
+
+}  // namespace
+
 FilterPassReport bilateral_pass(PatchComplex& complex, const BilateralParams& params,
                                 const FilterPassOptions& options) {
+  return filter_pass(complex, params, options, nullptr);
+}
+
+namespace {
+
+FilterPassReport filter_pass(PatchComplex& complex, const BilateralParams& params,
+                             const FilterPassOptions& options, SpatialGrid* reuse) {
   check_bilateral_params(params);
   const std::size_t n = static_cast<std::size_t>(complex.points_size());
   if (!options.move_mask.empty() && options.move_mask.size() != n)
@@ -150,7 +166,10 @@ FilterPassReport bilateral_pass(PatchComplex& complex, const BilateralParams& pa
   if (selected.empty()) return report;
 
   const double radius = 2.0 * params.sigma_c;
-  const SpatialGrid grid(complex, radius);
+  SpatialGrid local;
+  if (reuse && reuse->cell_width() > 0.0) reuse->rebuild(complex);
+  else (reuse ? *reuse : local) = SpatialGrid(complex, radius);
+  const SpatialGrid& grid = reuse ? *reuse : local;
   const FacePlanes planes(complex, options.threads);
   std::vector<Vec3> predicted(selected.size());
   std::vector<char> supported(selected.size(), 0);
@@ -193,6 +212,8 @@ FilterPassReport bilateral_pass(PatchComplex& complex, const BilateralParams& pa
   return report;
 }
 
+}  // namespace
+
 FilterPassReport bilateral_pass(PatchComplex& complex, const BilateralParams& params,
                                 std::span<const char> move_mask) {
   FilterPassOptions options;
@@ -207,8 +228,9 @@ FilterPassReport bilateral_passes(PatchComplex& complex, const BilateralParams& 
   check_bilateral_params(params);
   FilterPassReport last;
   std::size_t moved = 0;
+  SpatialGrid grid;  // rebuilt by every pass, its memory kept
   for (int i = 0; i < passes; ++i) {
-    last = bilateral_pass(complex, params, options);
+    last = filter_pass(complex, params, options, &grid);
     moved += last.moved;
   }
   last.moved = moved;
