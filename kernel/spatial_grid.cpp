@@ -44,6 +44,10 @@ int clamp_cell(double x, double o, double w, int n) {
   return static_cast<int>(c);
 }
 
+/// SpatialGrid cell entries: face index bits, the rest flags (see spatial_grid.h).
+constexpr unsigned kItemBits = 28;
+constexpr std::uint32_t kItemMask = (1u << kItemBits) - 1u;
+
 bool patch_selected(std::span<const PatchId> only, PatchId p) {
   return only.empty() || std::binary_search(only.begin(), only.end(), p);
 }
@@ -101,6 +105,8 @@ void SpatialGrid::build(const PatchComplex& complex) {
   // then scans a cube of about 2.5 r instead of 3 r on a side (4^3..5^3 small cells
   // instead of 2^3..3^3 large ones), which halves the candidates on a surface mesh.
   cell_width_ = 0.5 * requested_width_;
+  if (face_refs_.size() > kItemMask)
+    throw InvalidInput("SpatialGrid: more than " + std::to_string(kItemMask) + " faces");
   if (face_refs_.empty()) {
     origin_ = Vec3::Zero();
     dims_ = {0, 0, 0};
@@ -141,9 +147,12 @@ void SpatialGrid::build(const PatchComplex& complex) {
     const auto& fc = face_cells_[k];
     for (int z = fc[2]; z <= fc[5]; ++z)
       for (int y = fc[1]; y <= fc[4]; ++y)
-        for (int x = fc[0]; x <= fc[3]; ++x)
+        for (int x = fc[0]; x <= fc[3]; ++x) {
+          const std::uint32_t first = (x == fc[0] ? 1u : 0u) | (y == fc[1] ? 2u : 0u) |
+                                      (z == fc[2] ? 4u : 0u);
           cell_items_[static_cast<std::size_t>(cell_start_[cell_index(x, y, z) + 1]++)] =
-              static_cast<std::int32_t>(k);
+              static_cast<std::uint32_t>(k) | (first << kItemBits);
+        }
   }
   cell_start_.pop_back();  // now begin(c) = cell_start_[c], end(c) = cell_start_[c + 1]
 }
@@ -167,11 +176,13 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
       for (int x = qlo[0]; x <= qhi[0]; ++x) {
         const std::size_t c = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
         for (std::int64_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
-          const std::size_t k = static_cast<std::size_t>(cell_items_[static_cast<std::size_t>(e)]);
-          const auto& fc = face_cells_[k];
-          // Report each face once: in the first visited cell of its box.
-          if (x != std::max(fc[0], qlo[0]) || y != std::max(fc[1], qlo[1]) ||
-              z != std::max(fc[2], qlo[2]))
+          const std::uint32_t entry = cell_items_[static_cast<std::size_t>(e)];
+          const std::size_t k = entry & kItemMask;
+          // Report each face once: in the first visited cell of its box, the cell
+          // (max(lo, qlo)) per axis, i.e. where the cell is the box's first or the query's.
+          const std::uint32_t first = entry >> kItemBits;
+          if (!((first & 1u) || x == qlo[0]) || !((first & 2u) || y == qlo[1]) ||
+              !((first & 4u) || z == qlo[2]))
             continue;
           const FaceRef f = face_refs_[k];
           if (!patch_selected(only_patches, f.patch)) continue;

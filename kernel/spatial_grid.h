@@ -69,9 +69,12 @@ class SpatialGrid {
   Vec3 origin_ = Vec3::Zero();
   std::array<int, 3> dims_{0, 0, 0};
   std::vector<std::int64_t> cell_start_;      ///< CSR offsets, size cells + 1
-  std::vector<std::int32_t> cell_items_;      ///< indices into face_refs_
+  /// Per (cell, face): the index into face_refs_ in the low 28 bits, and in bits 28-30
+  /// whether the cell is the first of the face's box along x, y, z (the duplicate test
+  /// of a query needs nothing else).
+  std::vector<std::uint32_t> cell_items_;
   std::vector<FaceRef> face_refs_;            ///< inserted faces, sorted by (patch, face)
-  std::vector<std::array<int, 6>> face_cells_;  ///< per item: lo and hi cell of its box
+  std::vector<std::array<int, 6>> face_cells_;  ///< per item: lo and hi cell of its box (build only; kept for reuse)
   /// Per item: its bounding box (min x y z, max x y z) and corner points at build time,
   /// for the cheap distance bounds of faces_within() (no half-edge walk per candidate).
   std::vector<std::array<double, 6>> face_boxes_;
