@@ -38,10 +38,22 @@ struct RecognitionOptions {
   /// within sigma_c is unmarked (its tau is kept). 0 = no pruning.
   int min_sharp_neighbours = 0;
   /// Normal mollification before Eq. 8 (ours), radius relative to the mean edge
-  /// (see TauOptions::normal_smoothing_radius). 0 = off.
-  double normal_smoothing_rel = 0.0;
+  /// (see TauOptions::normal_smoothing_radius). 0 = off. The default 1.0 is for
+  /// detection (whet detect): measured on the bundled models it keeps clean coverage and
+  /// lifts noisy purity from 0.33-0.95 to 0.75-1.0. recover_sharp_edges() turns it off
+  /// (recovery_recognition_options()): recovery needs the whole chamfered band, which
+  /// the smoothing narrows (mean f1 0.97 -> 0.85 at 64^3 with it).
+  double normal_smoothing_rel = 1.0;
   int threads = 1;  ///< for the filter passes and tau; the result does not depend on it
 };
+
+/// The recognition options recover_sharp_edges() uses by default: the defaults above
+/// without the normal mollification.
+inline RecognitionOptions recovery_recognition_options() {
+  RecognitionOptions o;
+  o.normal_smoothing_rel = 0.0;
+  return o;
+}
 
 /// The recognised regions, aligned with the complex they were computed on.
 struct SharpRegions {

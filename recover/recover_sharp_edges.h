@@ -38,7 +38,7 @@ struct RecoverOptions {
   /// recover/sliver_cleanup.h); max_edge_rel = 0 turns it off.
   SliverCleanupOptions slivers{};
   /// Sec. 3 (its own sigma_c_rel / sigma_s_rel / cos_theta / mollification passes).
-  RecognitionOptions recognition{};
+  RecognitionOptions recognition = recovery_recognition_options();
   /// The filter of Sec. 4 (geometry recovering, VertexSharpen, post-filter).
   double sigma_c_rel = kDefaultSigmaCRel;
   double sigma_s_rel = kDefaultSigmaSRel;

@@ -81,6 +81,10 @@ const bool registered = whet::app::register_command("detect", [](CLI::App& root)
   sub->add_option("--tau-agree", args->options.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree within 20 deg (0 = paper's plain min)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--smooth-normals", args->options.normal_smoothing_rel,
+                  "Mollify face normals over this radius x mean edge before Eq. 8 (default 1.0, 0 = "
+                  "the paper's raw normals)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--threads", args->options.threads, "Worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--sharp-vertices", args->sharp_vertices, "Also write the sharp vertices, one `x y z` line each");
