@@ -211,6 +211,7 @@ TEST_CASE("recognition: robust tau ignores one tilted triangle; pruning drops an
   // sharp neighbours than the cluster has removes all of them.
   RecognitionOptions o;
   o.mollification_passes = 0;
+  o.normal_smoothing_rel = 0.0;  // the raw normals: the bump is what pruning must see
   o.degenerate_min_angle_deg = 0.0;
   o.degenerate_max_angle_deg = 180.0;
   RecognitionReport rep;
