@@ -96,6 +96,20 @@ for m in "${models[@]}"; do
     --color error --against "models/gt/$m.obj" --side-by-side "$work/${m}_sharp.obj" --size 1200x450 --view "$view"
 done
 
+# ---- a noisy input (noise sigma 0.2 mean edge, seed 1): recognition and recovery ----
+if printf '%s\n' "${models[@]}" | grep -qx default; then
+  echo "== noisy default model"
+  mkdir -p "$new/noisy"
+  n_in=$work/default_noise_64.obj
+  step "sample 64^3 + noise 0.2" "$whet" sample models/default.json --res 64 --noise 0.2 --seed 1 -o "$n_in"
+  step "detect (noisy)" "$whet" detect "$n_in" -o "$work/default_noise_regions.ply"
+  step "recover (noisy)" "$whet" recover "$n_in" -o "$work/default_noise_sharp.obj" -q
+  step "render regions (noisy)" "$whet" render "$work/default_noise_regions.ply" \
+    -o "$new/noisy/default_noise_regions.png" --color regions --size 800x600
+  step "render input | result (noisy)" "$whet" render "$n_in" -o "$new/noisy/default_noise_result.png" \
+    --side-by-side "$work/default_noise_sharp.obj" --size 1200x450
+fi
+
 # ---- the README's before/after and the render page (from mm_l_bracket's files) ----
 if printf '%s\n' "${models[@]}" | grep -qx mm_l_bracket; then
   echo "== README and docs/render.md (mm_l_bracket)"
