@@ -233,6 +233,7 @@ class Recoverer {
     v.passes = passes;
     v.bisection_steps = options_.bisection_steps;
     v.min_area = min_area_;
+    v.converged_step = options_.sharpen_converged_rel * report_.mean_edge;
     v.threads = options_.threads;
     return vertex_sharpen(complex_, field, state_, v);
   }

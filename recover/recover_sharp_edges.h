@@ -48,6 +48,9 @@ struct RecoverOptions {
   int rounds = 4;                 ///< loop rounds (the paper: 3 to 5)
   int sharpen_passes = 10;        ///< VertexSharpen runs per round
   int final_sharpen_passes = 2;   ///< VertexSharpen runs after the loop
+  /// VertexSharpen stops a run early once no point moves further than this x ||e|| in a
+  /// pass (0 = always the full count).
+  double sharpen_converged_rel = 1e-3;
   /// MeshSlicing + EdgeCollapse once more after the final VertexSharpen (not in the
   /// paper: removes the caps the last sharpening made, which would stay as slivers).
   bool final_cleanup = true;

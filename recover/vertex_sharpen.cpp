@@ -158,6 +158,9 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
       complex.set_position(p, x);
     }
     rep.last_max_step = max_step;
+    ++rep.passes_run;
+    // Converged: another pass would move no point by more than the tolerance.
+    if (max_step <= options.converged_step) break;
   }
   return rep;
 }

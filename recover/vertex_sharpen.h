@@ -73,6 +73,9 @@ struct VertexSharpenOptions {
   double min_area = 0.0;     ///< smallest area a moved triangle may keep (model units^2)
   /// Threads for the predictions (0 = all cores); the result does not depend on it.
   int threads = 1;
+  /// Stop early after a pass in which no point moved further than this (model units;
+  /// 0 = always run every pass, the paper's fixed count).
+  double converged_step = 0.0;
 };
 
 /// What VertexSharpen did (summed over passes).
@@ -81,6 +84,7 @@ struct VertexSharpenReport {
   std::size_t clamped = 0;   ///< moves shortened by the binary search to v*
   std::size_t blocked = 0;   ///< vertices that could not move at all
   double last_max_step = 0;  ///< largest displacement in the last pass (model units)
+  int passes_run = 0;        ///< passes made (fewer than asked when converged early)
 };
 
 /// Sec. 4.2: moves each sharp point `options.passes` times (Gauss-Seidel order) to Eq. 4
