@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the performance benchmarks of docs/performance.md and writes every result into
-# bench/results/ (and the scaling plot into docs/images/scaling.png). Run it on an idle
+# bench/results/ (and the scaling plot into bench/results/scaling.png). Run it on an idle
 # machine: the figures are wall-clock medians. Usage:
 #
 #   bench/run_all.sh [--quick]
@@ -59,7 +59,7 @@ echo "== scaling series (one child process per size and thread count: clean peak
     done
   done
 } | tee "$OUT/scaling.tsv"
-"$B/bench_plot" "$OUT/scaling.tsv" "$ROOT/docs/images/scaling.png"
+"$B/bench_plot" "$OUT/scaling.tsv" "$OUT/scaling.png"
 
 echo "== sampling (signed distance + marching cubes, 35k-triangle input)"
 {
@@ -74,4 +74,4 @@ echo "== bundled models (the whole batch)"
   echo
   "$B/bench_perf" bundled --repeats "$REPEATS" --threads 0
 } | tee "$OUT/bundled.md"
-echo "results in $OUT; plot in docs/images/scaling.png"
+echo "results in $OUT; plot in $OUT/scaling.png"
