@@ -4,6 +4,8 @@ project(whetstone VERSION 0.1.0 LANGUAGES CXX)
 # Project-wide settings that apply to our targets only (never global CMAKE_CXX_FLAGS).
 option(WHET_BUILD_TESTS "Build the doctest suite" ON)
 option(WHET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WHET_TSAN "Build with ThreadSanitizer" OFF)
+option(WHET_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -27,6 +29,10 @@ if(WHET_BUILD_TESTS)
   find_package(doctest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(WHET_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/whet_install.cmake)
