@@ -52,6 +52,18 @@ LoadedModel load_model(const std::filesystem::path& path, const LoadOptions& opt
   model.weld.point_map.clear();
   model.weld.point_map.shrink_to_fit();
   model.complex = PatchComplex::from_soup(soup, &model.build);
+  const BuildReport& b = model.build;
+  const std::string file = path.string() + ": ";
+  if (b.dropped_degenerate > 0)
+    model.warnings.push_back(file + std::to_string(b.dropped_degenerate) +
+                             " degenerate triangles (repeated corner or zero area) were dropped");
+  if (b.dropped_duplicate > 0)
+    model.warnings.push_back(file + std::to_string(b.dropped_duplicate) +
+                             " duplicated triangles (same three points) were dropped");
+  if (b.orientation_cuts > 0)
+    model.warnings.push_back(file + std::to_string(b.orientation_cuts) +
+                             " edges join triangles of opposite orientation; the mesh was cut there "
+                             "into separate patches (faces are never flipped)");
   return model;
 }
 

@@ -1,4 +1,5 @@
 #include "recover/recover_sharp_edges.h"
+#include "recover/recover_warnings.h"
 
 #include <algorithm>
 #include <chrono>
@@ -72,6 +73,7 @@ class Recoverer {
     report_.mean_edge = mean_edge_length(complex_);
     if (!(report_.mean_edge > 0.0))
       throw InvalidInput("recover_sharp_edges: the model has no edges (mean edge length 0)");
+    report_.warnings = recover_input_warnings(complex_, report_.mean_edge);
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
     min_area_ = options_.min_area_rel * report_.mean_edge * report_.mean_edge;
@@ -100,6 +102,8 @@ class Recoverer {
     report_.valid = true;
     report_.output_topology = topology_of(complex_);
     report_.topology_unchanged = same_topology(report_.input_topology, report_.output_topology);
+    if (!report_.topology_unchanged)
+      report_.warnings.push_back("the topology of a patch changed (a bug): do not use the result");
     report_.sharp_point = state_.sharp_point;
     report_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     report_.output_points = static_cast<std::size_t>(complex_.num_points());

@@ -98,6 +98,9 @@ struct RecoverReport {
   /// Per output PointId: the point was treated as sharp (moved by the recovering); the
   /// others moved only by the post-filter, if it ran.
   std::vector<char> sharp_point;
+  /// Where the result cannot be trusted, in plain words (recover/recover_warnings.h:
+  /// tiny, open, skinny, unwelded, multi-scale or far-off input; a changed topology).
+  std::vector<std::string> warnings;
   RecoverTimings seconds;
 };
 

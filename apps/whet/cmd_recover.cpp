@@ -44,6 +44,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   nlohmann::json j;
   j["input"] = args.input;
   j["output"] = args.output;
+  j["warnings"] = r.warnings;
   j["parameters"] = {
       {"mean_edge", r.mean_edge},
       {"recognition",
@@ -165,6 +166,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
     };
     const whet::RecoverReport report = whet::recover_sharp_edges(model.complex, opt);
     progress.clear();
+    whet::app::print_warnings(report.warnings);
 
     whet::SaveOptions save;
     save.materials = model.materials;

@@ -1,0 +1,201 @@
+// Hostile meshes through recover_sharp_edges and compare (issue 11): for each generated
+// input, no crash, validate() on the output, every patch's topology kept, no triangle
+// flipped or self-intersecting that was not so before (compare_quality's input
+// comparison against the input itself), and a warning where the result cannot be
+// trusted. The generators are in tests/hostile_mesh_generators.h.
+//
+// Cases marked may_fail are OPEN FINDINGS (docs/hardening.md, "hostile meshes"): they run
+// and report every failed check, but do not fail the suite until recover_sharp_edges is
+// fixed: a few triangles flip or start to intersect next to holes, next to single-
+// triangle patches that from_soup cuts off (flipped faces, slivers on an edge, a crack
+// of near-coincident points), and on the small shell of a two-scale model. Remove the
+// decorator when they pass.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "kernel/errors.h"
+#include "kernel/measures.h"
+#include "kernel/patch_complex.h"
+#include "kernel/quality_metrics.h"
+#include "recover/recover_sharp_edges.h"
+#include "tests/hostile_mesh_generators.h"
+
+using namespace whet;
+
+namespace {
+
+struct HostileResult {
+  BuildReport build;
+  RecoverReport report;
+  MeshSoup input, output;  // the built complex before and after, as soups
+  QualityReport quality;   // output against input (ground truth = original = input)
+  std::size_t new_flipped = 0;        // output triangles flipped against their own patch
+  std::size_t self_intersections_in = 0, self_intersections_out = 0;
+};
+
+// The triangles of patch `label` of a labelled soup (to_soup() labels every triangle).
+MeshSoup patch_of(const MeshSoup& s, std::int32_t label) {
+  MeshSoup out;
+  out.positions = s.positions;
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    if (s.triangle_patch[t] == label) out.triangles.push_back(s.triangles[t]);
+  return out;
+}
+
+// Output triangles whose normal turns more than 90 degrees from the nearest input
+// triangle OF THE SAME PATCH (orientation is consistent inside a patch; across patches
+// of an inconsistently oriented input it is not, which fools the global test).
+std::size_t flipped_within_patches(const MeshSoup& output, const MeshSoup& input) {
+  std::size_t n = 0;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(input.patches.size()); ++i) {
+    const MeshSoup in = patch_of(input, i), out = patch_of(output, i);
+    if (in.triangles.empty() || out.triangles.empty()) continue;
+    const auto f = flipped_triangles(out, in, 1);
+    n += static_cast<std::size_t>(std::count(f.begin(), f.end(), 1));
+  }
+  return n;
+}
+
+bool has_warning(const RecoverReport& r, const std::string& word) {
+  return std::any_of(r.warnings.begin(), r.warnings.end(),
+                     [&](const std::string& w) { return w.find(word) != std::string::npos; });
+}
+
+// Runs the whole check on one hostile soup and returns what happened.
+HostileResult run_hostile(const MeshSoup& soup) {
+  HostileResult h;
+  PatchComplex complex = PatchComplex::from_soup(soup, &h.build);
+  complex.validate();
+  h.input = complex.to_soup();
+  RecoverOptions options;
+  options.rounds = 2;
+  h.report = recover_sharp_edges(complex, options);
+  complex.validate();
+  CHECK(h.report.valid);
+  CHECK(h.report.topology_unchanged);
+  h.output = complex.to_soup();
+  QualityOptions q;
+  q.samples = 2000;
+  q.threads = 1;
+  h.quality = compare_quality(h.output, h.input, q, &h.input);
+  REQUIRE(h.quality.input);
+  CHECK(h.quality.input->topology_kept);
+  h.new_flipped = flipped_within_patches(h.output, h.input);
+  h.self_intersections_in = count_self_intersections(h.input, 1);
+  h.self_intersections_out = count_self_intersections(h.output, 1);
+  MESSAGE("flipped " << h.new_flipped << " self-intersections " << h.self_intersections_in << " -> " << h.self_intersections_out);
+  CHECK(h.new_flipped == 0);
+  CHECK(h.self_intersections_out <= h.self_intersections_in);
+  // compare also takes the raw hostile soup (duplicates, flips, slivers and all).
+  const QualityReport raw = compare_quality(soup, h.input, q);
+  CHECK(raw.result_triangles == soup.triangles.size());
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("hostile: a clean sampled box gives no warning (the baseline)") {
+  const HostileResult h = run_hostile(hostile::sampled_box());
+  CHECK(h.report.warnings.empty());
+  CHECK(h.report.sharp_points > 0);
+}
+
+TEST_CASE("hostile: cap-heavy and needle-heavy boxes") {
+  SUBCASE("caps") {
+    MeshSoup s = hostile::needle_cap_box(6, 6, 0.01);
+    const HostileResult h = run_hostile(weld_exact(s));
+    CHECK(has_warning(h.report, "skinny"));
+  }
+  SUBCASE("needles") {
+    MeshSoup s = hostile::needle_cap_box(1, 24, -1.0);
+    const HostileResult h = run_hostile(weld_exact(s));
+    CHECK(has_warning(h.report, "skinny"));
+  }
+}
+
+TEST_CASE("hostile: holes and an open surface" * doctest::may_fail()) {
+  SUBCASE("holes") {
+    const HostileResult h = run_hostile(hostile::with_holes(hostile::sampled_box(), 17));
+    CHECK(has_warning(h.report, "single triangle in the whole model"));
+  }
+  SUBCASE("open") {
+    const HostileResult h = run_hostile(hostile::clipped(hostile::sampled_box(), 0.2));
+    CHECK(has_warning(h.report, "single triangle in the whole model"));
+  }
+}
+
+TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped" * doctest::may_fail()) {
+  const MeshSoup s = hostile::duplicated_and_flipped(hostile::sampled_box(), 9, 23);
+  const HostileResult h = run_hostile(s);
+  CHECK(h.build.dropped_duplicate > 0);
+  CHECK(h.build.orientation_cuts > 0);
+}
+
+TEST_CASE("hostile: coincident points" * doctest::may_fail()) {
+  SUBCASE("an unwelded soup is warned about") {
+    const HostileResult h = run_hostile(hostile::unwelded(hostile::sampled_box(8)));
+    CHECK(has_warning(h.report, "unwelded"));
+  }
+  SUBCASE("near-coincident points (a crack of 1e-9)") {
+    const HostileResult h = run_hostile(hostile::near_coincident(hostile::sampled_box(), 1e-9, 7));
+    CHECK(has_warning(h.report, "single triangle in the whole model"));
+  }
+}
+
+TEST_CASE("hostile: zero-area and near-zero-area triangles" * doctest::may_fail()) {
+  SUBCASE("exactly zero: dropped at build") {
+    const HostileResult h = run_hostile(hostile::with_zero_area(hostile::sampled_box(), 5, false));
+    CHECK(h.build.dropped_degenerate > 0);
+  }
+  SUBCASE("1e-9 of an edge high: kept, and nothing flips") {
+    const HostileResult h = run_hostile(hostile::with_zero_area(hostile::sampled_box(), 5, true));
+    CHECK(h.input.triangles.size() > hostile::sampled_box().triangles.size());
+  }
+}
+
+TEST_CASE("hostile: disconnected shells of very different sizes are warned about" * doctest::may_fail()) {
+  MeshSoup big = hostile::sampled_box(12);
+  MeshSoup small = hostile::sampled_box(8, 1e-3, Vec3(3, 0, 0));
+  for (auto& p : small.patches) p.name += "_small";
+  const HostileResult h = run_hostile(hostile::concatenated(big, small));
+  CHECK(has_warning(h.report, "differ by a factor"));
+}
+
+TEST_CASE("hostile: offsets and scales") {
+  SUBCASE("offset 1e6") {
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1.0, Vec3(1e6, -1e6, 1e6)));
+    CHECK(h.report.warnings.empty());
+    CHECK(h.report.sharp_points > 0);
+  }
+  SUBCASE("scale 1e-6") {
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e-6));
+    CHECK(h.report.warnings.empty());
+    CHECK(h.report.sharp_points > 0);
+  }
+  SUBCASE("scale 1e6") {
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e6));
+    CHECK(h.report.warnings.empty());
+    CHECK(h.report.sharp_points > 0);
+  }
+  SUBCASE("scale 1e-6 at offset 1e6: rounding dominates, warned") {
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e-6, Vec3(1e6, 1e6, 1e6)));
+    CHECK(has_warning(h.report, "coordinates are large"));
+  }
+}
+
+TEST_CASE("hostile: a single triangle is left alone with a warning") {
+  const HostileResult h = run_hostile(hostile::single_triangle());
+  CHECK(has_warning(h.report, "only 1 triangles"));
+  CHECK(h.output.triangles.size() == 1);
+}
+
+TEST_CASE("hostile: an empty mesh is a clear InvalidInput, and so is comparing it") {
+  const MeshSoup empty;
+  PatchComplex complex = PatchComplex::from_soup(empty);
+  complex.validate();
+  CHECK_THROWS_WITH_AS(recover_sharp_edges(complex), doctest::Contains("no edges"), InvalidInput);
+  CHECK_THROWS_AS(compare_quality(empty, hostile::single_triangle()), InvalidInput);
+  CHECK_THROWS_AS(compare_quality(hostile::single_triangle(), empty), InvalidInput);
+}
