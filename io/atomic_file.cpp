@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "io/signal_cleanup.h"
 #include "kernel/errors.h"
 
 namespace whet {
@@ -26,7 +27,9 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
   const std::string name = "." + target_.filename().string() + ".whet-tmp-" +
                            std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
   temp_ = dir / name;
+  signal_slot_ = register_temporary(temp_.c_str());
   file_ = std::fopen(temp_.c_str(), "wbx");
+  if (!file_) unregister_temporary(signal_slot_);
   if (!file_)
     throw IoError(target_.string(), 0,
                   std::string("cannot create temporary output file: ") + std::strerror(errno));
@@ -38,6 +41,7 @@ AtomicFile::~AtomicFile() {
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
   }
+  unregister_temporary(signal_slot_);
 }
 
 void AtomicFile::write(std::string_view bytes) {
@@ -58,6 +62,8 @@ void AtomicFile::commit() {
   std::filesystem::rename(temp_, target_, ec);
   if (ec) throw IoError(target_.string(), 0, "cannot rename temporary file: " + ec.message());
   committed_ = true;
+  unregister_temporary(signal_slot_);
+  signal_slot_ = -1;
 }
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {

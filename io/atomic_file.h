@@ -12,7 +12,8 @@ namespace whet {
 
 /// RAII temporary file. Construct, write bytes with write(), then commit(): the data is
 /// flushed and the temporary is renamed to the target. If commit() is never reached
-/// (exception, early return) the destructor removes the temporary.
+/// (exception, early return) the destructor removes the temporary; if the process is
+/// killed by SIGINT/SIGTERM, the handler of io/signal_cleanup.h removes it.
 class AtomicFile {
  public:
   /// Creates `.NAME.whet-tmp-PID-N` next to `target`. Throws IoError(target) when the
@@ -36,6 +37,7 @@ class AtomicFile {
   std::filesystem::path temp_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;
+  int signal_slot_ = -1;  ///< io/signal_cleanup.h registration of temp_
 };
 
 /// Writes `bytes` to `target` atomically (AtomicFile in one call).

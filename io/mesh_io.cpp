@@ -1,5 +1,6 @@
 // Format dispatch of read_mesh()/write_mesh() and the checks shared by the writers.
 #include "io/mesh_io.h"
+#include "io/resource_limits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -56,6 +57,7 @@ MeshSoup read_mesh(const std::filesystem::path& path, ReadInfo* info) {
     case MeshFormat::Ply: soup = parse_ply(data, name, &ri); break;
     case MeshFormat::Stl: soup = parse_stl(data, name, &ri); break;
   }
+  check_triangle_budget(soup.triangles.size(), name);
   return soup;
 }
 

@@ -1,5 +1,6 @@
 // OFF reader and writer (text). OFF carries positions and polygons only: no labels.
 #include <cmath>
+#include "io/resource_limits.h"
 #include <limits>
 
 #include "io/mesh_io.h"
@@ -66,6 +67,7 @@ MeshSoup parse_off(std::string_view text, const std::string& name) {
     throw IoError(name, cur.number(), "vertex and face counts (" + std::to_string(nv) + ", " +
                                           std::to_string(nf) + ") exceed what the file can hold");
   if (nf == 0) throw IoError(name, cur.number(), "the file declares no faces");
+  check_triangle_budget(static_cast<std::uint64_t>(nf), name, cur.number());
 
   MeshSoup soup;
   soup.positions.reserve(static_cast<std::size_t>(nv));

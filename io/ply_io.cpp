@@ -3,6 +3,7 @@
 // list; a per-face integer `patch` (or else `material`) property labels the faces;
 // `comment whet_patch ID NAME FRONT BACK` header lines name labels and their materials.
 #include <cmath>
+#include "io/resource_limits.h"
 #include <limits>
 #include <map>
 #include <set>
@@ -252,6 +253,7 @@ MeshSoup parse_ply(std::string_view data, const std::string& name, ReadInfo* inf
     throw IoError(name, face->header_line, "'vertex_indices' must have an integer type");
   const int ilabel = ipatch >= 0 ? ipatch : imat;
   if (face->count == 0) throw IoError(name, face->header_line, "the file declares no faces");
+  check_triangle_budget(static_cast<std::uint64_t>(face->count), name, face->header_line);
 
   // ---- body ----
   const std::size_t body = cur.offset();

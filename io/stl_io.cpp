@@ -1,6 +1,7 @@
 // STL reader and writer. Binary STL: 32-bit float corners, no shared vertices, no
 // labels. ASCII STL: each `solid NAME ... endsolid` block becomes one labelled patch.
 #include <cmath>
+#include "io/resource_limits.h"
 #include <limits>
 
 #include "io/binary_scan.h"
@@ -40,6 +41,7 @@ MeshSoup parse_binary_stl(std::string_view data, const std::string& name) {
                   static_cast<std::int64_t>(expected));
   }
   if (n == 0) throw IoError(name, 0, "binary STL declares no triangles", 80);
+  check_triangle_budget(n, name);
   if (n > static_cast<std::uint32_t>(std::numeric_limits<std::int32_t>::max() / 3))
     throw IoError(name, 0, "too many triangles", 80);
   MeshSoup soup;

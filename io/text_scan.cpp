@@ -1,4 +1,5 @@
 #include "io/text_scan.h"
+#include "io/resource_limits.h"
 
 #include <charconv>
 #include <limits>
@@ -14,6 +15,7 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw IoError(path.string(), 0, "is a directory, expected a file");
+  check_file_budget(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string(), 0, "cannot open file for reading");
   std::ostringstream ss;

@@ -1,4 +1,5 @@
 #include "io/volume_io.h"
+#include "io/resource_limits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -28,6 +29,7 @@ namespace {
 constexpr double kMaxNodes = 2147483647.0;
 
 std::string read_all(const fs::path& path) {
+  check_file_budget(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string(), 0, "cannot open the file for reading");
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -110,6 +112,7 @@ std::size_t checked_count(const std::array<int, 3>& dims, const std::string& fil
     total *= double(dims[std::size_t(a)]);
   }
   if (total > kMaxNodes) throw IoError(file, line, "more than 2^31 nodes", offset);
+  check_volume_budget(static_cast<std::uint64_t>(total), file);
   return std::size_t(total);
 }
 

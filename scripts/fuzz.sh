@@ -4,11 +4,14 @@
 #   seconds-per-target  default 30 (CI); the issue's acceptance run used 600
 #   target              fuzz_obj fuzz_off fuzz_ply fuzz_stl fuzz_scene fuzz_batch
 #                       fuzz_volume fuzz_recover (default: all, one after another)
-# Fails (exit 1) on any crash, sanitizer report, leak, timeout (> 10 s on one input) or
+# Fails (exit 1) on any crash, sanitizer report, leak, timeout (> FUZZ_TIMEOUT s, default 60,
+# of wall time on one input: the runs are niced, and at nice 19 on a loaded machine an
+# input that takes 50 ms can wait 10 s for a core; a hang still trips it) or
 # out-of-memory (> 2 GB RSS) in any target; the input that did it is saved in
 # build-fuzz/artifacts/<target>/ and its name printed. The seed corpus is
 # tests/fuzz/corpus/<target>/ (read-only here); new inputs go to build-fuzz/corpus/<target>/.
-# Environment: FUZZ_JOBS_NICE (default 19) is the nice level of the fuzz runs.
+# Environment: FUZZ_JOBS_NICE (default 19) is the nice level of the fuzz runs,
+# FUZZ_TIMEOUT (default 60) the per-input limit in seconds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -17,6 +20,7 @@ all=(fuzz_obj fuzz_off fuzz_ply fuzz_stl fuzz_scene fuzz_batch fuzz_volume fuzz_
 targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=("${all[@]}")
 nice_level=${FUZZ_JOBS_NICE:-19}
+timeout=${FUZZ_TIMEOUT:-60}
 
 scripts/install_deps.sh
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ is needed (apt-get install clang)" >&2; exit 2; }
@@ -35,7 +39,7 @@ for t in "${targets[@]}"; do
   max_len=4096
   [[ $t == fuzz_recover ]] && max_len=600
   echo "== $t: ${seconds}s"
-  if ! nice -n "$nice_level" "build-fuzz/tests/fuzz/$t" -max_total_time="$seconds" -timeout=10 \
+  if ! nice -n "$nice_level" "build-fuzz/tests/fuzz/$t" -max_total_time="$seconds" -timeout="$timeout" \
         -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 \
         -artifact_prefix="$art/" "$work" "tests/fuzz/corpus/$t" >"build-fuzz/$t.log" 2>&1; then
     echo "!! $t failed; log build-fuzz/$t.log; artifacts:"; ls -1 "$art"

@@ -1,10 +1,12 @@
 // whet: the command-line front end. Thin by design: subcommands (cmd_*.cpp) parse their
 // arguments and call the libraries; this file only dispatches and maps errors to exit
-// codes (0 success, 1 the job failed, 2 bad usage).
+// codes (0 success, 1 the job failed, 2 bad usage), sets the resource limits and removes
+// temporary outputs on SIGINT/SIGTERM (apps/whet/resource_guards.h).
 #include <iostream>
 #include <map>
 
 #include "apps/whet/command_registry.h"
+#include "apps/whet/resource_guards.h"
 #include "kernel/errors.h"
 
 namespace whet::app {
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
   CLI::App app{"whet — recover sharp edges on feature-insensitive sampled meshes"};
   app.set_version_flag("--version", std::string("whet ") + WHET_VERSION);
   app.require_subcommand(1);
+  whet::app::add_resource_options(app);
+  whet::app::install_signal_guards();
   for (auto& [name, adder] : whet::app::registry()) adder(app);
   try {
     app.parse(argc, argv);
