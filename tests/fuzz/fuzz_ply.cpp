@@ -1,22 +1,7 @@
 // libFuzzer target: the PLY reader (io/mesh_io.h parse_ply) on arbitrary bytes, then
 // welding, PatchComplex::from_soup and validate() on whatever it accepted.
-#include <cstdint>
-
-#include "io/mesh_io.h"
-#include "kernel/errors.h"
-#include "tests/fuzz/fuzz_support.h"
+#include "tests/fuzz/fuzz_targets.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string_view text = whet::fuzz::as_text(data, size);
-  whet::ReadInfo info;
-  whet::MeshSoup soup;
-  try {
-    soup = whet::parse_ply(text, "fuzz.ply", &info);
-  } catch (const whet::IoError&) {
-    return 0;  // a clear, documented rejection
-  }
-  (void)info;
-  whet::fuzz::check_soup_contract(soup);
-  whet::fuzz::build_and_validate(soup);
-  return 0;
+  return whet::fuzz::run_ply(data, size);
 }

@@ -7,12 +7,11 @@
 
 namespace whet::fuzz {
 
-namespace {
-[[noreturn]] void finding(const char* what) {
+void finding(const char* what) {
+  if (finding_hook) finding_hook(what);
   std::fprintf(stderr, "fuzz finding: %s\n", what);
   std::abort();
 }
-}  // namespace
 
 void check_soup_contract(const MeshSoup& soup) {
   for (const auto& p : soup.positions)

@@ -48,6 +48,11 @@ inline std::filesystem::path write_scratch(const std::string& name, std::string_
   return path;
 }
 
+/// Reports a finding: by default prints it and aborts (libFuzzer saves the input); the
+/// doctest replay (tests/fuzz_regressions_test.cpp) sets finding_hook to throw instead.
+[[noreturn]] void finding(const char* what);
+inline void (*finding_hook)(const char* what) = nullptr;
+
 /// What every reader promises about a soup it returns: finite positions, indices in
 /// range, one valid label per triangle when labelled. Aborts (a finding) otherwise.
 void check_soup_contract(const MeshSoup& soup);

@@ -1,0 +1,54 @@
+// Replays the fuzz seed corpora (tests/fuzz/corpus/<target>/) and every input a fuzz run
+// found (tests/fuzz/regressions/<target>/, see docs/hardening.md) through the bodies of the
+// libFuzzer targets, in the ordinary doctest suite: a crash, sanitizer report, unexpected
+// exception or finding fails here without clang or libFuzzer.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <vector>
+
+// The target bodies are compiled into this test (they are not part of any library).
+#include "tests/fuzz/fuzz_support.cpp"
+#include "tests/fuzz/fuzz_targets.cpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using Runner = int (*)(const std::uint8_t*, std::size_t);
+
+struct FuzzFinding : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void replay(const char* target, Runner run) {
+  whet::fuzz::finding_hook = [](const char* what) { throw FuzzFinding(what); };
+  std::size_t files = 0;
+  for (const char* kind : {"corpus", "regressions"}) {
+    const fs::path dir = fs::path(WHET_SOURCE_DIR) / "tests/fuzz" / kind / target;
+    if (!fs::is_directory(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      std::ifstream in(e.path(), std::ios::binary);
+      const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      CAPTURE(e.path().string());
+      CHECK_NOTHROW(run(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+      ++files;
+    }
+  }
+  whet::fuzz::finding_hook = nullptr;
+  CHECK(files > 0);
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: OBJ corpus and findings replay cleanly") { replay("fuzz_obj", whet::fuzz::run_obj); }
+TEST_CASE("fuzz: OFF corpus and findings replay cleanly") { replay("fuzz_off", whet::fuzz::run_off); }
+TEST_CASE("fuzz: PLY corpus and findings replay cleanly") { replay("fuzz_ply", whet::fuzz::run_ply); }
+TEST_CASE("fuzz: STL corpus and findings replay cleanly") { replay("fuzz_stl", whet::fuzz::run_stl); }
+TEST_CASE("fuzz: scene corpus and findings replay cleanly") { replay("fuzz_scene", whet::fuzz::run_scene); }
+TEST_CASE("fuzz: batch corpus and findings replay cleanly") { replay("fuzz_batch", whet::fuzz::run_batch); }
+TEST_CASE("fuzz: volume corpus and findings replay cleanly") { replay("fuzz_volume", whet::fuzz::run_volume); }
+TEST_CASE("fuzz: recover corpus and findings replay cleanly") { replay("fuzz_recover", whet::fuzz::run_recover); }
