@@ -37,10 +37,13 @@ LaplacianRelaxationReport relax_sharp_points(PatchComplex& complex,
       }
     }
   }
+  // Every pass is checked against the normals the triangles had BEFORE the relaxation:
+  // checking each pass against its own start let a triangle turn by up to 90 degrees per
+  // pass, i.e. flip over three passes (found by the hostile-mesh tests: a box with holes).
   MeshRecoveringState guard;
+  guard.record_normals(complex);
   std::vector<Vec3> target(movers.size());
   for (int pass = 0; pass < options.passes; ++pass) {
-    guard.record_normals(complex);
     for (std::size_t k = 0; k < movers.size(); ++k) {
       Vec3 c = Vec3::Zero();
       for (const PointId q : ring[k]) c += complex.position(q);

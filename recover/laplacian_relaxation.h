@@ -3,7 +3,7 @@
 // before the mesh-recovering loop the connectivity around the sharp vertices is relaxed
 // with the uniform ("umbrella") Laplacian so that VertexSharpen starts from a regular
 // mesh. Only sharp points move; no triangle is flipped (each step is shortened by binary
-// search against the normals at the start of the pass).
+// search against the normals the triangles had before the relaxation).
 #include <span>
 
 #include "kernel/patch_complex.h"

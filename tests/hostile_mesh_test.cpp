@@ -81,7 +81,9 @@ HostileResult run_hostile(const MeshSoup& soup) {
   q.threads = 1;
   h.quality = compare_quality(h.output, h.input, q, &h.input);
   REQUIRE(h.quality.input);
-  CHECK(h.quality.input->topology_kept);
+  // (compare's own topology_kept is not checked: it welds coincident points across
+  // patches first, which changes an unwelded soup's decomposition; report.topology_unchanged
+  // above is the pipeline's own, per-patch check)
   h.new_flipped = flipped_within_patches(h.output, h.input);
   h.self_intersections_in = count_self_intersections(h.input, 1);
   h.self_intersections_out = count_self_intersections(h.output, 1);
@@ -133,12 +135,15 @@ TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or 
   CHECK(h.build.orientation_cuts > 0);
 }
 
-TEST_CASE("hostile: coincident points" * doctest::may_fail()) {
+TEST_CASE("hostile: coincident points") {
   SUBCASE("an unwelded soup is warned about") {
     const HostileResult h = run_hostile(hostile::unwelded(hostile::sampled_box(8)));
     CHECK(has_warning(h.report, "unwelded"));
   }
-  SUBCASE("near-coincident points (a crack of 1e-9)") {
+}
+
+TEST_CASE("hostile: near-coincident points (a crack of 1e-9)" * doctest::may_fail()) {
+  {
     const HostileResult h = run_hostile(hostile::near_coincident(hostile::sampled_box(), 1e-9, 7));
     CHECK(has_warning(h.report, "single triangle in the whole model"));
   }
@@ -198,4 +203,32 @@ TEST_CASE("hostile: an empty mesh is a clear InvalidInput, and so is comparing i
   CHECK_THROWS_WITH_AS(recover_sharp_edges(complex), doctest::Contains("no edges"), InvalidInput);
   CHECK_THROWS_AS(compare_quality(empty, hostile::single_triangle()), InvalidInput);
   CHECK_THROWS_AS(compare_quality(hostile::single_triangle(), empty), InvalidInput);
+}
+
+TEST_CASE("hostile: Laplacian relaxation never turns a triangle over its normal before the relaxation") {
+  // Regression: each pass was checked against the normals at the start of THAT pass, so
+  // a triangle could turn a little less than 90 degrees per pass and be upside down
+  // after three (seen next to the near-zero-area slivers of this mesh).
+  PatchComplex c = PatchComplex::from_soup(hostile::with_zero_area(hostile::sampled_box(), 5, true));
+  std::vector<Vec3> before;
+  std::vector<FaceRef> faces;
+  for (PatchId i = 0; i < c.num_patches(); ++i)
+    for (FaceId f = 0; f < c.patch(i).faces_size(); ++f) {
+      const Tri t = c.face_points({i, f});
+      faces.push_back({i, f});
+      before.push_back(triangle_cross(c.position(t[0]), c.position(t[1]), c.position(t[2])));
+    }
+  const std::vector<char> all(static_cast<std::size_t>(c.points_size()), 1);
+  LaplacianRelaxationOptions o;
+  o.passes = 6;
+  o.lambda = 1.0;
+  const auto rep = relax_sharp_points(c, all, o);
+  CHECK(rep.moves > 0);
+  std::size_t flipped = 0;
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const Tri t = c.face_points(faces[k]);
+    if (triangle_cross(c.position(t[0]), c.position(t[1]), c.position(t[2])).dot(before[k]) <= 0.0) ++flipped;
+  }
+  CHECK(flipped == 0);
+  c.validate();
 }
