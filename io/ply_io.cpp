@@ -47,6 +47,28 @@ std::size_t type_size(Type t) {
 
 bool is_integer(Type t) { return t != Type::F32 && t != Type::F64; }
 
+// The range of an integer type, for ASCII values (binary ones cannot leave it).
+std::pair<std::int64_t, std::int64_t> integer_range(Type t) {
+  switch (t) {
+    case Type::I8: return {-128, 127};
+    case Type::U8: return {0, 255};
+    case Type::I16: return {-32768, 32767};
+    case Type::U16: return {0, 65535};
+    case Type::I32: return {-2147483648LL, 2147483647LL};
+    default: return {0, 4294967295LL};
+  }
+}
+
+// A colour channel (a uchar property) clamped to [0, 255] (NaN: 0) before the double ->
+// uint8 conversion, which is undefined outside that range. ASCII values are range-checked
+// by BodyReader::value already (fuzz_ply found "256" for a uchar red: UB); this keeps
+// the conversion defined whatever the reader lets through.
+std::uint8_t to_channel(double v) {
+  if (!(v > 0.0)) return 0;
+  if (!(v < 255.0)) return 255;
+  return static_cast<std::uint8_t>(v);
+}
+
 struct Property {
   std::string name;
   Type type = Type::F32;
@@ -119,6 +141,10 @@ class BodyReader {
     if (is_integer(t)) {
       std::int64_t v = 0;
       if (!parse_int(s, v)) throw IoError(name_, line(), "expected " + what + " (an integer), got " + quote_token(s));
+      const auto [lo, hi] = integer_range(t);
+      if (v < lo || v > hi)
+        throw IoError(name_, line(), "expected " + what + " in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                         "] (its declared type), got " + quote_token(s));
       return static_cast<double>(v);
     }
     double v = 0;
@@ -341,9 +367,9 @@ MeshSoup parse_ply(std::string_view data, const std::string& name, ReadInfo* inf
         for (std::size_t q = 0; q < vextra.size(); ++q)
           extras.vertex_int[q].second.push_back(clamp_int(vals[vextra[q]]));
         if (has_vrgb)
-          extras.vertex_rgb.push_back({static_cast<std::uint8_t>(vals[static_cast<std::size_t>(vrgb[0])]),
-                                       static_cast<std::uint8_t>(vals[static_cast<std::size_t>(vrgb[1])]),
-                                       static_cast<std::uint8_t>(vals[static_cast<std::size_t>(vrgb[2])])});
+          extras.vertex_rgb.push_back({to_channel(vals[static_cast<std::size_t>(vrgb[0])]),
+                                       to_channel(vals[static_cast<std::size_t>(vrgb[1])]),
+                                       to_channel(vals[static_cast<std::size_t>(vrgb[2])])});
       }
       if (is_f) {
         std::int64_t label = 0;
@@ -363,9 +389,9 @@ MeshSoup parse_ply(std::string_view data, const std::string& name, ReadInfo* inf
           for (std::size_t q = 0; q < fextra.size(); ++q)
             extras.face_int[q].second.push_back(clamp_int(vals[fextra[q]]));
           if (has_frgb)
-            extras.face_rgb.push_back({static_cast<std::uint8_t>(vals[static_cast<std::size_t>(frgb[0])]),
-                                       static_cast<std::uint8_t>(vals[static_cast<std::size_t>(frgb[1])]),
-                                       static_cast<std::uint8_t>(vals[static_cast<std::size_t>(frgb[2])])});
+            extras.face_rgb.push_back({to_channel(vals[static_cast<std::size_t>(frgb[0])]),
+                                       to_channel(vals[static_cast<std::size_t>(frgb[1])]),
+                                       to_channel(vals[static_cast<std::size_t>(frgb[2])])});
         }
       }
     }

@@ -8,7 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-release}
-scripts/build.sh "$mode"
+# Sanitizer builds skip the benchmarks (not run by CTest).
+if [[ $mode == release ]]; then scripts/build.sh "$mode"; else scripts/build.sh "$mode" whet_tests whet; fi
 dir=build
 select=()
 # The install test rebuilds the example against the installed tree: once, in release, is enough.

@@ -52,3 +52,30 @@ TEST_CASE("fuzz: scene corpus and findings replay cleanly") { replay("fuzz_scene
 TEST_CASE("fuzz: batch corpus and findings replay cleanly") { replay("fuzz_batch", whet::fuzz::run_batch); }
 TEST_CASE("fuzz: volume corpus and findings replay cleanly") { replay("fuzz_volume", whet::fuzz::run_volume); }
 TEST_CASE("fuzz: recover corpus and findings replay cleanly") { replay("fuzz_recover", whet::fuzz::run_recover); }
+
+// ---- findings turned into explicit tests ----
+
+#include "io/mesh_io.h"
+
+TEST_CASE("fuzz: an ASCII PLY uchar colour of 256 is an error naming the line (was UB: 256 -> uint8)") {
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0 255 0 0\n1 0 0 256 0 0\n0 1 0 0 0 0\n3 0 1 2\n";
+  CHECK_THROWS_WITH_AS(whet::parse_ply(ply, "c.ply"), doctest::Contains("c.ply:14: expected"), whet::IoError);
+  CHECK_THROWS_WITH_AS(whet::parse_ply(ply, "c.ply"), doctest::Contains("in [0, 255]"), whet::IoError);
+}
+
+TEST_CASE("fuzz: ASCII PLY integers outside their declared type are errors, inside they are read") {
+  auto ply = [](const std::string& type, const std::string& value) {
+    return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+           "property " + type + " flag\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+           "0 0 0 " + value + "\n1 0 0 0\n0 1 0 0\n3 0 1 2\n";
+  };
+  CHECK_NOTHROW(whet::parse_ply(ply("char", "-128"), "a.ply"));
+  CHECK_THROWS_AS(whet::parse_ply(ply("char", "-129"), "a.ply"), whet::IoError);
+  CHECK_NOTHROW(whet::parse_ply(ply("ushort", "65535"), "a.ply"));
+  CHECK_THROWS_AS(whet::parse_ply(ply("ushort", "65536"), "a.ply"), whet::IoError);
+  CHECK_THROWS_AS(whet::parse_ply(ply("uint", "-1"), "a.ply"), whet::IoError);
+  CHECK_NOTHROW(whet::parse_ply(ply("int", "-2147483648"), "a.ply"));
+}
