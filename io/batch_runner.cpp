@@ -99,6 +99,10 @@ struct sigaction g_old_int {}, g_old_term {};
 extern "C" void on_stop_signal(int sig) {
   g_stop.store(true);
   g_signal = sig;
+  // A second signal goes to the handler that was there before (whet's temporary-file
+  // cleanup, io/signal_cleanup.h, or the default action). SA_RESETHAND reset it to the
+  // default instead, so a second Ctrl-C left the temporaries of the running jobs behind.
+  sigaction(sig, sig == SIGINT ? &g_old_int : &g_old_term, nullptr);
 }
 
 }  // namespace
@@ -481,7 +485,7 @@ StopOnSignals::StopOnSignals() {
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;  // a second signal terminates as usual
+  sa.sa_flags = 0;  // the handler itself hands a second signal to the previous handler
   sigaction(SIGINT, &sa, &g_old_int);
   sigaction(SIGTERM, &sa, &g_old_term);
 }

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "io/atomic_file.h"
+#include "io/batch_runner.h"
 #include "io/mesh_io.h"
 #include "io/resource_limits.h"
 #include "io/signal_cleanup.h"
@@ -146,4 +147,27 @@ TEST_CASE("guards: whet killed by SIGTERM during a job exits by that signal with
     CHECK(fs::file_size(out) > 1000);
     CHECK(files_in(scratch.dir) == 2);
   }
+}
+
+TEST_CASE("guards: a second signal during whet batch still removes the temporaries") {
+  // Regression: StopOnSignals used SA_RESETHAND, so the second SIGINT/SIGTERM took the
+  // default action and skipped the cleanup handler installed before it.
+  whet::test::Scratch scratch("whet_guards_batch_sig");
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    whet::install_signal_cleanup();
+    whet::StopOnSignals stop;
+    whet::AtomicFile f(scratch.dir / "job.ply");
+    f.write("half of a mesh");
+    std::raise(SIGTERM);  // first: only sets the flag
+    if (!stop.flag()->load()) ::_exit(3);
+    std::raise(SIGTERM);  // second: the cleanup handler, then the default action
+    ::_exit(4);
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFSIGNALED(status));
+  if (WIFEXITED(status)) CHECK(WEXITSTATUS(status) == 0);  // shows 3 or 4 when it went wrong
+  CHECK(files_in(scratch.dir) == 0);
 }
