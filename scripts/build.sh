@@ -4,7 +4,7 @@
 #   sanitize AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/, at -O1 -g with
 #            frame pointers (asserts on): the whole suite fits in CI (Debug -O0 took 727 s
 #            of test time; see docs/hardening.md for the -O1 figure)
-#   tsan     ThreadSanitizer in build-tsan/, -O1 -g (the parallel code and the recover tests)
+#   tsan     ThreadSanitizer in build-tsan/, -O1 -g1 (the parallel code and the recover tests)
 # With targets, only those are built (default: everything). ccache is used when installed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +15,8 @@ o1=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g")
 case "$mode" in
   release) dir=build; args=(-DCMAKE_BUILD_TYPE=Release) ;;
   sanitize) dir=build-asan; args=("${o1[@]}" -DWHET_SANITIZE=ON) ;;
-  tsan) dir=build-tsan; args=("${o1[@]}" -DWHET_TSAN=ON) ;;
+  # -g1 (line tables) is enough for TSan's stack traces and compiles much faster than -g
+  tsan) dir=build-tsan; args=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DWHET_TSAN=ON) ;;
   *) echo "usage: $0 [release|sanitize|tsan] [target...]" >&2; exit 2 ;;
 esac
 command -v ccache >/dev/null && args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
