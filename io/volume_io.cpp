@@ -414,6 +414,8 @@ NpyHeader parse_npy_header(const std::string& d, const std::string& file) {
   {
     const std::string v = value_of("fortran_order");
     const auto b = v.find_first_not_of(" ");
+    // (an all-blank value: b == npos made compare() throw std::out_of_range; fuzz_volume)
+    if (b == std::string::npos) throw IoError(file, 0, ".npy header: 'fortran_order' has no value", std::int64_t(hstart));
     if (v.compare(b, 4, "True") == 0) r.fortran = true;
     else if (v.compare(b, 5, "False") == 0) r.fortran = false;
     else throw IoError(file, 0, ".npy header: 'fortran_order' is not True/False", std::int64_t(hstart));
