@@ -545,6 +545,8 @@ BatchFile load_batch(const std::filesystem::path& path) {
     std::string msg = e.what();
     if (const auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
     throw IoError(path.string(), line, "invalid JSON: " + msg);
+  } catch (const json::exception& e) {  // out_of_range for a number like 2e4444
+    throw IoError(path.string(), 0, std::string("invalid JSON: ") + e.what());
   }
   BatchFile batch = parse_batch(root, path);
   batch.content_hash = fnv1a64(text);

@@ -430,7 +430,7 @@ BatchReport read_batch_report(const std::filesystem::path& path) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 2e4444
     throw IoError(path.string(), 0, std::string("invalid JSON: ") + e.what());
   }
   try {

@@ -476,6 +476,8 @@ nlohmann::json read_json(const fs::path& path) {
     return j;
   } catch (const nlohmann::json::parse_error& e) {
     throw IoError(path.string(), 0, std::string("invalid JSON: ") + e.what(), std::int64_t(e.byte));
+  } catch (const nlohmann::json::exception& e) {  // out_of_range for 2e4444 (fuzz_volume)
+    throw IoError(path.string(), 0, std::string("invalid JSON: ") + e.what());
   }
 }
 

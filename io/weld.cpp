@@ -1,5 +1,6 @@
 #include "io/weld.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -54,9 +55,21 @@ WeldReport weld(MeshSoup& soup, const WeldOptions& options) {
   std::vector<Vec3> out;
   out.reserve(n);
 
-  const double tol = options.tolerance_rel * all_points_diagonal(soup);
+  const double diagonal = all_points_diagonal(soup);
+  // Finite coordinates can still span more than DBL_MAX (fuzz_ply: 0 * inf = NaN took the
+  // grid path and NaN reached a double -> int64 conversion, undefined).
+  if (options.tolerance_rel > 0.0 && !std::isfinite(diagonal))
+    throw InvalidInput("weld: the bounding-box diagonal overflows a double; a relative weld "
+                       "tolerance cannot be applied");
+  const double tol = options.tolerance_rel > 0.0 ? options.tolerance_rel * diagonal : 0.0;
   report.tolerance_abs = tol;
   using Key = std::array<std::int64_t, 3>;
+  // Grid cell of a coordinate, clamped so that the conversion is always defined (points
+  // within tol still land in the same or adjacent cells: clamping only merges far cells).
+  auto cell = [tol](double v) {
+    const double c = std::floor(v / tol);
+    return static_cast<std::int64_t>(std::clamp(c, -4.0e18, 4.0e18));
+  };
   if (tol <= 0.0) {
     std::unordered_map<Key, PointId, KeyHash> seen;
     seen.reserve(n);
@@ -73,9 +86,7 @@ WeldReport weld(MeshSoup& soup, const WeldOptions& options) {
     const double tol2 = tol * tol;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3& p = soup.positions[i];
-      const Key c{static_cast<std::int64_t>(std::floor(p.x() / tol)),
-                  static_cast<std::int64_t>(std::floor(p.y() / tol)),
-                  static_cast<std::int64_t>(std::floor(p.z() / tol))};
+      const Key c{cell(p.x()), cell(p.y()), cell(p.z())};
       PointId found = kInvalid;
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)

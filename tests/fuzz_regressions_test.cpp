@@ -56,6 +56,7 @@ TEST_CASE("fuzz: recover corpus and findings replay cleanly") { replay("fuzz_rec
 // ---- findings turned into explicit tests ----
 
 #include "io/mesh_io.h"
+#include "tests/cli_test_support.h"
 
 TEST_CASE("fuzz: an ASCII PLY uchar colour of 256 is an error naming the line (was UB: 256 -> uint8)") {
   const std::string ply =
@@ -78,4 +79,30 @@ TEST_CASE("fuzz: ASCII PLY integers outside their declared type are errors, insi
   CHECK_THROWS_AS(whet::parse_ply(ply("ushort", "65536"), "a.ply"), whet::IoError);
   CHECK_THROWS_AS(whet::parse_ply(ply("uint", "-1"), "a.ply"), whet::IoError);
   CHECK_NOTHROW(whet::parse_ply(ply("int", "-2147483648"), "a.ply"));
+}
+
+#include "io/batch_format.h"
+#include "io/volume_io.h"
+#include "io/weld.h"
+
+TEST_CASE("fuzz: welding points that span more than DBL_MAX (was 0 * inf = NaN -> int64, UB)") {
+  whet::MeshSoup s;
+  s.positions = {{-1.5e308, 0, 0}, {1.5e308, 0, 0}, {0, 1, 0}, {1.5e308, 0, 0}};
+  s.triangles = {{0, 1, 2}, {3, 2, 0}};
+  whet::MeshSoup exact = s;
+  const whet::WeldReport r = whet::weld(exact);  // default: exact coordinates
+  CHECK(r.output_points == 3);
+  CHECK(r.tolerance_abs == 0.0);
+  whet::MeshSoup rel = s;
+  CHECK_THROWS_WITH_AS(whet::weld(rel, whet::WeldOptions{1e-6}), doctest::Contains("diagonal overflows"),
+                       whet::InvalidInput);
+}
+
+TEST_CASE("fuzz: a JSON number that overflows (2e4444) is an IoError in volume sidecars and batch files") {
+  whet::test::Scratch scratch("whet_fuzz_json_overflow");
+  std::ofstream(scratch.dir / "v.json") << R"({"dims": [2, 2, 2], "spacing": 2e4444, "type": "uint8"})";
+  std::ofstream(scratch.dir / "v.raw") << std::string(8, '\1');
+  CHECK_THROWS_WITH_AS(whet::read_volume(scratch.dir / "v.json"), doctest::Contains("invalid JSON"), whet::IoError);
+  std::ofstream(scratch.dir / "b.json") << R"({"version": 2e4444, "jobs": []})";
+  CHECK_THROWS_WITH_AS(whet::load_batch(scratch.dir / "b.json"), doctest::Contains("invalid JSON"), whet::IoError);
 }
