@@ -1,4 +1,5 @@
 #include "io/volume_io.h"
+#include "io/resource_limits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -28,6 +29,7 @@ namespace {
 constexpr double kMaxNodes = 2147483647.0;
 
 std::string read_all(const fs::path& path) {
+  check_file_budget(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError(path.string(), 0, "cannot open the file for reading");
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -110,6 +112,7 @@ std::size_t checked_count(const std::array<int, 3>& dims, const std::string& fil
     total *= double(dims[std::size_t(a)]);
   }
   if (total > kMaxNodes) throw IoError(file, line, "more than 2^31 nodes", offset);
+  check_volume_budget(static_cast<std::uint64_t>(total), file);
   return std::size_t(total);
 }
 
@@ -411,6 +414,8 @@ NpyHeader parse_npy_header(const std::string& d, const std::string& file) {
   {
     const std::string v = value_of("fortran_order");
     const auto b = v.find_first_not_of(" ");
+    // (an all-blank value: b == npos made compare() throw std::out_of_range; fuzz_volume)
+    if (b == std::string::npos) throw IoError(file, 0, ".npy header: 'fortran_order' has no value", std::int64_t(hstart));
     if (v.compare(b, 4, "True") == 0) r.fortran = true;
     else if (v.compare(b, 5, "False") == 0) r.fortran = false;
     else throw IoError(file, 0, ".npy header: 'fortran_order' is not True/False", std::int64_t(hstart));
@@ -471,6 +476,8 @@ nlohmann::json read_json(const fs::path& path) {
     return j;
   } catch (const nlohmann::json::parse_error& e) {
     throw IoError(path.string(), 0, std::string("invalid JSON: ") + e.what(), std::int64_t(e.byte));
+  } catch (const nlohmann::json::exception& e) {  // out_of_range for 2e4444 (fuzz_volume)
+    throw IoError(path.string(), 0, std::string("invalid JSON: ") + e.what());
   }
 }
 
