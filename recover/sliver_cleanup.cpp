@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kernel/errors.h"
+#include "kernel/faces_around.h"
 #include "kernel/measures.h"
 
 namespace whet {
@@ -21,18 +22,6 @@ int constraint_rank(const PatchComplex& complex, PointId p) {
   if (k == PointKind::Boundary) r += 100;
   if (k == PointKind::Common) r += 200;
   return r;
-}
-
-// Visits every live face around point p in every patch: fn(patch, face, points).
-template <class Fn>
-void for_each_face_around(const PatchComplex& complex, PointId p, Fn&& fn) {
-  for (const VertexRef& r : complex.users(p)) {
-    const PatchMesh& m = complex.patch(r.patch);
-    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
-      const FaceId f = m.face(h);
-      if (f != kInvalid) fn(r.patch, f, m.face_points(f));
-    });
-  }
 }
 
 // True when collapsing `from` into `to` (which keeps its position) leaves every surviving
@@ -50,13 +39,15 @@ bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, do
     return local.back().second;
   };
   for (const PointId q : {from, to})
-    for_each_face_around(complex, q, [&](PatchId i, FaceId, const Tri& t) {
+    for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) {
+      const PatchId i = f.patch;
       const Vec3 cr =
           triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
       if (0.5 * cr.norm() > sliver_area) local_of(i) += cr;
     });
   bool ok = true;
-  for_each_face_around(complex, from, [&](PatchId i, FaceId, const Tri& t) {
+  for_each_face_around(complex, from, [&](FaceRef f, const Tri& t) {
+    const PatchId i = f.patch;
     if (!ok) return;
     bool has_to = false;
     for (const PointId q : t) has_to |= q == to;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "kernel/faces_around.h"
 #include "kernel/measures.h"
 #include "kernel/parallel.h"
 
@@ -58,21 +59,6 @@ void MeshRecoveringState::compact(const CompactionMaps& maps) {
     recorded_normal[i] = compact_by_map(recorded_normal[i], maps.face_map[i], Vec3::Zero().eval());
 }
 
-namespace {
-
-// Calls fn(FaceRef, Tri) for every live face around point p in every patch.
-template <class Fn>
-void for_each_face_around(const PatchComplex& complex, PointId p, Fn&& fn) {
-  for (const VertexRef& r : complex.users(p)) {
-    const PatchMesh& m = complex.patch(r.patch);
-    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
-      const FaceId f = m.face(h);
-      if (f != kInvalid) fn(FaceRef{r.patch, f}, m.face_points(f));
-    });
-  }
-}
-
-}  // namespace
 
 bool move_keeps_orientation(const PatchComplex& complex, const MeshRecoveringState& state,
                             PointId p, const Vec3& x, double min_area) {
