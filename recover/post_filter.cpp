@@ -7,6 +7,7 @@
 
 #include "kernel/errors.h"
 #include "kernel/measures.h"
+#include "kernel/parallel.h"
 #include "kernel/spatial_grid.h"
 #include "recover/hermite.h"
 
@@ -87,20 +88,24 @@ PostFilterReport post_filter_pass(PatchComplex& complex, std::span<const char> m
     if (move_mask[p] && !complex.users(static_cast<PointId>(p)).empty())
       selected.push_back(static_cast<PointId>(p));
   std::vector<Vec3> predicted(selected.size());
-  std::vector<FaceRef> faces;
-  std::vector<HermiteUnit> units;
-  for (std::size_t k = 0; k < selected.size(); ++k) {
-    const PointId p = selected[k];
-    faces.clear();
-    support_faces(complex, grid, p, radius, faces);
-    units.clear();
-    for (const FaceRef f : faces) {
-      HermiteUnit u = make_hermite_unit(complex, f);
-      u.normal = normal[static_cast<std::size_t>(f.patch)][static_cast<std::size_t>(f.face)];
-      units.push_back(u);
+  // Each prediction reads the positions before the pass and writes its own slot, so the
+  // result does not depend on the thread count.
+  parallel_for(selected.size(), options.threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<FaceRef> faces;
+    std::vector<HermiteUnit> units;
+    for (std::size_t k = begin; k < end; ++k) {
+      const PointId p = selected[k];
+      faces.clear();
+      support_faces(complex, grid, p, radius, faces);
+      units.clear();
+      for (const FaceRef f : faces) {
+        HermiteUnit u = make_hermite_unit(complex, f);
+        u.normal = normal[static_cast<std::size_t>(f.patch)][static_cast<std::size_t>(f.face)];
+        units.push_back(u);
+      }
+      predicted[k] = bilateral_predict(complex.position(p), units, options.params);
     }
-    predicted[k] = bilateral_predict(complex.position(p), units, options.params);
-  }
+  });
 
   PostFilterReport rep;
   double total = 0.0;
