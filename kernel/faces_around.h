@@ -18,3 +18,20 @@ void for_each_face_around(const PatchComplex& complex, PointId p, Fn&& fn) {
 }
 
 }  // namespace whet
+
+namespace whet {
+
+/// True when face f of m has no neighbouring face across any of its three edges (a
+/// triangle on its own, e.g. a sliver that the complex builder cut off onto a
+/// non-manifold edge). Pre-condition: f is not deleted.
+inline bool is_isolated_face(const PatchMesh& m, FaceId f) {
+  const HalfedgeId h0 = m.face_halfedge(f);
+  HalfedgeId h = h0;
+  do {
+    if (!m.is_boundary(PatchMesh::opposite(h))) return false;
+    h = m.next(h);
+  } while (h != h0);
+  return true;
+}
+
+}  // namespace whet

@@ -45,9 +45,8 @@ bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoverin
                   ? pos
                   : x[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
         const Vec3 cr = triangle_cross(c[0], c[1], c[2]);
-        const Vec3 n = state.normal(FaceRef{r.patch, f});
         if (!(0.5 * cr.norm() > min_area)) ok = false;
-        else if (!n.isZero(0.0) && !(cr.dot(n) > state.min_normal_cos * cr.norm())) ok = false;
+        else if (!state.keeps_orientation(FaceRef{r.patch, f}, cr)) ok = false;
       });
       if (!ok) return false;
     }

@@ -13,6 +13,9 @@ LaplacianRelaxationReport relax_sharp_points(PatchComplex& complex,
   if (sharp_point.size() != static_cast<std::size_t>(complex.points_size()))
     throw InvalidInput("relax_sharp_points: sharp_point has " + std::to_string(sharp_point.size()) +
                        " entries for " + std::to_string(complex.points_size()) + " points");
+  if (!(options.min_normal_cos >= 0.0 && options.min_normal_cos < 1.0))
+    throw InvalidInput("relax_sharp_points: min_normal_cos must be in [0, 1), got " +
+                       std::to_string(options.min_normal_cos));
   if (!(options.lambda > 0.0 && options.lambda <= 1.0))
     throw InvalidInput("relax_sharp_points: lambda must be in (0, 1], got " +
                        std::to_string(options.lambda));
@@ -42,6 +45,7 @@ LaplacianRelaxationReport relax_sharp_points(PatchComplex& complex,
   // pass, i.e. flip over three passes (found by the hostile-mesh tests: a box with holes).
   MeshRecoveringState guard;
   guard.record_normals(complex);
+  guard.min_normal_cos = options.min_normal_cos;
   std::vector<Vec3> target(movers.size());
   for (int pass = 0; pass < options.passes; ++pass) {
     for (std::size_t k = 0; k < movers.size(); ++k) {

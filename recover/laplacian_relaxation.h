@@ -16,6 +16,9 @@ struct LaplacianRelaxationOptions {
   double lambda = 0.5;       ///< step towards the umbrella centroid, in (0, 1]
   int bisection_steps = 8;   ///< halvings of the flip-preventing search
   double min_area = 0.0;     ///< smallest area a moved triangle may keep (model units^2)
+  /// A move is refused when it leaves a triangle whose normal has a cosine of at most
+  /// this with its normal before the relaxation (0: only true flips are refused).
+  double min_normal_cos = 0.0;
 };
 
 /// What the relaxation did.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "kernel/faces_around.h"
 #include "kernel/measures.h"
 
 namespace whet {
@@ -13,7 +14,7 @@ namespace {
 struct Origin {
   PatchId patch;
   PointId a, b, apex;  // the edge {a, b} and the third point
-  Vec3 normal;
+  Vec3 normal, input_normal;  // recorded and input normals of the triangle
   bool sharp_face;
 };
 
@@ -29,7 +30,8 @@ void remember_edge(const PatchComplex& complex, const MeshRecoveringState& state
       for (const PointId q : t)
         if (q != a && q != b) apex = q;
       const FaceRef fr{h.patch, f};
-      out.push_back({h.patch, a, b, apex, state.normal(fr), state.is_pseudo_sharp_face(complex, fr)});
+      out.push_back({h.patch, a, b, apex, state.normal(fr), state.input_normal_of(fr),
+                     state.is_pseudo_sharp_face(complex, fr)});
     }
   }
 }
@@ -52,6 +54,9 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
     for (FaceId f = 0; f < m.faces_size(); ++f) {
       if (m.is_deleted_face(f)) continue;
       const FaceRef fr{i, f};
+      // An isolated triangle (a sliver glued onto a non-manifold edge) cannot collapse
+      // the needles a split makes without vanishing: slicing would only add slivers.
+      if (is_isolated_face(m, f)) continue;
       if (state.is_pseudo_sharp_face(complex, fr) && is_cap(fr)) candidates.push_back(fr);
     }
   }
@@ -86,14 +91,17 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
       if (a == kInvalid || !((o.a == a && o.b == b) || (o.a == b && o.b == a))) continue;
       if (o.sharp_face) state.add_sharp_edge(m, o.apex);
     }
-    // Copy the recorded normals to every triangle around the new point.
-    if (state.recorded_normal.size() < static_cast<std::size_t>(complex.num_patches()))
-      state.recorded_normal.resize(static_cast<std::size_t>(complex.num_patches()));
+    // Copy the recorded and input normals to every triangle around the new point.
+    const auto patches = static_cast<std::size_t>(complex.num_patches());
+    if (state.recorded_normal.size() < patches) state.recorded_normal.resize(patches);
+    if (state.input_normal.size() < patches) state.input_normal.resize(patches);
     for (const VertexRef& r : complex.users(m)) {
       const PatchMesh& pm = complex.patch(r.patch);
       auto& normals = state.recorded_normal[static_cast<std::size_t>(r.patch)];
-      if (normals.size() < static_cast<std::size_t>(pm.faces_size()))
-        normals.resize(static_cast<std::size_t>(pm.faces_size()), Vec3::Zero());
+      auto& inputs = state.input_normal[static_cast<std::size_t>(r.patch)];
+      const auto faces = static_cast<std::size_t>(pm.faces_size());
+      if (normals.size() < faces) normals.resize(faces, Vec3::Zero());
+      if (inputs.size() < faces) inputs.resize(faces, Vec3::Zero());
       pm.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
         const FaceId nf = pm.face(h);
         if (nf == kInvalid) return;
@@ -103,6 +111,7 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
           if (!((o.a == a && o.b == b) || (o.a == b && o.b == a))) continue;
           if (nt[0] == o.apex || nt[1] == o.apex || nt[2] == o.apex) {
             normals[static_cast<std::size_t>(nf)] = o.normal;
+            inputs[static_cast<std::size_t>(nf)] = o.input_normal;
             break;
           }
         }

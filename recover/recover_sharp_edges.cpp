@@ -47,6 +47,7 @@ void check_options(const RecoverOptions& o) {
   non_negative(o.post_filter_mollification_passes, "post_filter_mollification_passes");
   non_negative(o.post_filter_passes, "post_filter_passes");
   non_negative(o.threads, "threads");
+  non_negative(o.boundary_hold_rings, "boundary_hold_rings");
   if (!(o.relaxation_lambda > 0.0 && o.relaxation_lambda <= 1.0))
     throw InvalidInput("RecoverOptions.relaxation_lambda must be in (0, 1], got " +
                        std::to_string(o.relaxation_lambda));
@@ -59,6 +60,58 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
+}
+
+// Unmarks the sharp points within `rings` edge rings of a boundary point; returns how many.
+std::size_t hold_near_boundary(const PatchComplex& complex, int rings, std::vector<char>& sharp_point) {
+  std::vector<char> near(sharp_point.size(), 0);
+  std::vector<PointId> front;
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (complex.kind(p) == PointKind::Boundary && static_cast<std::size_t>(p) < near.size()) {
+      near[static_cast<std::size_t>(p)] = 1;
+      front.push_back(p);
+    }
+  for (int ring = 0; ring < rings && !front.empty(); ++ring) {
+    std::vector<PointId> next;
+    for (const PointId p : front)
+      for (const PointId q : complex.point_neighbours(p))
+        if (static_cast<std::size_t>(q) < near.size() && !near[static_cast<std::size_t>(q)]) {
+          near[static_cast<std::size_t>(q)] = 1;
+          next.push_back(q);
+        }
+    front.swap(next);
+  }
+  std::size_t held = 0;
+  for (std::size_t p = 0; p < near.size(); ++p)
+    if (near[p] && sharp_point[p] && complex.kind(static_cast<PointId>(p)) != PointKind::Boundary) {
+      sharp_point[p] = 0;
+      ++held;
+    }
+  return held;
+}
+
+// Per point: 1 when an edge whose two triangles meet at a dihedral cosine below cos_theta
+// (or a junction of 3+ triangles) ends there.
+std::vector<char> points_on_sharp_edges(const PatchComplex& complex, double cos_theta) {
+  std::vector<char> out(static_cast<std::size_t>(complex.points_size()), 0);
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (EdgeId e = 0; e < m.edges_size(); ++e) {
+      if (m.is_deleted_edge(e)) continue;
+      const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
+      const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
+      bool sharp = complex.edge_copies(a, b).size() > 1;
+      if (!sharp && !m.is_boundary_edge(e)) {
+        auto normal = [&](FaceId f) {
+          const Tri t = m.face_points(f);
+          return triangle_normal(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+        };
+        sharp = normal(m.face(h)).dot(normal(m.face(PatchMesh::opposite(h)))) < cos_theta;
+      }
+      if (sharp) out[static_cast<std::size_t>(a)] = out[static_cast<std::size_t>(b)] = 1;
+    }
+  }
+  return out;
 }
 
 std::vector<PatchTopology> topology_of(const PatchComplex& complex) {
@@ -92,6 +145,7 @@ class Recoverer {
 
     recognize();
     const HermiteCollection field = recover_geometry_step();
+    state_.record_input_normals(complex_);
     relax();
     state_.record_normals(complex_);
     state_.min_normal_cos = options_.min_normal_cos;
@@ -162,7 +216,10 @@ class Recoverer {
   // that ends next to a vertex); the same clean-up removes them at the end.
   void final_slivers() {
     const auto t0 = Clock::now();
-    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_);
+    // The points of the recovered sharp edges stay: a sliver next to an edge collapses
+    // into the edge, never the edge into the sliver's other end.
+    const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
+    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge);
     compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("final sliver clean-up");
@@ -199,6 +256,7 @@ class Recoverer {
     state_.sharp_point = regions.sharp_point;
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const auto& e : regions.sharp_region_edges) state_.add_sharp_edge(e[0], e[1]);
+    report_.held_near_boundary = hold_near_boundary(complex_, options_.boundary_hold_rings, state_.sharp_point);
     report_.sharp_points = regions.num_sharp_points();
     report_.sharp_region_edges = regions.sharp_region_edges.size();
     for (const auto& faces : regions.sharp_region_face)

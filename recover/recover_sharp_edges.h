@@ -62,6 +62,12 @@ struct RecoverOptions {
   /// a chamfer triangle turn onto either side of an edge up to ~130 degrees of turn and
   /// refuses the folds that made self-intersections (measured: docs/decisions.md).
   double min_normal_cos = 0.4;
+  /// Sharp points within this many edge rings of an open boundary (a hole, a crack, the
+  /// rim of an open surface) are held like the keel: their filter support is cut off
+  /// by the boundary, so the prediction is biased and sharpening folds the triangles
+  /// between them and the held boundary points (measured on the hostile meshes with
+  /// holes and cracks, docs/hardening.md). 0 = only the boundary points are held.
+  int boundary_hold_rings = 2;
   /// Smallest area a moved triangle may keep, relative to ||e||^2.
   double min_area_rel = 1e-6;
   /// Move points back towards the input where the recovered surface intersects itself
@@ -118,6 +124,7 @@ struct RecoverReport {
   UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;
+  std::size_t held_near_boundary = 0;  ///< sharp points held by boundary_hold_rings
   GeometryRecoveringReport geometry;
   LaplacianRelaxationReport relaxation;
   std::vector<RecoverRoundReport> rounds;

@@ -5,32 +5,42 @@
 #include <cmath>
 #include <numbers>
 #include <queue>
+#include <span>
 #include <string>
 #include <tuple>
 #include <vector>
 
 #include "kernel/errors.h"
+#include "kernel/components.h"
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
 
 namespace whet {
 namespace {
 
-int constraint_rank(const PatchComplex& complex, PointId p) {
+// Sweeps of the collapse heap at most (each after the first only when the one before
+// collapsed something and refused something).
+constexpr int kMaxSliverSweeps = 4;
+
+int constraint_rank(const PatchComplex& complex, std::span<const char> protected_points, PointId p) {
   const PointKind k = complex.kind(p);
   int r = static_cast<int>(complex.users(p).size());
+  if (static_cast<std::size_t>(p) < protected_points.size() && protected_points[static_cast<std::size_t>(p)])
+    r += 1000;
   if (k == PointKind::Boundary) r += 100;
   if (k == PointKind::Common) r += 200;
   return r;
 }
 
 // True when collapsing `from` into `to` (which keeps its position) leaves every surviving
-// triangle around `from` with area > min_area and an orientation that agrees with its old
+// non-sliver triangle around `from` with area > min_area, and every one with an
+// orientation that agrees with its old
 // normal when the old triangle was not itself a sliver, or else with the mean normal of
 // the non-sliver triangles of its patch around the two ends (a sliver's own normal is
 // noise). Per patch, because across a junction or a sharp edge the sides disagree.
 bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, double min_area,
                        double sliver_area) {
+  // (min_area and sliver_area are those of the component of `from`)
   std::vector<std::pair<PatchId, Vec3>> local;  // per patch: summed non-sliver normals
   auto local_of = [&](PatchId i) -> Vec3& {
     for (auto& [p, n] : local)
@@ -57,8 +67,14 @@ bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, do
     const Vec3 after = triangle_cross(c[0], c[1], c[2]);
     const Vec3 before =
         triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-    const Vec3 reference = 0.5 * before.norm() > sliver_area ? before : local_of(i);
-    if (!(0.5 * after.norm() > min_area)) ok = false;
+    const bool was_sliver = !(0.5 * before.norm() > sliver_area);
+    const Vec3 reference = was_sliver ? local_of(i) : before;
+    // A surviving sliver may stay thin, as long as it does not get much thinner (its
+    // own short edge comes later in the heap); holding it to min_area would keep a
+    // cluster of slivers alive forever.
+    const double area_after = 0.5 * after.norm();
+    const bool thin_ok = was_sliver && area_after >= 0.5 * (0.5 * before.norm());
+    if (!(area_after > min_area) && !thin_ok) ok = false;
     else if (reference.squaredNorm() > 0.0 && !(after.dot(reference) > 0.0)) ok = false;
   });
   return ok;
@@ -67,7 +83,7 @@ bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, do
 // Splits every cap whose largest angle exceeds cap_min_angle_deg and whose apex is closer
 // than `limit` to its longest edge, at the apex's foot on that edge.
 void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_deg,
-                     SliverCleanupReport& rep) {
+                     std::span<const double> scale, SliverCleanupReport& rep) {
   if (cap_min_angle_deg >= 180.0) return;
   const double min_angle = cap_min_angle_deg * std::numbers::pi / 180.0;
   std::vector<FaceRef> caps;
@@ -79,12 +95,15 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
     if (!(hi > min_angle)) return false;
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
     const double height = longest > 0.0 ? 2.0 * triangle_area(a, b, c) / longest : 0.0;
-    return height < limit;
+    return height < limit * scale[static_cast<std::size_t>(t[0])];
   };
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
+    // An isolated sliver (glued onto a non-manifold edge) cannot lose its split half
+    // without vanishing, so splitting it would only double the slivers.
     for (FaceId f = 0; f < m.faces_size(); ++f)
-      if (!m.is_deleted_face(f) && is_flat_cap(FaceRef{i, f})) caps.push_back(FaceRef{i, f});
+      if (!m.is_deleted_face(f) && !is_isolated_face(m, f) && is_flat_cap(FaceRef{i, f}))
+        caps.push_back(FaceRef{i, f});
   }
   // A split changes the neighbour across the long edge, so each cap is checked again.
   for (const FaceRef f : caps) {
@@ -95,10 +114,63 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
   }
 }
 
+// Collapses every edge shorter than `limit` x scale of its component, shortest (relative
+// to that limit) first: one pass over a heap. `scale` per point: the component's mean
+// edge over the model's (at most 1), so that a small shell is measured by its own edges.
+void collapse_sweep(PatchComplex& complex, double limit, double min_area, double sliver_area,
+                    std::span<const double> scale, std::span<const char> protected_points,
+                    SliverCleanupReport& rep) {
+  auto s = [&](PointId p) { return scale[static_cast<std::size_t>(p)]; };
+  using Item = std::tuple<double, PointId, PointId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  auto length = [&](PointId a, PointId b) {
+    return (complex.position(a) - complex.position(b)).norm();
+  };
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (EdgeId e = 0; e < m.edges_size(); ++e) {
+      if (m.is_deleted_edge(e)) continue;
+      const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
+      const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
+      const double l = length(a, b) / s(a);
+      if (l < limit) heap.emplace(l, std::min(a, b), std::max(a, b));
+    }
+  }
+  rep.candidates = heap.size();
+  while (!heap.empty()) {
+    const auto [l, a, b] = heap.top();
+    heap.pop();
+    if (complex.kind(a) == PointKind::Unused || complex.kind(b) == PointKind::Unused) continue;
+    if (complex.edge_copies(a, b).empty()) continue;
+    const double sa = s(a);
+    if (!(length(a, b) < limit * sa)) continue;
+    const int ra = constraint_rank(complex, protected_points, a),
+              rb = constraint_rank(complex, protected_points, b);
+    bool topology_ok = false, done = false;
+    for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+      const int rf = from == a ? ra : rb, rt = from == a ? rb : ra;
+      if (rf > rt) continue;
+      if (!complex.is_collapse_ok(from, to)) continue;
+      topology_ok = true;
+      if (!keeps_orientation(complex, from, to, min_area * sa * sa, sliver_area * sa * sa)) continue;
+      complex.collapse(from, to, complex.position(to));
+      ++rep.collapsed;
+      for (const PointId q : complex.point_neighbours(to)) {
+        const double lq = length(to, q) / sa;
+        if (lq < limit) heap.emplace(lq, std::min(to, q), std::max(to, q));
+      }
+      done = true;
+      break;
+    }
+    if (!done) ++(topology_ok ? rep.refused_flip : rep.refused_topology);
+  }
+}
+
 }  // namespace
 
 SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
-                                     const SliverCleanupOptions& options) {
+                                     const SliverCleanupOptions& options,
+                                     std::span<const char> protected_points) {
   if (!(mean_edge > 0.0) || !std::isfinite(mean_edge))
     throw InvalidInput("collapse_slivers: mean edge length must be finite and > 0, got " +
                        std::to_string(mean_edge));
@@ -116,48 +188,30 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
   // limit is itself a sliver: its normal carries no information.
   const double sliver_area = 0.5 * limit * mean_edge;
 
-  split_flat_caps(complex, limit, options.cap_min_angle_deg, rep);
-
-  using Item = std::tuple<double, PointId, PointId>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  auto length = [&](PointId a, PointId b) {
-    return (complex.position(a) - complex.position(b)).norm();
-  };
-  for (PatchId i = 0; i < complex.num_patches(); ++i) {
-    const PatchMesh& m = complex.patch(i);
-    for (EdgeId e = 0; e < m.edges_size(); ++e) {
-      if (m.is_deleted_edge(e)) continue;
-      const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
-      const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
-      const double l = length(a, b);
-      if (l < limit) heap.emplace(l, std::min(a, b), std::max(a, b));
-    }
-  }
-  rep.candidates = heap.size();
-  while (!heap.empty()) {
-    const auto [l, a, b] = heap.top();
-    heap.pop();
-    if (complex.kind(a) == PointKind::Unused || complex.kind(b) == PointKind::Unused) continue;
-    if (complex.edge_copies(a, b).empty()) continue;
-    if (!(length(a, b) < limit)) continue;
-    const int ra = constraint_rank(complex, a), rb = constraint_rank(complex, b);
-    bool topology_ok = false, done = false;
-    for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-      const int rf = from == a ? ra : rb, rt = from == a ? rb : ra;
-      if (rf > rt) continue;
-      if (!complex.is_collapse_ok(from, to)) continue;
-      topology_ok = true;
-      if (!keeps_orientation(complex, from, to, min_area, sliver_area)) continue;
-      complex.collapse(from, to, complex.position(to));
-      ++rep.collapsed;
-      for (const PointId q : complex.point_neighbours(to)) {
-        const double lq = length(to, q);
-        if (lq < limit) heap.emplace(lq, std::min(to, q), std::max(to, q));
-      }
-      done = true;
+  // Each component measured by its own mean edge where that is shorter than the model's
+  // (a small shell next to a big one would otherwise be collapsed whole).
+  std::vector<double> scale = component_mean_edge(complex);
+  for (double& f : scale) f = f > 0.0 ? std::min(1.0, f / mean_edge) : 1.0;
+  split_flat_caps(complex, limit, options.cap_min_angle_deg, scale, rep);
+  const auto before_splits = static_cast<PointId>(scale.size());
+  scale.resize(static_cast<std::size_t>(complex.points_size()), 1.0);
+  for (PointId p = before_splits; p < complex.points_size(); ++p)  // a split point: its cap's
+    for (const PointId q : complex.point_neighbours(p)) {
+      scale[static_cast<std::size_t>(p)] = scale[static_cast<std::size_t>(q)];
       break;
     }
-    if (!done) ++(topology_ok ? rep.refused_flip : rep.refused_topology);
+
+  // A refused collapse can become possible once a neighbouring sliver has gone (the
+  // heap sees each edge in one configuration only), so the sweep repeats while it
+  // collapses something; the refusals reported are those of the last sweep.
+  for (int sweep = 0; sweep < kMaxSliverSweeps; ++sweep) {
+    SliverCleanupReport r;
+    collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, r);
+    if (sweep == 0) rep.candidates = r.candidates;
+    rep.collapsed += r.collapsed;
+    rep.refused_flip = r.refused_flip;
+    rep.refused_topology = r.refused_topology;
+    if (r.collapsed == 0 || r.refused_flip + r.refused_topology == 0) break;
   }
   return rep;
 }

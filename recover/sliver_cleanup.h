@@ -7,6 +7,7 @@
 // method leaves the non-sharp region alone). An edge shorter than a small fraction of
 // the mean edge is collapsed into its more constrained end, which keeps its position,
 // so no surviving point moves and the surface changes by at most that length.
+#include <span>
 #include <cstddef>
 
 #include "kernel/patch_complex.h"
@@ -33,14 +34,22 @@ struct SliverCleanupReport {
   std::size_t refused_flip = 0;      ///< the collapse would flip or squash a triangle
 };
 
-/// Splits the flat caps (see SliverCleanupOptions::cap_min_angle_deg), then collapses every edge shorter than options.max_edge_rel x mean_edge, shortest first,
-/// each into the end that is more constrained (common > boundary > inner; the other end
-/// is removed) when PatchComplex::is_collapse_ok allows it and no surviving triangle
-/// flips: a triangle's new normal must agree with its old one when the old triangle was
-/// not itself a sliver, and with the local surface normal (area-weighted mean over the
-/// two one-rings) always. Surviving points keep their positions. Leaves deleted elements:
+/// Splits the flat caps (see SliverCleanupOptions::cap_min_angle_deg; not isolated
+/// triangles, which could not lose the split half), then collapses every edge shorter
+/// than options.max_edge_rel x the mean edge, shortest first, each into the end that is
+/// more constrained (protected > common > boundary > inner; the other end is removed)
+/// when PatchComplex::is_collapse_ok allows it and no surviving triangle flips: a
+/// triangle's new normal must agree with its old one when the old triangle was not
+/// itself a sliver, and with the local surface normal (area-weighted mean over the two
+/// one-rings) always. The mean edge is that of the connected component where it is
+/// shorter than `mean_edge` (a small shell beside a big one is not collapsed whole).
+/// Collapses the heap refused are tried again (up to 4 sweeps) once their neighbours
+/// have changed. Surviving points keep their positions. `protected_points` (indexed by
+/// PointId; may be empty or shorter) marks points that are never removed into an
+/// unprotected one, e.g. the points of recovered sharp edges. Leaves deleted elements:
 /// call garbage_collection() afterwards. `mean_edge` in model units, > 0.
 SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
-                                     const SliverCleanupOptions& options = {});
+                                     const SliverCleanupOptions& options = {},
+                                     std::span<const char> protected_points = {});
 
 }  // namespace whet

@@ -19,19 +19,21 @@ bool MeshRecoveringState::is_pseudo_sharp_face(const PatchComplex& complex, Face
   return is_sharp_point(t[0]) && is_sharp_point(t[1]) && is_sharp_point(t[2]);
 }
 
-Vec3 MeshRecoveringState::normal(FaceRef f) const {
-  if (f.patch < 0 || static_cast<std::size_t>(f.patch) >= recorded_normal.size()) return Vec3::Zero();
-  const auto& n = recorded_normal[static_cast<std::size_t>(f.patch)];
+namespace {
+
+Vec3 face_value(const std::vector<std::vector<Vec3>>& per_patch, FaceRef f) {
+  if (f.patch < 0 || static_cast<std::size_t>(f.patch) >= per_patch.size()) return Vec3::Zero();
+  const auto& n = per_patch[static_cast<std::size_t>(f.patch)];
   if (f.face < 0 || static_cast<std::size_t>(f.face) >= n.size()) return Vec3::Zero();
   return n[static_cast<std::size_t>(f.face)];
 }
 
-void MeshRecoveringState::record_normals(const PatchComplex& complex) {
-  recorded_normal.assign(static_cast<std::size_t>(complex.num_patches()), {});
+void record_face_normals(const PatchComplex& complex, std::vector<std::vector<Vec3>>& per_patch) {
+  per_patch.assign(static_cast<std::size_t>(complex.num_patches()), {});
   const auto& x = complex.positions();
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
-    auto& out = recorded_normal[static_cast<std::size_t>(i)];
+    auto& out = per_patch[static_cast<std::size_t>(i)];
     out.assign(static_cast<std::size_t>(m.faces_size()), Vec3::Zero());
     for (FaceId f = 0; f < m.faces_size(); ++f) {
       if (m.is_deleted_face(f)) continue;
@@ -41,6 +43,28 @@ void MeshRecoveringState::record_normals(const PatchComplex& complex) {
                           x[static_cast<std::size_t>(t[2])]);
     }
   }
+}
+
+}  // namespace
+
+Vec3 MeshRecoveringState::normal(FaceRef f) const { return face_value(recorded_normal, f); }
+
+Vec3 MeshRecoveringState::input_normal_of(FaceRef f) const { return face_value(input_normal, f); }
+
+bool MeshRecoveringState::keeps_orientation(FaceRef f, const Vec3& cross) const {
+  const double len = cross.norm();
+  const Vec3 n = normal(f);
+  if (!n.isZero(0.0) && !(cross.dot(n) > min_normal_cos * len)) return false;
+  const Vec3 n0 = input_normal_of(f);
+  return n0.isZero(0.0) || cross.dot(n0) > min_input_normal_cos * len;
+}
+
+void MeshRecoveringState::record_normals(const PatchComplex& complex) {
+  record_face_normals(complex, recorded_normal);
+}
+
+void MeshRecoveringState::record_input_normals(const PatchComplex& complex) {
+  record_face_normals(complex, input_normal);
 }
 
 void MeshRecoveringState::compact(const CompactionMaps& maps) {
@@ -57,6 +81,8 @@ void MeshRecoveringState::compact(const CompactionMaps& maps) {
   sharp_edges = std::move(edges);
   for (std::size_t i = 0; i < recorded_normal.size() && i < maps.face_map.size(); ++i)
     recorded_normal[i] = compact_by_map(recorded_normal[i], maps.face_map[i], Vec3::Zero().eval());
+  for (std::size_t i = 0; i < input_normal.size() && i < maps.face_map.size(); ++i)
+    input_normal[i] = compact_by_map(input_normal[i], maps.face_map[i], Vec3::Zero().eval());
 }
 
 
@@ -70,10 +96,8 @@ bool move_keeps_orientation(const PatchComplex& complex, const MeshRecoveringSta
     const Vec3& b = t[1] == p ? x : pos[static_cast<std::size_t>(t[1])];
     const Vec3& c = t[2] == p ? x : pos[static_cast<std::size_t>(t[2])];
     const Vec3 cr = triangle_cross(a, b, c);
-    const double len = cr.norm();
-    const Vec3 n = state.normal(f);
-    if (!(0.5 * len > min_area)) ok = false;
-    else if (!n.isZero(0.0) && !(cr.dot(n) > state.min_normal_cos * len)) ok = false;
+    if (!(0.5 * cr.norm() > min_area)) ok = false;
+    else if (!state.keeps_orientation(f, cr)) ok = false;
   });
   return ok;
 }

@@ -18,16 +18,24 @@ namespace whet {
 /// The state shared by VertexSharpen, MeshSlicing and EdgeCollapse: which points are
 /// sharp, which geometric edges are sharp-region edges (Sec. 3; a face is a sharp-region
 /// triangle when its three edges are), and the recorded normal of every face
-/// ([patch][face], unit length, copied to the faces a split creates). Keyed by point
-/// ids and face ids; call compact() after PatchComplex::garbage_collection().
+/// ([patch][face], unit length, copied to the faces a split creates), and the input
+/// normal of every face (the normal before any operator moved it, also copied by
+/// splits). Keyed by point ids and face ids; call compact() after
+/// PatchComplex::garbage_collection().
 struct MeshRecoveringState {
   std::vector<char> sharp_point;
   std::unordered_set<std::uint64_t> sharp_edges;
   std::vector<std::vector<Vec3>> recorded_normal;
+  /// The normals of the input (recorded before Laplacian relaxation). A move or collapse
+  /// must also keep a positive cosine with these: the guard against the recorded normals
+  /// alone lets relaxation and sharpening add up to more than 90 degrees.
+  std::vector<std::vector<Vec3>> input_normal;
   /// A moved triangle counts as flipped when the cosine between its normal and its
   /// recorded normal is not above this (0: the paper's strict flip; larger values also
   /// refuse triangles that stand up on edge, the "fins" a sharp edge can grow).
   double min_normal_cos = 0.0;
+  /// The same bound against the input normals.
+  double min_input_normal_cos = 0.0;
 
   static std::uint64_t edge_key(PointId a, PointId b) {
     if (a > b) std::swap(a, b);
@@ -47,15 +55,23 @@ struct MeshRecoveringState {
   bool is_pseudo_sharp_face(const PatchComplex& complex, FaceRef f) const;
   /// The recorded normal of a face (zero when none was recorded).
   Vec3 normal(FaceRef f) const;
+  /// The input normal of a face (zero when none was recorded).
+  Vec3 input_normal_of(FaceRef f) const;
+  /// True when a triangle of face f whose (unnormalised) cross product is `cross` keeps
+  /// its orientation: cosine with the recorded normal above min_normal_cos and with the
+  /// input normal above 0 (a zero normal, i.e. none recorded, accepts anything).
+  bool keeps_orientation(FaceRef f, const Vec3& cross) const;
   /// Records the current unit normals of every face (after Laplacian relaxation).
   void record_normals(const PatchComplex& complex);
+  /// Records the current unit normals of every face as the input normals.
+  void record_input_normals(const PatchComplex& complex);
   /// Keeps the state aligned after garbage collection (points renumbered, faces compacted).
   void compact(const CompactionMaps& maps);
 };
 
 /// True when moving point p to x leaves every triangle around p (in every patch) with
-/// an area of at least `min_area` and a normal whose cosine with its recorded normal
-/// exceeds state.min_normal_cos (not flipped).
+/// an area of at least `min_area` and an orientation that state.keeps_orientation()
+/// accepts (not flipped against the recorded or the input normals).
 bool move_keeps_orientation(const PatchComplex& complex, const MeshRecoveringState& state,
                             PointId p, const Vec3& x, double min_area);
 

@@ -17,10 +17,13 @@ namespace whet::hostile {
 
 /// Marching cubes of the box [-0.5, 0.5]^3 rotated generically, `cells` cells along the
 /// grid's side (about 1.6 / cells apart), then scaled by `scale` and moved by `offset`.
+inline Eigen::Matrix3d box_rotation() {
+  return (Eigen::AngleAxisd(0.5, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
 inline MeshSoup sampled_box(int cells = 12, double scale = 1.0, const Vec3& offset = Vec3::Zero()) {
-  const Eigen::Matrix3d R =
-      (Eigen::AngleAxisd(0.5, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(0.3, Vec3::UnitX()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d R = box_rotation();
   ScalarGrid g;
   g.spec = grid_for_bounds(Vec3::Constant(-0.87), Vec3::Constant(0.87), cells, 2);
   g.values.resize(g.spec.num_nodes());
@@ -32,6 +35,23 @@ inline MeshSoup sampled_box(int cells = 12, double scale = 1.0, const Vec3& offs
       }
   MeshSoup s = marching_cubes(g, 0.0);
   for (auto& p : s.positions) p = p * scale + offset;
+  return s;
+}
+
+/// The exact box that sampled_box(cells, scale, offset) samples: 12 outward triangles
+/// (the ground truth for flip counts: the sampled input itself is chamfered, so a
+/// recovered edge lies where the input's nearest triangle belongs to the other face).
+inline MeshSoup exact_box(double scale = 1.0, const Vec3& offset = Vec3::Zero()) {
+  const Eigen::Matrix3d R = box_rotation();
+  MeshSoup s;
+  for (int c = 0; c < 8; ++c)
+    s.positions.push_back(scale * (R * Vec3(c & 1 ? 0.5 : -0.5, c & 2 ? 0.5 : -0.5, c & 4 ? 0.5 : -0.5)) + offset);
+  // Corner c has bit 0 = +x, bit 1 = +y, bit 2 = +z; each face as two outward triangles.
+  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& q : quads) {
+    s.triangles.push_back({q[0], q[1], q[2]});
+    s.triangles.push_back({q[0], q[2], q[3]});
+  }
   return s;
 }
 

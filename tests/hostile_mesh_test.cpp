@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <string>
+#include <tuple>
 
 #include "kernel/errors.h"
 #include "kernel/measures.h"
@@ -31,40 +32,45 @@ struct HostileResult {
   RecoverReport report;
   MeshSoup input, output;  // the built complex before and after, as soups
   QualityReport quality;   // output against input (ground truth = original = input)
-  std::size_t new_flipped = 0;        // output triangles flipped against their own patch
+  std::size_t flipped_in = 0, flipped_out = 0;  // against the truth, near-degenerate left out
+  std::size_t degenerate_in = 0, degenerate_out = 0;
   std::size_t self_intersections_in = 0, self_intersections_out = 0;
 };
-
-// The triangles of patch `label` of a labelled soup (to_soup() labels every triangle).
-MeshSoup patch_of(const MeshSoup& s, std::int32_t label) {
-  MeshSoup out;
-  out.positions = s.positions;
-  for (std::size_t t = 0; t < s.triangles.size(); ++t)
-    if (s.triangle_patch[t] == label) out.triangles.push_back(s.triangles[t]);
-  return out;
-}
-
-// Output triangles whose normal turns more than 90 degrees from the nearest input
-// triangle OF THE SAME PATCH (orientation is consistent inside a patch; across patches
-// of an inconsistently oriented input it is not, which fools the global test).
-std::size_t flipped_within_patches(const MeshSoup& output, const MeshSoup& input) {
-  std::size_t n = 0;
-  for (std::int32_t i = 0; i < static_cast<std::int32_t>(input.patches.size()); ++i) {
-    const MeshSoup in = patch_of(input, i), out = patch_of(output, i);
-    if (in.triangles.empty() || out.triangles.empty()) continue;
-    const auto f = flipped_triangles(out, in, 1);
-    n += static_cast<std::size_t>(std::count(f.begin(), f.end(), 1));
-  }
-  return n;
-}
 
 bool has_warning(const RecoverReport& r, const std::string& word) {
   return std::any_of(r.warnings.begin(), r.warnings.end(),
                      [&](const std::string& w) { return w.find(word) != std::string::npos; });
 }
 
-// Runs the whole check on one hostile soup and returns what happened.
-HostileResult run_hostile(const MeshSoup& soup) {
+// A triangle whose area is below 1e-6 of its longest edge squared has no meaningful
+// orientation (the 1e-9 slivers turn over when a corner moves by 1e-9): such triangles
+// are counted as degenerate, not as flipped. (Shape, not size: a small shell's
+// triangles are not degenerate.)
+constexpr double kDegenerateAreaRel = 1e-6;
+
+// Triangles flipped (normal more than 90 degrees from the nearest triangle of `truth`)
+// and near-degenerate triangles of `mesh`.
+std::pair<std::size_t, std::size_t> flips_and_degenerates(const MeshSoup& mesh, const MeshSoup& truth) {
+  const auto flags = flipped_triangles(mesh, truth, 1);
+  std::size_t flipped = 0, degenerate = 0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const Vec3& a = mesh.positions[static_cast<std::size_t>(tri[0])];
+    const Vec3& b = mesh.positions[static_cast<std::size_t>(tri[1])];
+    const Vec3& c = mesh.positions[static_cast<std::size_t>(tri[2])];
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    if (triangle_area(a, b, c) < kDegenerateAreaRel * longest * longest) ++degenerate;
+    else if (flags[t]) ++flipped;
+  }
+  return {flipped, degenerate};
+}
+
+// Runs the whole check on one hostile soup and returns what happened. `truth` is the
+// surface the hostile soup was made from (the exact box a sampled box samples): flips
+// are counted against it, for the input and for the output, since the chamfered input
+// itself is no reference for a recovered edge (an output triangle on one face of an
+// edge is nearest to input triangles of the other face).
+HostileResult run_hostile(const MeshSoup& soup, const MeshSoup& truth) {
   HostileResult h;
   PatchComplex complex = PatchComplex::from_soup(soup, &h.build);
   complex.validate();
@@ -84,11 +90,15 @@ HostileResult run_hostile(const MeshSoup& soup) {
   // (compare's own topology_kept is not checked: it welds coincident points across
   // patches first, which changes an unwelded soup's decomposition; report.topology_unchanged
   // above is the pipeline's own, per-patch check)
-  h.new_flipped = flipped_within_patches(h.output, h.input);
+  std::tie(h.flipped_in, h.degenerate_in) = flips_and_degenerates(h.input, truth);
+  std::tie(h.flipped_out, h.degenerate_out) = flips_and_degenerates(h.output, truth);
   h.self_intersections_in = count_self_intersections(h.input, 1);
   h.self_intersections_out = count_self_intersections(h.output, 1);
-  MESSAGE("flipped " << h.new_flipped << " self-intersections " << h.self_intersections_in << " -> " << h.self_intersections_out);
-  CHECK(h.new_flipped == 0);
+  MESSAGE("flipped " << h.flipped_in << " -> " << h.flipped_out << ", degenerate " << h.degenerate_in
+                     << " -> " << h.degenerate_out << ", self-intersections " << h.self_intersections_in
+                     << " -> " << h.self_intersections_out);
+  CHECK(h.flipped_out <= h.flipped_in);
+  CHECK(h.degenerate_out <= h.degenerate_in);
   CHECK(h.self_intersections_out <= h.self_intersections_in);
   // compare also takes the raw hostile soup (duplicates, flips, slivers and all).
   const QualityReport raw = compare_quality(soup, h.input, q);
@@ -96,10 +106,13 @@ HostileResult run_hostile(const MeshSoup& soup) {
   return h;
 }
 
+// The unit box [0,1]^3 that needle_cap_box samples, two triangles per face.
+MeshSoup unit_box() { return weld_exact(hostile::needle_cap_box(1, 1, -1.0)); }
+
 }  // namespace
 
 TEST_CASE("hostile: a clean sampled box gives no warning (the baseline)") {
-  const HostileResult h = run_hostile(hostile::sampled_box());
+  const HostileResult h = run_hostile(hostile::sampled_box(), hostile::exact_box());
   CHECK(h.report.warnings.empty());
   CHECK(h.report.sharp_points > 0);
 }
@@ -107,55 +120,55 @@ TEST_CASE("hostile: a clean sampled box gives no warning (the baseline)") {
 TEST_CASE("hostile: cap-heavy and needle-heavy boxes") {
   SUBCASE("caps") {
     MeshSoup s = hostile::needle_cap_box(6, 6, 0.01);
-    const HostileResult h = run_hostile(weld_exact(s));
+    const HostileResult h = run_hostile(weld_exact(s), unit_box());
     CHECK(has_warning(h.report, "skinny"));
   }
   SUBCASE("needles") {
     MeshSoup s = hostile::needle_cap_box(1, 24, -1.0);
-    const HostileResult h = run_hostile(weld_exact(s));
+    const HostileResult h = run_hostile(weld_exact(s), unit_box());
     CHECK(has_warning(h.report, "skinny"));
   }
 }
 
 TEST_CASE("hostile: holes and an open surface" * doctest::may_fail()) {
   SUBCASE("holes") {
-    const HostileResult h = run_hostile(hostile::with_holes(hostile::sampled_box(), 17));
+    const HostileResult h = run_hostile(hostile::with_holes(hostile::sampled_box(), 17), hostile::exact_box());
     CHECK(has_warning(h.report, "single triangle in the whole model"));
   }
   SUBCASE("open") {
-    const HostileResult h = run_hostile(hostile::clipped(hostile::sampled_box(), 0.2));
+    const HostileResult h = run_hostile(hostile::clipped(hostile::sampled_box(), 0.2), hostile::exact_box());
     CHECK(has_warning(h.report, "single triangle in the whole model"));
   }
 }
 
 TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped" * doctest::may_fail()) {
   const MeshSoup s = hostile::duplicated_and_flipped(hostile::sampled_box(), 9, 23);
-  const HostileResult h = run_hostile(s);
+  const HostileResult h = run_hostile(s, hostile::exact_box());
   CHECK(h.build.dropped_duplicate > 0);
   CHECK(h.build.orientation_cuts > 0);
 }
 
 TEST_CASE("hostile: coincident points") {
   SUBCASE("an unwelded soup is warned about") {
-    const HostileResult h = run_hostile(hostile::unwelded(hostile::sampled_box(8)));
+    const HostileResult h = run_hostile(hostile::unwelded(hostile::sampled_box(8)), hostile::exact_box());
     CHECK(has_warning(h.report, "unwelded"));
   }
 }
 
 TEST_CASE("hostile: near-coincident points (a crack of 1e-9)" * doctest::may_fail()) {
   {
-    const HostileResult h = run_hostile(hostile::near_coincident(hostile::sampled_box(), 1e-9, 7));
+    const HostileResult h = run_hostile(hostile::near_coincident(hostile::sampled_box(), 1e-9, 7), hostile::exact_box());
     CHECK(has_warning(h.report, "single triangle in the whole model"));
   }
 }
 
 TEST_CASE("hostile: zero-area and near-zero-area triangles" * doctest::may_fail()) {
   SUBCASE("exactly zero: dropped at build") {
-    const HostileResult h = run_hostile(hostile::with_zero_area(hostile::sampled_box(), 5, false));
+    const HostileResult h = run_hostile(hostile::with_zero_area(hostile::sampled_box(), 5, false), hostile::exact_box());
     CHECK(h.build.dropped_degenerate > 0);
   }
   SUBCASE("1e-9 of an edge high: kept, and nothing flips") {
-    const HostileResult h = run_hostile(hostile::with_zero_area(hostile::sampled_box(), 5, true));
+    const HostileResult h = run_hostile(hostile::with_zero_area(hostile::sampled_box(), 5, true), hostile::exact_box());
     CHECK(h.input.triangles.size() > hostile::sampled_box().triangles.size());
   }
 }
@@ -164,34 +177,36 @@ TEST_CASE("hostile: disconnected shells of very different sizes are warned about
   MeshSoup big = hostile::sampled_box(12);
   MeshSoup small = hostile::sampled_box(8, 1e-3, Vec3(3, 0, 0));
   for (auto& p : small.patches) p.name += "_small";
-  const HostileResult h = run_hostile(hostile::concatenated(big, small));
+  const HostileResult h = run_hostile(hostile::concatenated(big, small),
+                                        hostile::concatenated(hostile::exact_box(), hostile::exact_box(1e-3, Vec3(3, 0, 0))));
   CHECK(has_warning(h.report, "differ by a factor"));
 }
 
 TEST_CASE("hostile: offsets and scales") {
   SUBCASE("offset 1e6") {
-    const HostileResult h = run_hostile(hostile::sampled_box(12, 1.0, Vec3(1e6, -1e6, 1e6)));
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1.0, Vec3(1e6, -1e6, 1e6)), hostile::exact_box(1.0, Vec3(1e6, -1e6, 1e6)));
     CHECK(h.report.warnings.empty());
     CHECK(h.report.sharp_points > 0);
   }
   SUBCASE("scale 1e-6") {
-    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e-6));
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e-6), hostile::exact_box(1e-6));
     CHECK(h.report.warnings.empty());
     CHECK(h.report.sharp_points > 0);
   }
   SUBCASE("scale 1e6") {
-    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e6));
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e6), hostile::exact_box(1e6));
     CHECK(h.report.warnings.empty());
     CHECK(h.report.sharp_points > 0);
   }
   SUBCASE("scale 1e-6 at offset 1e6: rounding dominates, warned") {
-    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e-6, Vec3(1e6, 1e6, 1e6)));
+    const HostileResult h = run_hostile(hostile::sampled_box(12, 1e-6, Vec3(1e6, 1e6, 1e6)),
+                                        hostile::exact_box(1e-6, Vec3(1e6, 1e6, 1e6)));
     CHECK(has_warning(h.report, "coordinates are large"));
   }
 }
 
 TEST_CASE("hostile: a single triangle is left alone with a warning") {
-  const HostileResult h = run_hostile(hostile::single_triangle());
+  const HostileResult h = run_hostile(hostile::single_triangle(), hostile::single_triangle());
   CHECK(has_warning(h.report, "only 1 triangles"));
   CHECK(h.output.triangles.size() == 1);
 }
