@@ -1,5 +1,6 @@
 #include "recover/recover_sharp_edges.h"
 #include "recover/recover_warnings.h"
+#include "recover/scale_groups.h"
 
 #include <algorithm>
 #include <chrono>
@@ -48,6 +49,9 @@ void check_options(const RecoverOptions& o) {
   non_negative(o.post_filter_passes, "post_filter_passes");
   non_negative(o.threads, "threads");
   non_negative(o.boundary_hold_rings, "boundary_hold_rings");
+  if (!(o.scale_group_ratio == 0.0 || o.scale_group_ratio > 1.0) || !std::isfinite(o.scale_group_ratio))
+    throw InvalidInput("RecoverOptions.scale_group_ratio must be 0 (off) or > 1, got " +
+                       std::to_string(o.scale_group_ratio));
   if (!(o.relaxation_lambda > 0.0 && o.relaxation_lambda <= 1.0))
     throw InvalidInput("RecoverOptions.relaxation_lambda must be in (0, 1], got " +
                        std::to_string(o.relaxation_lambda));
@@ -387,9 +391,112 @@ class Recoverer {
   double done_steps_ = 0.0;
 };
 
+void add_timings(RecoverTimings& to, const RecoverTimings& t) {
+  to.slivers += t.slivers;
+  to.recognition += t.recognition;
+  to.geometry += t.geometry;
+  to.relaxation += t.relaxation;
+  to.sharpen += t.sharpen;
+  to.slicing += t.slicing;
+  to.collapse += t.collapse;
+  to.compaction += t.compaction;
+  to.untangle += t.untangle;
+  to.post_filter += t.post_filter;
+  to.checks += t.checks;
+}
+
+// A model whose components differ in scale: each scale group is cut out, recovered with
+// parameters from its own mean edge, and the groups are joined back (patch i stays
+// patch i). The report is that of the largest group, with the counts, times, sharp points
+// and warnings of all groups and the input / output figures of the whole model.
+RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& options,
+                                   const ScaleGroups& groups) {
+  const auto t_total = Clock::now();
+  const std::vector<PatchTopology> input_topology = topology_of(complex);
+  std::vector<std::string> warnings;
+  for (std::string w : recover_input_warnings(complex, mean_edge_length(complex))) {
+    if (w.find("differ by a factor") != std::string::npos) continue;  // handled here
+    warnings.push_back(std::move(w));
+  }
+  const double lo = groups.mean_edge.front(), hi = groups.mean_edge.back();
+  warnings.push_back("the connected components' mean edge lengths differ by a factor " +
+                     std::to_string(hi / lo) + ": recovered as " + std::to_string(groups.count()) +
+                     " groups of similar scale, each with the parameters of its own mean edge (" +
+                     std::to_string(lo) + " to " + std::to_string(hi) + ")");
+  std::vector<ScaleGroupPart> parts;
+  std::vector<RecoverReport> reports;
+  std::size_t total_faces = 0, done_faces = 0;
+  for (std::int32_t g = 0; g < groups.count(); ++g) {
+    parts.push_back(extract_scale_group(complex, groups, g));
+    total_faces += static_cast<std::size_t>(parts.back().complex.num_faces());
+  }
+  for (ScaleGroupPart& part : parts) {
+    RecoverOptions o = options;
+    const auto faces = static_cast<std::size_t>(part.complex.num_faces());
+    if (options.progress)
+      o.progress = [&, faces](const std::string& step, double f) {
+        options.progress(step, (static_cast<double>(done_faces) + f * static_cast<double>(faces)) /
+                                   static_cast<double>(total_faces));
+      };
+    reports.push_back(Recoverer(part.complex, o).run());
+    done_faces += faces;
+  }
+  std::vector<PointId> offset;
+  PatchComplex joined = join_scale_groups(complex, parts, &offset);
+  std::size_t largest = 0;
+  for (std::size_t k = 1; k < reports.size(); ++k)
+    if (reports[k].input_faces > reports[largest].input_faces) largest = k;
+  RecoverReport r = reports[largest];
+  r.mean_edge = mean_edge_length(complex);
+  r.input_points = static_cast<std::size_t>(complex.num_points());
+  r.input_faces = static_cast<std::size_t>(complex.num_faces());
+  r.input_sharp_edges = count_sharp_edges(complex, options.recognition.cos_theta);
+  r.input_topology = input_topology;
+  r.sharp_points = r.sharp_region_edges = r.sharp_region_faces = r.held_near_boundary = 0;
+  r.seconds = RecoverTimings{};
+  r.noisy = false;
+  r.sharp_point.assign(static_cast<std::size_t>(joined.points_size()), 0);
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    const RecoverReport& q = reports[k];
+    r.sharp_points += q.sharp_points;
+    r.sharp_region_edges += q.sharp_region_edges;
+    r.sharp_region_faces += q.sharp_region_faces;
+    r.held_near_boundary += q.held_near_boundary;
+    r.noisy = r.noisy || q.noisy;
+    r.post_filtered = r.post_filtered || q.post_filtered;
+    add_timings(r.seconds, q.seconds);
+    for (std::size_t p = 0; p < q.sharp_point.size(); ++p)
+      if (q.sharp_point[p]) r.sharp_point[static_cast<std::size_t>(offset[k]) + p] = 1;
+    for (const std::string& w : q.warnings) {
+      const std::string tagged = "scale group " + std::to_string(k + 1) + ": " + w;
+      if (std::find(warnings.begin(), warnings.end(), tagged) == warnings.end()) warnings.push_back(tagged);
+    }
+  }
+  complex = std::move(joined);
+  const auto t0 = Clock::now();
+  complex.validate();
+  r.valid = true;
+  r.output_topology = topology_of(complex);
+  r.topology_unchanged = same_topology(r.input_topology, r.output_topology);
+  if (!r.topology_unchanged)
+    warnings.push_back("the topology of a patch changed (a bug): do not use the result");
+  r.warnings = std::move(warnings);
+  r.output_points = static_cast<std::size_t>(complex.num_points());
+  r.output_faces = static_cast<std::size_t>(complex.num_faces());
+  r.output_sharp_edges = count_sharp_edges(complex, options.recognition.cos_theta);
+  r.seconds.checks += seconds_since(t0);
+  r.seconds.total = seconds_since(t_total);
+  return r;
+}
+
 }  // namespace
 
 RecoverReport recover_sharp_edges(PatchComplex& complex, const RecoverOptions& options) {
+  check_options(options);
+  if (options.scale_group_ratio > 1.0) {
+    const ScaleGroups groups = scale_groups(complex, options.scale_group_ratio);
+    if (groups.count() > 1) return recover_scale_groups(complex, options, groups);
+  }
   return Recoverer(complex, options).run();
 }
 

@@ -68,6 +68,10 @@ struct RecoverOptions {
   /// between them and the held boundary points (measured on the hostile meshes with
   /// holes and cracks, docs/hardening.md). 0 = only the boundary points are held.
   int boundary_hold_rings = 2;
+  /// Connected components whose mean edges differ by more than this factor are
+  /// recovered separately, each with parameters from its own mean edge
+  /// (recover/scale_groups.h); 0 = one set of parameters for the whole model.
+  double scale_group_ratio = 4.0;
   /// Smallest area a moved triangle may keep, relative to ||e||^2.
   double min_area_rel = 1e-6;
   /// Move points back towards the input where the recovered surface intersects itself
@@ -152,7 +156,9 @@ struct RecoverReport {
 /// method, see the file comment). The non-sharp region is untouched (unless the
 /// post-filter runs), no triangle is flipped against its orientation after relaxation,
 /// every patch keeps its topology, common vertices keep one position. The output is
-/// garbage-collected (point ids renumbered). Throws InvalidInput for bad options (the
+/// garbage-collected (point ids renumbered). A model whose connected components differ
+/// in scale by more than options.scale_group_ratio is recovered group by group (the
+/// complex is rebuilt from the recovered groups; patch i stays patch i). Throws InvalidInput for bad options (the
 /// message names the field) or a complex without edges; TopologyError if an invariant
 /// breaks (a bug).
 RecoverReport recover_sharp_edges(PatchComplex& complex, const RecoverOptions& options = {});

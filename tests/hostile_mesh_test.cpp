@@ -4,12 +4,13 @@
 // comparison against the input itself), and a warning where the result cannot be
 // trusted. The generators are in tests/hostile_mesh_generators.h.
 //
+// Flips are counted against the exact surface the hostile soup samples (see run_hostile).
 // Cases marked may_fail are OPEN FINDINGS (docs/hardening.md, "hostile meshes"): they run
-// and report every failed check, but do not fail the suite until recover_sharp_edges is
-// fixed: a few triangles flip or start to intersect next to holes, next to single-
-// triangle patches that from_soup cuts off (flipped faces, slivers on an edge, a crack
-// of near-coincident points), and on the small shell of a two-scale model. Remove the
-// decorator when they pass.
+// and report every failed check, but do not fail the suite: one marginal flip (91
+// degrees) at an edge of the open box; 5 more flipped triangles than the input's 36 next
+// to the single inverted triangles that from_soup cuts into patches of their own; one
+// more intersecting pair than the 38 of the 1e-9 crack. Remove the decorator when they
+// pass.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -130,15 +131,15 @@ TEST_CASE("hostile: cap-heavy and needle-heavy boxes") {
   }
 }
 
-TEST_CASE("hostile: holes and an open surface" * doctest::may_fail()) {
-  SUBCASE("holes") {
-    const HostileResult h = run_hostile(hostile::with_holes(hostile::sampled_box(), 17), hostile::exact_box());
-    CHECK(has_warning(h.report, "single triangle in the whole model"));
-  }
-  SUBCASE("open") {
-    const HostileResult h = run_hostile(hostile::clipped(hostile::sampled_box(), 0.2), hostile::exact_box());
-    CHECK(has_warning(h.report, "single triangle in the whole model"));
-  }
+TEST_CASE("hostile: holes") {
+  const HostileResult h = run_hostile(hostile::with_holes(hostile::sampled_box(), 17), hostile::exact_box());
+  CHECK(has_warning(h.report, "single triangle in the whole model"));
+  CHECK(h.report.held_near_boundary > 0);
+}
+
+TEST_CASE("hostile: an open surface" * doctest::may_fail()) {
+  const HostileResult h = run_hostile(hostile::clipped(hostile::sampled_box(), 0.2), hostile::exact_box());
+  CHECK(has_warning(h.report, "single triangle in the whole model"));
 }
 
 TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped" * doctest::may_fail()) {
@@ -162,7 +163,7 @@ TEST_CASE("hostile: near-coincident points (a crack of 1e-9)" * doctest::may_fai
   }
 }
 
-TEST_CASE("hostile: zero-area and near-zero-area triangles" * doctest::may_fail()) {
+TEST_CASE("hostile: zero-area and near-zero-area triangles") {
   SUBCASE("exactly zero: dropped at build") {
     const HostileResult h = run_hostile(hostile::with_zero_area(hostile::sampled_box(), 5, false), hostile::exact_box());
     CHECK(h.build.dropped_degenerate > 0);
@@ -173,7 +174,7 @@ TEST_CASE("hostile: zero-area and near-zero-area triangles" * doctest::may_fail(
   }
 }
 
-TEST_CASE("hostile: disconnected shells of very different sizes are warned about" * doctest::may_fail()) {
+TEST_CASE("hostile: disconnected shells of very different sizes are recovered at their own scales, with a note") {
   MeshSoup big = hostile::sampled_box(12);
   MeshSoup small = hostile::sampled_box(8, 1e-3, Vec3(3, 0, 0));
   for (auto& p : small.patches) p.name += "_small";
