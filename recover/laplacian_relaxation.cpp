@@ -34,7 +34,11 @@ LaplacianRelaxationReport relax_sharp_points(PatchComplex& complex,
       std::vector<PointId> along;
       for (const PointId q : complex.point_neighbours(p))
         if (complex.is_common(q) && complex.patches_around(q) == mine) along.push_back(q);
-      if (along.size() == 2) {
+      // A junction of three edges around one triangle (an inverted or glued-on triangle
+      // that the builder cut into a patch of its own) is no curve to smooth along:
+      // relaxing it only shrinks that triangle.
+      const bool loop_of_three = along.size() == 2 && !complex.edge_copies(along[0], along[1]).empty();
+      if (along.size() == 2 && !loop_of_three) {
         movers.push_back(p);
         ring.push_back(std::move(along));
       }

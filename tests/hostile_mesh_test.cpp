@@ -18,6 +18,7 @@
 #include <tuple>
 
 #include "kernel/errors.h"
+#include "kernel/faces_around.h"
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
@@ -247,4 +248,27 @@ TEST_CASE("hostile: Laplacian relaxation never turns a triangle over its normal 
   }
   CHECK(flipped == 0);
   c.validate();
+}
+
+TEST_CASE("hostile: relaxation leaves the corners of a triangle cut off into a patch of its own") {
+  // Regression: the three corners of an inverted triangle are common points whose junction
+  // "curve" is the triangle's own three edges; relaxing them along it shrank the triangle
+  // and dragged the surface around it over.
+  const MeshSoup s = hostile::duplicated_and_flipped(hostile::sampled_box(), 1000000, 23);
+  PatchComplex c = PatchComplex::from_soup(s);
+  std::vector<PointId> corners;  // the corners of the one-triangle pieces
+  for (PatchId i = 0; i < c.num_patches(); ++i) {
+    const PatchMesh& m = c.patch(i);
+    for (FaceId f = 0; f < m.faces_size(); ++f)
+      if (!m.is_deleted_face(f) && is_isolated_face(m, f))
+        for (const PointId p : m.face_points(f)) corners.push_back(p);
+  }
+  REQUIRE(corners.size() > 30);
+  std::vector<Vec3> before;
+  for (const PointId p : corners) before.push_back(c.position(p));
+  const std::vector<char> all(static_cast<std::size_t>(c.points_size()), 1);
+  relax_sharp_points(c, all, {});
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < corners.size(); ++k) moved += c.position(corners[k]) != before[k];
+  CHECK(moved == 0);
 }
