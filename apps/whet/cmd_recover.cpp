@@ -58,6 +58,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
+      {"boundary_hold_rings", o.boundary_hold_rings}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
@@ -71,6 +72,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
+                      {"held_near_boundary", r.held_near_boundary},
                       {"unmarked_by_area", r.recognition.unmarked_by_area},
                       {"degenerate_faces", r.recognition.degenerate_faces}};
   j["geometry_recovering"] = {{"passes", r.geometry.passes},
@@ -170,6 +172,14 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")
       ->check(CLI::Range(0.0, 0.999));
+  sub->add_option("--boundary-hold", o.boundary_hold_rings,
+                  "Hold sharp points within N edge rings of an open boundary (hole, crack, rim; "
+                  "default 2, 0 = only boundary points)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--scale-groups", o.scale_group_ratio,
+                  "Recover connected components whose mean edges differ by more than this factor "
+                  "separately, each with its own parameters (default 4, 0 = off)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--threads", o.threads,
                   "Worker threads (default 0 = all cores); the output does not depend on it")
       ->check(CLI::NonNegativeNumber);
