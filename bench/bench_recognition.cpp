@@ -9,7 +9,7 @@
 //   bench_recognition [--models-dir DIR] [--models a,b] [--cells N] [--no-baselines]
 //                     [--no-boxes] [--sigma-c X] [--sigma-s X] [--cos-theta X]
 //                     [--passes N] [--agree K] [--agree-deg D] [--prune M] [--smooth-normals R]
-//                     [--threads T]
+//                     [--threads T] [--degenerate-min DEG] [--degenerate-max DEG]
 //
 // Run from the repository root. Prints a Markdown table. "joins": for two_grooves, the
 // sharp-region edges whose ends lie on different sides of the mid-plane between the two
@@ -80,6 +80,9 @@ struct Row {
   std::string model, input;
   int tris = 0;
   CoveragePurity ours, dih, filt;
+  /// Coverage with every point marked: the ceiling of any vertex-based detector (a
+  /// grid-aligned rim sampled as a chamfer has no vertex within 1 ||e|| of the true edge).
+  double max_coverage = 0.0;
   long joins = -1;  ///< -1: not applicable
   RecognitionReport rep;
 };
@@ -110,6 +113,7 @@ Row measure(const std::string& model, const std::string& input, const MeshSoup& 
   const SharpRegions r = recognize_sharp_features(c, args.options, &row.rep);
   auto cp = [&](const std::vector<char>& mask) { return coverage_purity(c, mask, segs, 0.1 * e, 1.0 * e, 2.0 * e); };
   row.ours = cp(r.sharp_point);
+  row.max_coverage = cp(std::vector<char>(static_cast<std::size_t>(c.points_size()), 1)).coverage;
   if (args.baselines) {
     row.dih = cp(dihedral_sharp_points(c));
     FilteredDihedralOptions fo;
@@ -128,8 +132,8 @@ std::string cell(const CoveragePurity& p) {
 
 void print_row(const Row& r, bool baselines) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %s | %s | %s | %zu | %.2f / %.2f |\n", r.model.c_str(),
-                r.input.c_str(), r.tris, cell(r.ours).c_str(), baselines ? cell(r.dih).c_str() : "-",
+  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %.3f | %s | %s | %s | %zu | %.2f / %.2f |\n", r.model.c_str(),
+                r.input.c_str(), r.tris, cell(r.ours).c_str(), r.max_coverage, baselines ? cell(r.dih).c_str() : "-",
                 baselines ? cell(r.filt).c_str() : "-", r.joins < 0 ? "-" : std::to_string(r.joins).c_str(),
                 r.rep.sharp_points, r.rep.seconds_mollify, r.rep.seconds_tau);
   std::cout << buf << std::flush;
@@ -157,10 +161,12 @@ int run(int argc, char** argv) {
     else if (a == "--prune") args.options.min_sharp_neighbours = std::stoi(value());
     else if (a == "--smooth-normals") args.options.normal_smoothing_rel = std::stod(value());
     else if (a == "--threads") args.options.threads = std::stoi(value());
+    else if (a == "--degenerate-min") args.options.degenerate_min_angle_deg = std::stod(value());
+    else if (a == "--degenerate-max") args.options.degenerate_max_angle_deg = std::stod(value());
     else throw InvalidInput("unknown option " + a);
   }
-  std::cout << "| model | input | triangles | ours cov / pur | dihedral cov / pur | 30-pass cov / pur | joins | "
-               "sharp | s mollify / tau |\n|---|---|---:|---|---|---|---:|---:|---|\n";
+  std::cout << "| model | input | triangles | ours cov / pur | max cov | dihedral cov / pur | 30-pass cov / pur | "
+               "joins | sharp | s mollify / tau |\n|---|---|---:|---|---:|---|---|---:|---:|---|\n";
   const Transform t = Transform::rotation_deg(Vec3(1, 2, 3), 27.0);
   if (args.boxes) {
     struct Box { const char* name; Vec3 lo, hi; };
