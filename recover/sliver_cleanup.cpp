@@ -95,7 +95,15 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
     if (!(hi > min_angle)) return false;
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
     const double height = longest > 0.0 ? 2.0 * triangle_area(a, b, c) / longest : 0.0;
-    return height < limit * scale[static_cast<std::size_t>(t[0])];
+    // (a point made by an earlier split is past the end of `scale`: its cap's other
+    // corners are not)
+    double k = 1.0;
+    for (const PointId q : t)
+      if (static_cast<std::size_t>(q) < scale.size()) {
+        k = scale[static_cast<std::size_t>(q)];
+        break;
+      }
+    return height < limit * k;
   };
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
