@@ -4,6 +4,8 @@
 // the mesh recovering can be driven by the recovered shape while the connectivity changes.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -71,6 +73,23 @@ class HermiteCollection {
   }
 
   std::span<const HermiteUnit> units() const { return units_; }
+
+  /// Appends to `out` the indices (ascending) of the units whose center is within r of p
+  /// (the same test, |c - p|^2 < r^2, as gather()) and whose patch is in `only_patches`
+  /// (sorted; empty = every patch). A caller can keep such a list for a larger radius
+  /// and filter it again as p moves (VertexSharpen does).
+  void gather_indices(const Vec3& p, double r, std::span<const PatchId> only_patches,
+                      std::vector<std::int32_t>& out) const {
+    const std::size_t first = out.size();
+    grid_.points_within(p, r, out);
+    if (only_patches.empty()) return;
+    const auto keep = std::remove_if(
+        out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), [&](std::int32_t i) {
+          return !std::binary_search(only_patches.begin(), only_patches.end(),
+                                     units_[static_cast<std::size_t>(i)].patch);
+        });
+    out.erase(keep, out.end());
+  }
 
   /// Appends to `out` the units whose center is within r of p and whose patch is in
   /// `only_patches` (sorted; empty = every patch), in index order. `scratch` is reused.

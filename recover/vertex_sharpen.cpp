@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
@@ -111,16 +114,37 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   // and each mover moves once per pass, so all predictions of a pass can be computed in
   // parallel before the Gauss-Seidel moves; the flip-safe moves stay sequential in the
   // original order, so the result is the same as the one-thread loop bit for bit.
+  //
+  // Support sets: each mover keeps the units (of its patches) within radius + slack of
+  // an anchor position, ascending. While the mover stays within slack / 2 of its anchor,
+  // every unit within `radius` of it is in that list by the triangle inequality (with a
+  // margin of slack / 2, far above rounding), so filtering the list with the grid's own
+  // test |c - v|^2 < radius^2 gives exactly the units gather() would, in the same order.
+  // The units never move, so a list only goes stale when its own mover drifts.
+  const double slack = 0.25 * radius;
+  const double r2 = radius * radius;
+  std::vector<Vec3> anchor(movers.size());
+  std::vector<std::vector<std::int32_t>> candidates(movers.size());
+  std::vector<char> anchored(movers.size(), 0);
+  const std::span<const HermiteUnit> units = field.units();
   std::vector<Vec3> target(movers.size());
   std::vector<char> has_target(movers.size(), 0);
   for (int pass = 0; pass < options.passes; ++pass) {
     parallel_for(movers.size(), options.threads, [&](std::size_t b, std::size_t e) {
       std::vector<HermiteUnit> scratch;
-      std::vector<std::int32_t> index_scratch;
       for (std::size_t k = b; k < e; ++k) {
         const Vec3 v = complex.position(movers[k]);
+        if (!anchored[k] || !((v - anchor[k]).norm() <= 0.5 * slack)) {
+          candidates[k].clear();
+          field.gather_indices(v, radius + slack, support[k], candidates[k]);
+          anchor[k] = v;
+          anchored[k] = 1;
+        }
         scratch.clear();
-        field.gather(v, radius, support[k], scratch, index_scratch);
+        for (const std::int32_t i : candidates[k]) {
+          const HermiteUnit& u = units[static_cast<std::size_t>(i)];
+          if ((u.center - v).squaredNorm() < r2) scratch.push_back(u);
+        }
         has_target[k] = 0;
         if (scratch.empty()) continue;
         target[k] = bilateral_predict(v, scratch, options.params);
