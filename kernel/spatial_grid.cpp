@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "kernel/errors.h"
@@ -44,10 +45,6 @@ int clamp_cell(double x, double o, double w, int n) {
   return static_cast<int>(c);
 }
 
-/// SpatialGrid cell entries: face index bits, the rest flags (see spatial_grid.h).
-constexpr unsigned kItemBits = 28;
-constexpr std::uint32_t kItemMask = (1u << kItemBits) - 1u;
-
 bool patch_selected(std::span<const PatchId> only, PatchId p) {
   return only.empty() || std::binary_search(only.begin(), only.end(), p);
 }
@@ -75,38 +72,41 @@ std::array<int, 3> SpatialGrid::cell_of(const Vec3& p) const {
 
 void SpatialGrid::build(const PatchComplex& complex) {
   face_refs_.clear();
-  face_cells_.clear();
   face_boxes_.clear();
   face_tris_.clear();
   cell_start_.clear();
-  cell_items_.clear();
+  entry_face_.clear();
+  entry_box_.clear();
+  side_face_.clear();
+  side_box_.clear();
+  rho_ = {0.0, 0.0, 0.0};
   face_refs_.reserve(static_cast<std::size_t>(complex.num_faces()));
+  face_boxes_.reserve(face_refs_.capacity());
+  face_tris_.reserve(face_refs_.capacity());
   BoundingBox box;
-  std::vector<BoundingBox> face_boxes;
-  face_boxes.reserve(face_refs_.capacity());
+  const auto& x = complex.positions();
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
     for (FaceId f = 0; f < m.faces_size(); ++f) {
       if (m.is_deleted_face(f)) continue;
       const Tri t = m.face_points(f);
       BoundingBox fb;
-      for (const PointId q : t) fb.extend(complex.position(q));
+      for (const PointId q : t) fb.extend(x[static_cast<std::size_t>(q)]);
       if (!fb.min.allFinite() || !fb.max.allFinite())
         throw InvalidInput("SpatialGrid: non-finite position in patch " + std::to_string(i) +
                            " face " + std::to_string(f));
       box.extend(fb.min);
       box.extend(fb.max);
       face_refs_.push_back(FaceRef{i, f});
-      face_boxes.push_back(fb);
+      face_boxes_.push_back({fb.min.x(), fb.min.y(), fb.min.z(), fb.max.x(), fb.max.y(), fb.max.z()});
       face_tris_.push_back(t);
     }
   }
   // Cells of half the requested (query) width: a query of radius r = requested width
-  // then scans a cube of about 2.5 r instead of 3 r on a side (4^3..5^3 small cells
-  // instead of 2^3..3^3 large ones), which halves the candidates on a surface mesh.
+  // then scans a cube of about 2 (r + rho) + r / 2 on a side.
   cell_width_ = 0.5 * requested_width_;
-  if (face_refs_.size() > kItemMask)
-    throw InvalidInput("SpatialGrid: more than " + std::to_string(kItemMask) + " faces");
+  if (face_refs_.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw InvalidInput("SpatialGrid: more than 2^32 - 1 faces");
   if (face_refs_.empty()) {
     origin_ = Vec3::Zero();
     dims_ = {0, 0, 0};
@@ -120,79 +120,107 @@ void SpatialGrid::build(const PatchComplex& complex) {
   const std::size_t ncells =
       static_cast<std::size_t>(dims_[0]) * static_cast<std::size_t>(dims_[1]) *
       static_cast<std::size_t>(dims_[2]);
+  if (ncells >= std::numeric_limits<std::uint32_t>::max())
+    throw InvalidInput("SpatialGrid: too many cells");
+  const std::uint32_t kSide = std::numeric_limits<std::uint32_t>::max();
 
-  face_cells_.resize(face_refs_.size());
-  face_boxes_.resize(face_refs_.size());
-  for (std::size_t k = 0; k < face_refs_.size(); ++k)
-    face_boxes_[k] = {face_boxes[k].min.x(), face_boxes[k].min.y(), face_boxes[k].min.z(),
-                      face_boxes[k].max.x(), face_boxes[k].max.y(), face_boxes[k].max.z()};
+  // Each face goes to the cell of its box centre, unless its box is wider than twice the
+  // requested width on some axis (then to the side list); rho is the largest binned
+  // half-extent (at most the requested width, so a query spans at most 2 r + 4 cells).
+  face_cell_.resize(face_refs_.size());
   // CSR in one offsets array (no count / cursor copies, so a rebuild reuses the memory
   // of the last build): counts at c + 2, prefix sums, then the scatter moves each cell's
   // cursor cell_start_[c + 1] from its begin to its end, which is the next cell's begin.
   cell_start_.assign(ncells + 2, 0);
-  auto cell_index = [&](int x, int y, int z) {
-    return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
-  };
+  std::size_t binned = 0;
+  const double side_limit = requested_width_;
   for (std::size_t k = 0; k < face_refs_.size(); ++k) {
-    const auto lo = cell_of(face_boxes[k].min);
-    const auto hi = cell_of(face_boxes[k].max);
-    face_cells_[k] = {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]};
-    for (int z = lo[2]; z <= hi[2]; ++z)
-      for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int x = lo[0]; x <= hi[0]; ++x) ++cell_start_[cell_index(x, y, z) + 2];
+    const auto& b = face_boxes_[k];
+    const double h0 = 0.5 * (b[3] - b[0]), h1 = 0.5 * (b[4] - b[1]), h2 = 0.5 * (b[5] - b[2]);
+    if (h0 > side_limit || h1 > side_limit || h2 > side_limit) {
+      face_cell_[k] = kSide;
+      side_face_.push_back(static_cast<std::uint32_t>(k));
+      side_box_.push_back(b);
+      continue;
+    }
+    rho_[0] = std::max(rho_[0], h0);
+    rho_[1] = std::max(rho_[1], h1);
+    rho_[2] = std::max(rho_[2], h2);
+    const Vec3 centre(0.5 * (b[0] + b[3]), 0.5 * (b[1] + b[4]), 0.5 * (b[2] + b[5]));
+    const auto c = cell_of(centre);
+    const std::size_t ci = (static_cast<std::size_t>(c[2]) * dims_[1] + c[1]) * dims_[0] + c[0];
+    face_cell_[k] = static_cast<std::uint32_t>(ci);
+    ++cell_start_[ci + 2];
+    ++binned;
   }
   for (std::size_t c = 2; c < ncells + 2; ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_items_.resize(static_cast<std::size_t>(cell_start_[ncells + 1]));
+  entry_face_.resize(binned);
+  entry_box_.resize(binned);
   for (std::size_t k = 0; k < face_refs_.size(); ++k) {
-    const auto& fc = face_cells_[k];
-    for (int z = fc[2]; z <= fc[5]; ++z)
-      for (int y = fc[1]; y <= fc[4]; ++y)
-        for (int x = fc[0]; x <= fc[3]; ++x) {
-          const std::uint32_t first = (x == fc[0] ? 1u : 0u) | (y == fc[1] ? 2u : 0u) |
-                                      (z == fc[2] ? 4u : 0u);
-          cell_items_[static_cast<std::size_t>(cell_start_[cell_index(x, y, z) + 1]++)] =
-              static_cast<std::uint32_t>(k) | (first << kItemBits);
-        }
+    if (face_cell_[k] == kSide) continue;
+    const auto e = static_cast<std::size_t>(cell_start_[face_cell_[k] + 1]++);
+    entry_face_[e] = static_cast<std::uint32_t>(k);
+    entry_box_[e] = face_boxes_[k];
   }
   cell_start_.pop_back();  // now begin(c) = cell_start_[c], end(c) = cell_start_[c + 1]
 }
+
+namespace {
+
+/// Squared distance from p to the box b (min x y z, max x y z); 0 inside.
+inline double box_distance2(const std::array<double, 6>& b, const Vec3& p) {
+  const double dx = std::max(std::max(b[0] - p.x(), p.x() - b[3]), 0.0);
+  const double dy = std::max(std::max(b[1] - p.y(), p.y() - b[4]), 0.0);
+  const double dz = std::max(std::max(b[2] - p.z(), p.z() - b[5]), 0.0);
+  return dx * dx + dy * dy + dz * dz;
+}
+
+}  // namespace
 
 template <class Accept>
 void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
                         std::span<const PatchId> only_patches, Accept&& accept) const {
   if (face_refs_.empty() || !(r > 0.0) || !p.allFinite()) return;
-  // Query box in cells; a box entirely outside the grid returns nothing.
+  thread_local std::vector<std::uint32_t> hits;  // face indices; sorted at the end
+  hits.clear();
+  auto consider = [&](std::uint32_t k, const std::array<double, 6>& b) {
+    if (!patch_selected(only_patches, face_refs_[k].patch)) return;
+    if (accept(k, b)) hits.push_back(k);
+  };
+  // A face within r of p has its box within r of p, so its box centre within r + rho
+  // per axis: the cells of [p - r - rho, p + r + rho] hold every binned face that can
+  // be reported. The reach is widened far beyond any rounding of the centres, of rho and
+  // of p -+ reach (relative 1e-9 of itself plus 1e-12 of the coordinates' magnitude);
+  // the cell index floor((x - o) / w) is monotone in x in floating point.
+  bool inside = true;
+  std::array<int, 3> qlo{}, qhi{};
   for (int k = 0; k < 3; ++k) {
-    const double lo = (p[k] - r - origin_[k]) / cell_width_;
-    const double hi = (p[k] + r - origin_[k]) / cell_width_;
-    if (hi < 0.0 || lo >= static_cast<double>(dims_[static_cast<std::size_t>(k)])) return;
+    const auto ak = static_cast<std::size_t>(k);
+    const double reach = (r + rho_[ak]) * (1.0 + 1e-9) +
+                         1e-12 * (std::abs(p[k]) + std::abs(origin_[k]) + r + rho_[ak]);
+    const double lo = (p[k] - reach - origin_[k]) / cell_width_;
+    const double hi = (p[k] + reach - origin_[k]) / cell_width_;
+    if (hi < 0.0 || lo >= static_cast<double>(dims_[ak])) {
+      inside = false;
+      break;
+    }
+    qlo[ak] = clamp_cell(p[k] - reach, origin_[k], cell_width_, dims_[ak]);
+    qhi[ak] = clamp_cell(p[k] + reach, origin_[k], cell_width_, dims_[ak]);
   }
-  const Vec3 rv = Vec3::Constant(r);
-  const auto qlo = cell_of(p - rv);
-  const auto qhi = cell_of(p + rv);
-  const std::size_t first = out.size();
-  for (int z = qlo[2]; z <= qhi[2]; ++z)
-    for (int y = qlo[1]; y <= qhi[1]; ++y)
-      for (int x = qlo[0]; x <= qhi[0]; ++x) {
-        const std::size_t c = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
-        for (std::int64_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
-          const std::uint32_t entry = cell_items_[static_cast<std::size_t>(e)];
-          const std::size_t k = entry & kItemMask;
-          // Report each face once: in the first visited cell of its box, the cell
-          // (max(lo, qlo)) per axis, i.e. where the cell is the box's first or the query's.
-          const std::uint32_t first = entry >> kItemBits;
-          if (!((first & 1u) || x == qlo[0]) || !((first & 2u) || y == qlo[1]) ||
-              !((first & 4u) || z == qlo[2]))
-            continue;
-          const FaceRef f = face_refs_[k];
-          if (!patch_selected(only_patches, f.patch)) continue;
-          if (accept(k)) out.push_back(f);
-        }
+  if (inside) {
+    for (int z = qlo[2]; z <= qhi[2]; ++z)
+      for (int y = qlo[1]; y <= qhi[1]; ++y) {
+        // A row of cells along x is one contiguous run of entries.
+        const std::size_t row = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0];
+        const auto e0 = static_cast<std::size_t>(cell_start_[row + qlo[0]]);
+        const auto e1 = static_cast<std::size_t>(cell_start_[row + qhi[0] + 1]);
+        for (std::size_t e = e0; e < e1; ++e) consider(entry_face_[e], entry_box_[e]);
       }
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-            [](const FaceRef& a, const FaceRef& b) {
-              return a.patch != b.patch ? a.patch < b.patch : a.face < b.face;
-            });
+  }
+  for (std::size_t s = 0; s < side_face_.size(); ++s) consider(side_face_[s], side_box_[s]);
+  // Face indices follow (patch, face) order, so sorting them sorts the references.
+  std::sort(hits.begin(), hits.end());
+  for (const std::uint32_t k : hits) out.push_back(face_refs_[k]);
 }
 
 void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, double r,
@@ -205,17 +233,9 @@ void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, doubl
   const double reject2 = r2 * (1.0 + 1e-9);
   const double accept2 = r2 * (1.0 - 1e-9);
   const auto& x = complex.positions();
-  query(p, r, out, only_patches, [&](std::size_t k) {
+  query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>& b) {
     // The box contains the triangle: box distance >= r means face distance >= r.
-    const auto& b = face_boxes_[k];
-    double d2 = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double lo = b[static_cast<std::size_t>(i)] - p[i];
-      const double hi = p[i] - b[static_cast<std::size_t>(i) + 3];
-      const double d = std::max({lo, hi, 0.0});
-      d2 += d * d;
-    }
-    if (d2 > reject2) return false;
+    if (box_distance2(b, p) > reject2) return false;
     // A corner within r means the face is within r.
     const Tri& t = face_tris_[k];
     const Vec3& a = x[static_cast<std::size_t>(t[0])];
@@ -233,7 +253,7 @@ void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const 
                                              std::span<const PatchId> only_patches) const {
   const double r2 = r * r;
   const auto& x = complex.positions();
-  query(p, r, out, only_patches, [&](std::size_t k) {
+  query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>&) {
     const Tri& t = face_tris_[k];
     const Vec3 c = triangle_centroid(x[static_cast<std::size_t>(t[0])],
                                      x[static_cast<std::size_t>(t[1])],

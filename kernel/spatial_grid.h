@@ -1,14 +1,18 @@
 #pragma once
 // Uniform spatial grids for the range queries of the paper's Sec. 3 and 4.1: the space
 // bounding the model is cut into cubic voxels of half a requested width (the query
-// radius: sigma_c for the sharp-vertex detector, 2 sigma_c for the bilateral filter); a
-// triangle belongs to every voxel its bounding box overlaps, and a query around p visits
-// the voxels overlapping the cube [p - r, p + r] (at most 125 when r <= the requested
-// width; half-width voxels halve the candidates of a query, see docs/performance.md).
+// radius: sigma_c for the sharp-vertex detector, 2 sigma_c for the bilateral filter).
+// A triangle is stored once, in the voxel of its bounding-box centre; the grid keeps the
+// largest half-extent of the stored boxes per axis (rho), and a query around p visits
+// the voxels overlapping [p - r - rho, p + r + rho] (rows of voxels along x are one
+// contiguous run of entries). Triangles whose box is wider than twice the requested width
+// on some axis (rare on sampled meshes) are kept in a short side list that every query tests, so one
+// large face does not widen every query. See docs/performance.md.
 //
-// Storage is flat (CSR: one offset per cell, one entry per (cell, item)), queries are
-// const and allocate nothing when the output vector has capacity, so several threads may
-// query one grid at once. Results come in a deterministic order (sorted).
+// Storage is flat (CSR: one offset per cell, one entry per face, the faces' boxes stored
+// in entry order so a query reads them as a stream); queries are const and allocate
+// nothing once the output vector and a per-thread scratch have capacity, so several
+// threads may query one grid at once. Results come in a deterministic order (sorted).
 #include <array>
 #include <cstdint>
 #include <span>
@@ -43,7 +47,8 @@ class SpatialGrid {
   /// Appends to `out` every inserted face whose exact Euclidean distance to p is < r,
   /// optionally only faces of the patches listed in `only_patches` (sorted ascending;
   /// empty = all patches). Results appended are sorted by (patch, face) and unique.
-  /// Exact for any r >= 0; visits at most 125 cells when r <= 2 cell_width(). Faces are
+  /// Exact for any r >= 0; visits the cells within r + rho of p (6^3 to 7^3 of them when
+  /// r = the requested width on a sampled mesh), each face at most once. Faces are
   /// first tested against their bounding box and corners, the exact distance only when
   /// those cannot decide (same result as the exact test alone).
   /// Pre-condition: the complex is the one the grid was (re)built from, positions unchanged.
@@ -68,17 +73,18 @@ class SpatialGrid {
   double cell_width_ = 0.0;
   Vec3 origin_ = Vec3::Zero();
   std::array<int, 3> dims_{0, 0, 0};
+  std::array<double, 3> rho_{0.0, 0.0, 0.0};  ///< largest half-extent per axis of a binned box
   std::vector<std::int64_t> cell_start_;      ///< CSR offsets, size cells + 1
-  /// Per (cell, face): the index into face_refs_ in the low 28 bits, and in bits 28-30
-  /// whether the cell is the first of the face's box along x, y, z (the duplicate test
-  /// of a query needs nothing else).
-  std::vector<std::uint32_t> cell_items_;
+  std::vector<std::uint32_t> entry_face_;     ///< per entry (cell order): index into face_refs_
+  /// Per entry: the face's bounding box (min x y z, max x y z) at build time, for the
+  /// cheap distance bounds of faces_within() (no half-edge walk per candidate).
+  std::vector<std::array<double, 6>> entry_box_;
+  std::vector<std::uint32_t> side_face_;      ///< faces with a box wider than 2 requested widths, ascending
+  std::vector<std::array<double, 6>> side_box_;
   std::vector<FaceRef> face_refs_;            ///< inserted faces, sorted by (patch, face)
-  std::vector<std::array<int, 6>> face_cells_;  ///< per item: lo and hi cell of its box (build only; kept for reuse)
-  /// Per item: its bounding box (min x y z, max x y z) and corner points at build time,
-  /// for the cheap distance bounds of faces_within() (no half-edge walk per candidate).
-  std::vector<std::array<double, 6>> face_boxes_;
-  std::vector<Tri> face_tris_;
+  std::vector<Tri> face_tris_;                ///< per face: its corner points
+  std::vector<std::array<double, 6>> face_boxes_;  ///< build scratch, kept for reuse
+  std::vector<std::uint32_t> face_cell_;           ///< build scratch: cell of each face (or side)
 };
 
 /// Grid over a fixed set of points (e.g. the centers of Hermite data units, Sec. 4.2).
