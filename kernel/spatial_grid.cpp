@@ -165,18 +165,6 @@ void SpatialGrid::build(const PatchComplex& complex) {
   cell_start_.pop_back();  // now begin(c) = cell_start_[c], end(c) = cell_start_[c + 1]
 }
 
-namespace {
-
-/// Squared distance from p to the box b (min x y z, max x y z); 0 inside.
-inline double box_distance2(const std::array<double, 6>& b, const Vec3& p) {
-  const double dx = std::max(std::max(b[0] - p.x(), p.x() - b[3]), 0.0);
-  const double dy = std::max(std::max(b[1] - p.y(), p.y() - b[4]), 0.0);
-  const double dz = std::max(std::max(b[2] - p.z(), p.z() - b[5]), 0.0);
-  return dx * dx + dy * dy + dz * dz;
-}
-
-}  // namespace
-
 template <class Accept>
 void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
                         std::span<const PatchId> only_patches, Accept&& accept) const {
@@ -226,25 +214,14 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
 void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, double r,
                                std::vector<FaceRef>& out,
                                std::span<const PatchId> only_patches) const {
-  // Cheap bounds first, the exact distance only when they cannot decide. The margins
-  // (relative 1e-9 on r^2) keep every decision the bounds take equal to the exact test's
-  // even with rounding, so the result is the same set as testing every candidate exactly.
-  const double r2 = r * r;
-  const double reject2 = r2 * (1.0 + 1e-9);
-  const double accept2 = r2 * (1.0 - 1e-9);
+  // Cheap bounds first, the exact distance only when they cannot decide
+  // (triangle_within(), the same set as testing every candidate exactly).
   const auto& x = complex.positions();
   query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>& b) {
-    // The box contains the triangle: box distance >= r means face distance >= r.
-    if (box_distance2(b, p) > reject2) return false;
-    // A corner within r means the face is within r.
+    if (box_rejects(b, p, r)) return false;  // before loading the corners
     const Tri& t = face_tris_[k];
-    const Vec3& a = x[static_cast<std::size_t>(t[0])];
-    const Vec3& bb = x[static_cast<std::size_t>(t[1])];
-    const Vec3& c = x[static_cast<std::size_t>(t[2])];
-    if ((a - p).squaredNorm() < accept2 || (bb - p).squaredNorm() < accept2 ||
-        (c - p).squaredNorm() < accept2)
-      return true;
-    return point_triangle_distance(p, a, bb, c) < r;
+    return triangle_within(p, r, b, x[static_cast<std::size_t>(t[0])],
+                           x[static_cast<std::size_t>(t[1])], x[static_cast<std::size_t>(t[2])]);
   });
 }
 

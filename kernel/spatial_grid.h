@@ -13,16 +13,55 @@
 // in entry order so a query reads them as a stream); queries are const and allocate
 // nothing once the output vector and a per-thread scratch have capacity, so several
 // threads may query one grid at once. Results come in a deterministic order (sorted).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include "kernel/measures.h"
 #include "kernel/types.h"
 
 namespace whet {
 
 class PatchComplex;
+
+/// Squared distance from p to the box b (min x y z, max x y z); 0 inside.
+inline double box_distance2(const std::array<double, 6>& b, const Vec3& p) {
+  const double dx = std::max(std::max(b[0] - p.x(), p.x() - b[3]), 0.0);
+  const double dy = std::max(std::max(b[1] - p.y(), p.y() - b[4]), 0.0);
+  const double dz = std::max(std::max(b[2] - p.z(), p.z() - b[5]), 0.0);
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/// The first test of triangle_within(): the box (which contains the triangle) is
+/// farther than r from p, so the triangle is (margin: a relative 1e-9 on r^2).
+inline bool box_rejects(const std::array<double, 6>& box, const Vec3& p, double r) {
+  return box_distance2(box, p) > r * r * (1.0 + 1e-9);
+}
+
+/// The bounding box (min x y z, max x y z) of triangle abc, as the grid stores it.
+inline std::array<double, 6> triangle_box(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return {std::min(std::min(a.x(), b.x()), c.x()), std::min(std::min(a.y(), b.y()), c.y()),
+          std::min(std::min(a.z(), b.z()), c.z()), std::max(std::max(a.x(), b.x()), c.x()),
+          std::max(std::max(a.y(), b.y()), c.y()), std::max(std::max(a.z(), b.z()), c.z())};
+}
+
+/// The decision SpatialGrid::faces_within() takes for one candidate triangle abc with
+/// bounding box `box` (triangle_box()): is its exact distance to p < r? The box and the
+/// corners decide first (margins of a relative 1e-9 on r^2 keep those decisions equal to
+/// the exact test's under rounding), point_triangle_distance() only when they cannot.
+/// Exposed so that a caller filtering a kept candidate list decides as the grid would.
+inline bool triangle_within(const Vec3& p, double r, const std::array<double, 6>& box,
+                            const Vec3& a, const Vec3& b, const Vec3& c) {
+  if (box_rejects(box, p, r)) return false;
+  // A corner within r means the face is within r.
+  const double accept2 = r * r * (1.0 - 1e-9);
+  if ((a - p).squaredNorm() < accept2 || (b - p).squaredNorm() < accept2 ||
+      (c - p).squaredNorm() < accept2)
+    return true;
+  return point_triangle_distance(p, a, b, c) < r;
+}
 
 /// Grid over the live triangles of a PatchComplex.
 class SpatialGrid {

@@ -348,29 +348,35 @@ bool same_topology(const std::vector<PatchTopology>& a, const std::vector<PatchT
 }
 
 std::size_t count_sharp_edges(const PatchComplex& complex, double cos_theta) {
-  std::unordered_map<std::uint64_t, std::vector<Vec3>> normals;
+  // One (edge key, face) record per face side, sorted by key: the faces of an edge are
+  // then adjacent (no hash map of vectors; the count is the same).
+  std::vector<Vec3> normal;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> sides;
+  normal.reserve(static_cast<std::size_t>(complex.num_faces()));
+  sides.reserve(3 * static_cast<std::size_t>(complex.num_faces()));
   const auto& x = complex.positions();
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
     for (FaceId f = 0; f < m.faces_size(); ++f) {
       if (m.is_deleted_face(f)) continue;
       const Tri t = m.face_points(f);
-      const Vec3 n = triangle_normal(x[static_cast<std::size_t>(t[0])], x[static_cast<std::size_t>(t[1])],
-                                     x[static_cast<std::size_t>(t[2])]);
+      const auto face = static_cast<std::uint32_t>(normal.size());
+      normal.push_back(triangle_normal(x[static_cast<std::size_t>(t[0])], x[static_cast<std::size_t>(t[1])],
+                                       x[static_cast<std::size_t>(t[2])]));
       for (int k = 0; k < 3; ++k)
-        normals[MeshRecoveringState::edge_key(t[static_cast<std::size_t>(k)],
-                                              t[static_cast<std::size_t>((k + 1) % 3)])]
-            .push_back(n);
+        sides.emplace_back(MeshRecoveringState::edge_key(t[static_cast<std::size_t>(k)],
+                                                         t[static_cast<std::size_t>((k + 1) % 3)]),
+                           face);
     }
   }
+  std::sort(sides.begin(), sides.end());
   std::size_t count = 0;
-  for (const auto& [key, ns] : normals) {
-    if (ns.size() < 2) continue;
-    if (ns.size() >= 3) {
-      ++count;
-      continue;
-    }
-    if (ns[0].dot(ns[1]) < cos_theta) ++count;
+  for (std::size_t b = 0; b < sides.size();) {
+    std::size_t e = b + 1;
+    while (e < sides.size() && sides[e].first == sides[b].first) ++e;
+    if (e - b >= 3) ++count;  // non-manifold
+    else if (e - b == 2 && normal[sides[b].second].dot(normal[sides[b + 1].second]) < cos_theta) ++count;
+    b = e;
   }
   return count;
 }
