@@ -220,8 +220,8 @@ void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, doubl
   query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>& b) {
     if (box_rejects(b, p, r)) return false;  // before loading the corners
     const Tri& t = face_tris_[k];
-    return triangle_within(p, r, b, x[static_cast<std::size_t>(t[0])],
-                           x[static_cast<std::size_t>(t[1])], x[static_cast<std::size_t>(t[2])]);
+    return triangle_within_unboxed(p, r, x[static_cast<std::size_t>(t[0])],
+                                   x[static_cast<std::size_t>(t[1])], x[static_cast<std::size_t>(t[2])]);
   });
 }
 

@@ -47,6 +47,17 @@ inline std::array<double, 6> triangle_box(const Vec3& a, const Vec3& b, const Ve
           std::max(std::max(a.y(), b.y()), c.y()), std::max(std::max(a.z(), b.z()), c.z())};
 }
 
+/// The second part of triangle_within(), for a triangle whose box box_rejects() kept: a
+/// corner within r (margin: a relative 1e-9 on r^2) means yes, else the exact distance.
+inline bool triangle_within_unboxed(const Vec3& p, double r, const Vec3& a, const Vec3& b,
+                                    const Vec3& c) {
+  const double accept2 = r * r * (1.0 - 1e-9);
+  if ((a - p).squaredNorm() < accept2 || (b - p).squaredNorm() < accept2 ||
+      (c - p).squaredNorm() < accept2)
+    return true;
+  return point_triangle_distance(p, a, b, c) < r;
+}
+
 /// The decision SpatialGrid::faces_within() takes for one candidate triangle abc with
 /// bounding box `box` (triangle_box()): is its exact distance to p < r? The box and the
 /// corners decide first (margins of a relative 1e-9 on r^2 keep those decisions equal to
@@ -54,13 +65,7 @@ inline std::array<double, 6> triangle_box(const Vec3& a, const Vec3& b, const Ve
 /// Exposed so that a caller filtering a kept candidate list decides as the grid would.
 inline bool triangle_within(const Vec3& p, double r, const std::array<double, 6>& box,
                             const Vec3& a, const Vec3& b, const Vec3& c) {
-  if (box_rejects(box, p, r)) return false;
-  // A corner within r means the face is within r.
-  const double accept2 = r * r * (1.0 - 1e-9);
-  if ((a - p).squaredNorm() < accept2 || (b - p).squaredNorm() < accept2 ||
-      (c - p).squaredNorm() < accept2)
-    return true;
-  return point_triangle_distance(p, a, b, c) < r;
+  return !box_rejects(box, p, r) && triangle_within_unboxed(p, r, a, b, c);
 }
 
 /// Grid over the live triangles of a PatchComplex.
