@@ -121,7 +121,9 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   // margin of slack / 2, far above rounding), so filtering the list with the grid's own
   // test |c - v|^2 < radius^2 gives exactly the units gather() would, in the same order.
   // The units never move, so a list only goes stale when its own mover drifts.
-  const double slack = 0.25 * radius;
+  // Slack 0.12 radius: vertex_sharpen at 10k triangles, callgrind: 0.06 -> 676 M
+  // instructions, 0.12 -> 650 M, 0.25 -> 664 M, 0.4 -> 706 M.
+  const double slack = 0.12 * radius;
   const double r2 = radius * radius;
   std::vector<Vec3> anchor(movers.size());
   std::vector<std::vector<std::int32_t>> candidates(movers.size());
