@@ -2,11 +2,14 @@
 #include "recover/untangle.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
+#include "kernel/bvh.h"
 #include "kernel/mesh_soup.h"
-#include "kernel/quality_metrics.h"
+#include "kernel/parallel.h"
+#include "kernel/triangle_intersection.h"
 
 namespace whet {
 namespace {
@@ -24,11 +27,122 @@ MeshSoup soup_by_point_id(const PatchComplex& complex) {
   return soup;
 }
 
-std::vector<std::pair<FaceId, FaceId>> intersecting_pairs(const MeshSoup& soup, int threads) {
-  std::vector<std::pair<FaceId, FaceId>> pairs;
-  count_self_intersections(soup, static_cast<unsigned>(std::max(1, threads)), &pairs);
-  return pairs;
-}
+using Pair = std::pair<FaceId, FaceId>;
+
+// The intersecting pairs with at least one "moved" triangle (one with a point away from
+// its reference: only those can be untangled), found incrementally. The tree is built
+// once over the boxes at the start; the triangles around points moved since (dirty) are
+// left out of it and tested directly against every query, with their current boxes.
+class PairFinder {
+ public:
+  PairFinder(const MeshSoup& soup, std::vector<char> moved_point, int threads)
+      : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads) {
+    const std::size_t n = soup_.triangles.size();
+    std::vector<Aabb> boxes(n);
+    degenerate_.assign(n, 0);
+    for (std::size_t f = 0; f < n; ++f) {
+      degenerate_[f] = is_degenerate(static_cast<FaceId>(f));
+      if (!degenerate_[f]) boxes[f] = box(static_cast<FaceId>(f));
+    }
+    tree_ = AabbTree(std::move(boxes));
+    dirty_.assign(n, 0);
+    faces_of_point_.assign(soup_.positions.size(), {});
+    for (std::size_t f = 0; f < n; ++f)
+      for (const PointId p : soup_.triangles[f])
+        faces_of_point_[static_cast<std::size_t>(p)].push_back(static_cast<FaceId>(f));
+  }
+
+  // Every pair with a moved triangle, sorted (i < j).
+  std::vector<Pair> all_pairs() {
+    std::vector<FaceId> faces;
+    for (std::size_t f = 0; f < soup_.triangles.size(); ++f)
+      if (is_moved(static_cast<FaceId>(f))) faces.push_back(static_cast<FaceId>(f));
+    return pairs_of(faces);
+  }
+
+  // After the points in `points` moved (soup positions updated): the pairs updated.
+  std::vector<Pair> update(const std::vector<PointId>& points, const std::vector<Pair>& pairs) {
+    std::vector<FaceId> touched;
+    for (const PointId p : points)
+      for (const FaceId f : faces_of_point_[static_cast<std::size_t>(p)]) touched.push_back(f);
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (const FaceId f : touched) {
+      if (!dirty_[static_cast<std::size_t>(f)]) dirty_list_.push_back(f);
+      dirty_[static_cast<std::size_t>(f)] = 1;
+      degenerate_[static_cast<std::size_t>(f)] = is_degenerate(f);
+    }
+    auto is_touched = [&](FaceId f) { return std::binary_search(touched.begin(), touched.end(), f); };
+    std::vector<Pair> out;
+    for (const Pair& q : pairs)
+      if (!is_touched(q.first) && !is_touched(q.second)) out.push_back(q);
+    const std::vector<Pair> fresh = pairs_of(touched);
+    out.insert(out.end(), fresh.begin(), fresh.end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+ private:
+  const Vec3& pos(PointId p) const { return soup_.positions[static_cast<std::size_t>(p)]; }
+  bool is_degenerate(FaceId f) const {
+    const Tri& t = soup_.triangles[static_cast<std::size_t>(f)];
+    return is_degenerate_triangle(pos(t[0]), pos(t[1]), pos(t[2]));
+  }
+  Aabb box(FaceId f) const {
+    Aabb b;
+    for (const PointId p : soup_.triangles[static_cast<std::size_t>(f)]) b.extend(pos(p));
+    return b;
+  }
+  bool is_moved(FaceId f) const {
+    for (const PointId p : soup_.triangles[static_cast<std::size_t>(f)])
+      if (moved_point_[static_cast<std::size_t>(p)]) return true;
+    return false;
+  }
+  // Triangles that share a point are never counted (count_self_intersections' rule).
+  bool intersect(FaceId a, FaceId b) const {
+    const Tri& ta = soup_.triangles[static_cast<std::size_t>(a)];
+    const Tri& tb = soup_.triangles[static_cast<std::size_t>(b)];
+    for (const PointId x : ta)
+      for (const PointId y : tb)
+        if (x == y) return false;
+    return triangles_intersect({pos(ta[0]), pos(ta[1]), pos(ta[2])}, {pos(tb[0]), pos(tb[1]), pos(tb[2])});
+  }
+
+  // The pairs (i < j) that the faces in `faces` (sorted) make with any other face.
+  std::vector<Pair> pairs_of(const std::vector<FaceId>& faces) const {
+    std::vector<std::vector<Pair>> hits(faces.size());
+    parallel_for(faces.size(), threads_, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
+        const FaceId a = faces[k];
+        if (degenerate_[static_cast<std::size_t>(a)]) continue;
+        const Aabb qa = box(a);
+        auto consider = [&](FaceId b) {
+          if (b == a || degenerate_[static_cast<std::size_t>(b)]) return;
+          if (intersect(a, b)) hits[k].push_back({std::min(a, b), std::max(a, b)});
+        };
+        tree_.for_each_overlap(qa, [&](std::int32_t b) {
+          if (!dirty_[static_cast<std::size_t>(b)]) consider(b);  // a dirty box is stale
+        });
+        for (const FaceId b : dirty_list_)
+          if (box(b).overlaps(qa)) consider(b);
+      }
+    });
+    std::vector<Pair> out;
+    for (const auto& h : hits) out.insert(out.end(), h.begin(), h.end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  const MeshSoup& soup_;
+  std::vector<char> moved_point_;
+  int threads_;
+  AabbTree tree_;
+  std::vector<char> degenerate_, dirty_;
+  std::vector<FaceId> dirty_list_;
+  std::vector<std::vector<FaceId>> faces_of_point_;
+};
 
 }  // namespace
 
@@ -41,7 +155,10 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
     return k < reference.size() && reference[k].allFinite() && reference[k] != complex.position(p);
   };
   MeshSoup soup = soup_by_point_id(complex);
-  auto pairs = intersecting_pairs(soup, options.threads);
+  std::vector<char> moved(soup.positions.size(), 0);
+  for (PointId p = 0; p < complex.points_size(); ++p) moved[static_cast<std::size_t>(p)] = has_reference(p);
+  PairFinder finder(soup, std::move(moved), options.threads);
+  auto pairs = finder.all_pairs();
   rep.pairs_before = pairs.size();
   for (int round = 0; round < options.rounds && !pairs.empty(); ++round) {
     std::vector<PointId> points;
@@ -53,17 +170,17 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
     points.erase(std::unique(points.begin(), points.end()), points.end());
     if (points.empty()) break;
     // In point order, each half way back when that flips nothing (Gauss-Seidel).
-    bool moved = false;
+    std::vector<PointId> moved_now;
     for (const PointId p : points) {
       const Vec3 x = 0.5 * (complex.position(p) + reference[static_cast<std::size_t>(p)]);
       if (!move_keeps_orientation(complex, state, p, x, options.min_area)) continue;
       complex.set_position(p, x);
       soup.positions[static_cast<std::size_t>(p)] = x;
       ++rep.moves;
-      moved = true;
+      moved_now.push_back(p);
     }
-    if (!moved) break;
-    pairs = intersecting_pairs(soup, options.threads);
+    if (moved_now.empty()) break;
+    pairs = finder.update(moved_now, pairs);
   }
   rep.pairs_after = pairs.size();
   return rep;

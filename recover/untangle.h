@@ -23,14 +23,18 @@ struct UntangleOptions {
 
 /// What untangle_self_intersections() did.
 struct UntangleReport {
-  std::size_t pairs_before = 0;  ///< intersecting pairs at the start
-  std::size_t pairs_after = 0;   ///< left at the end (those with no moved point, or stuck)
+  /// Intersecting pairs with a triangle the recovery moved (pairs of unmoved triangles
+  /// are the input's own and are not counted), at the start and at the end.
+  std::size_t pairs_before = 0;
+  std::size_t pairs_after = 0;
   std::size_t moves = 0;         ///< point moves made
 };
 
 /// Resolves self-intersections by moving points back towards `reference` (per PointId,
 /// the positions before the recovery; a non-finite entry or a missing one = no reference,
 /// the point stays). A move is made only when move_keeps_orientation() accepts it.
+/// After the first full search, each round re-tests only the triangles around the points
+/// it moved.
 /// Pre-condition: the complex has no garbage (call garbage_collection() first).
 UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshRecoveringState& state,
                                            std::span<const Vec3> reference,

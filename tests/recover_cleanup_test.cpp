@@ -9,6 +9,7 @@
 #include "kernel/patch_complex.h"
 #include "recover/bilateral_filter.h"
 #include "recover/parameters.h"
+#include "kernel/quality_metrics.h"
 #include "recover/post_filter.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/sliver_cleanup.h"
@@ -160,4 +161,56 @@ TEST_CASE("recover: untangling moves a point pushed through another sheet back")
   CHECK(c.position(p).z() < 0.3);   // but only as far as needed
   for (PointId q = 0; q < c.points_size(); ++q)
     if (q != p) CHECK(c.position(q) == reference[static_cast<std::size_t>(q)]);
+}
+
+TEST_CASE("recover: untangling re-tests only moved triangles and still counts every pair with one") {
+  // Two sheets 0.3 apart, three upper points pushed through the lower sheet by different
+  // depths (several rounds), and an unmoved vertical sheet that crosses both (pairs of
+  // the input's own, never counted). After the run, the pairs the incremental search
+  // reports must be exactly those a full search finds with a moved triangle.
+  MeshSoup a = flat_grid(8);
+  const MeshSoup b = flat_grid(8);
+  const auto offset = static_cast<std::int32_t>(a.positions.size());
+  for (Vec3 x : b.positions) a.positions.push_back(x + Vec3(0.0, 0.0, 0.3));
+  for (Tri t : b.triangles) a.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const auto wall = static_cast<std::int32_t>(a.positions.size());
+  for (const Vec3& x : {Vec3(6.5, -1, -1), Vec3(6.5, 9, -1), Vec3(6.5, 9, 1), Vec3(6.5, -1, 1)}) a.positions.push_back(x);
+  a.triangles.push_back({wall, wall + 1, wall + 2});
+  a.triangles.push_back({wall, wall + 2, wall + 3});
+  PatchComplex c = PatchComplex::from_soup(a);
+  const std::vector<Vec3> reference = c.positions();
+  MeshRecoveringState state;
+  state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 0);
+  state.record_normals(c);
+  const int pushed[3][2] = {{2, 2}, {4, 5}, {5, 2}};
+  const double depth[3] = {0.5, 1.2, 2.5};
+  for (int k = 0; k < 3; ++k) {
+    const PointId p = offset + pushed[k][1] * 9 + pushed[k][0];
+    c.set_position(p, c.position(p) - Vec3(0.0, 0.0, depth[k]));
+  }
+  UntangleOptions o;
+  o.rounds = 2;  // stop early: some pairs are left to count
+  const UntangleReport r = untangle_self_intersections(c, state, reference, o);
+  CHECK(r.pairs_before > 0);
+  CHECK(r.moves > 0);
+  // The full search on the result, keeping the pairs with a moved triangle.
+  MeshSoup s;
+  s.positions = c.positions();
+  for (PatchId i = 0; i < c.num_patches(); ++i)
+    for (FaceId f = 0; f < c.patch(i).faces_size(); ++f) s.triangles.push_back(c.patch(i).face_points(f));
+  std::vector<std::pair<FaceId, FaceId>> pairs;
+  count_self_intersections(s, 1, &pairs);
+  auto moved = [&](FaceId f) {
+    for (const PointId p : s.triangles[static_cast<std::size_t>(f)])
+      if (c.position(p) != reference[static_cast<std::size_t>(p)]) return true;
+    return false;
+  };
+  std::size_t with_moved = 0, without = 0;
+  for (const auto& [x, y] : pairs) (moved(x) || moved(y) ? with_moved : without)++;
+  CHECK(without > 0);  // the wall's crossings
+  CHECK(r.pairs_after > 0);
+  CHECK(r.pairs_after == with_moved);
+  // Run to the end: nothing with a moved triangle is left.
+  const UntangleReport r2 = untangle_self_intersections(c, state, reference);
+  CHECK(r2.pairs_after == 0);
 }
