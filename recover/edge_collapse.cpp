@@ -46,7 +46,11 @@ bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoverin
                   : x[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
         const Vec3 cr = triangle_cross(c[0], c[1], c[2]);
         if (!(0.5 * cr.norm() > min_area)) ok = false;
-        else if (!state.keeps_orientation(FaceRef{r.patch, f}, cr)) ok = false;
+        else if (!state.keeps_orientation(FaceRef{r.patch, f}, cr,
+                                          triangle_cross(x[static_cast<std::size_t>(t[0])],
+                                                         x[static_cast<std::size_t>(t[1])],
+                                                         x[static_cast<std::size_t>(t[2])])))
+          ok = false;
       });
       if (!ok) return false;
     }

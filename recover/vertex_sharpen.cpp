@@ -54,11 +54,14 @@ Vec3 MeshRecoveringState::normal(FaceRef f) const { return face_value(recorded_n
 
 Vec3 MeshRecoveringState::input_normal_of(FaceRef f) const { return face_value(input_normal, f); }
 
-bool MeshRecoveringState::keeps_orientation(FaceRef f, const Vec3& cross) const {
+bool MeshRecoveringState::keeps_orientation(FaceRef f, const Vec3& cross, const Vec3& current) const {
   const double len = cross.norm();
   const Vec3 n = normal(f);
-  if (!n.isZero(0.0) && !(cross.dot(n) > min_normal_cos * len)) return false;
   const Vec3 n0 = input_normal_of(f);
+  // A face with neither normal recorded (made by a split that found no triangle to
+  // inherit from) may at least not turn over from where it is.
+  if (n.isZero(0.0) && n0.isZero(0.0)) return current.isZero(0.0) || cross.dot(current) > 0.0;
+  if (!n.isZero(0.0) && !(cross.dot(n) > min_normal_cos * len)) return false;
   return n0.isZero(0.0) || cross.dot(n0) > min_input_normal_cos * len;
 }
 
@@ -100,7 +103,10 @@ bool move_keeps_orientation(const PatchComplex& complex, const MeshRecoveringSta
     const Vec3& c = t[2] == p ? x : pos[static_cast<std::size_t>(t[2])];
     const Vec3 cr = triangle_cross(a, b, c);
     if (!(0.5 * cr.norm() > min_area)) ok = false;
-    else if (!state.keeps_orientation(f, cr)) ok = false;
+    else if (!state.keeps_orientation(f, cr, triangle_cross(pos[static_cast<std::size_t>(t[0])],
+                                                            pos[static_cast<std::size_t>(t[1])],
+                                                            pos[static_cast<std::size_t>(t[2])])))
+      ok = false;
   });
   return ok;
 }

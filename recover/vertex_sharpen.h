@@ -59,8 +59,10 @@ struct MeshRecoveringState {
   Vec3 input_normal_of(FaceRef f) const;
   /// True when a triangle of face f whose (unnormalised) cross product is `cross` keeps
   /// its orientation: cosine with the recorded normal above min_normal_cos and with the
-  /// input normal above 0 (a zero normal, i.e. none recorded, accepts anything).
-  bool keeps_orientation(FaceRef f, const Vec3& cross) const;
+  /// input normal above min_input_normal_cos (a normal not recorded is not checked);
+  /// with neither recorded, a positive dot product with `current`, the face's cross
+  /// product before the move.
+  bool keeps_orientation(FaceRef f, const Vec3& cross, const Vec3& current) const;
   /// Records the current unit normals of every face (after Laplacian relaxation).
   void record_normals(const PatchComplex& complex);
   /// Records the current unit normals of every face as the input normals.

@@ -214,3 +214,15 @@ TEST_CASE("recover: untangling re-tests only moved triangles and still counts ev
   const UntangleReport r2 = untangle_self_intersections(c, state, reference);
   CHECK(r2.pairs_after == 0);
 }
+
+TEST_CASE("recover: a face with no recorded normal may still not turn over") {
+  // Regression: faces without recorded or input normals (a split that found no triangle
+  // to inherit from) were accepted in any orientation by the flip guard.
+  PatchComplex c = PatchComplex::from_soup(flat_grid(3));
+  MeshRecoveringState none;  // nothing recorded
+  const PointId p = 5;       // lattice (1, 1): inner
+  REQUIRE(c.kind(p) == PointKind::Inner);
+  const Vec3 far = c.position(p) + Vec3(2.5, 0.0, 0.0);  // past its neighbours: folds
+  CHECK_FALSE(move_keeps_orientation(c, none, p, far, 0.0));
+  CHECK(move_keeps_orientation(c, none, p, c.position(p) + Vec3(0.1, 0.1, 0.0), 0.0));
+}
