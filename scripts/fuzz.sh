@@ -11,7 +11,9 @@
 # build-fuzz/artifacts/<target>/ and its name printed. The seed corpus is
 # tests/fuzz/corpus/<target>/ (read-only here); new inputs go to build-fuzz/corpus/<target>/.
 # Environment: FUZZ_JOBS_NICE (default 19) is the nice level of the fuzz runs,
-# FUZZ_TIMEOUT (default 60) the per-input limit in seconds.
+# FUZZ_TIMEOUT (default 60) the per-input limit in seconds, FUZZ_SEED (default: none,
+# libFuzzer picks one) a fixed -seed= so that a run explores the same inputs every time
+# (.ci/run sets it: a CI failure is then reproducible with the same command).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -21,6 +23,8 @@ targets=("$@")
 [[ ${#targets[@]} -eq 0 ]] && targets=("${all[@]}")
 nice_level=${FUZZ_JOBS_NICE:-19}
 timeout=${FUZZ_TIMEOUT:-60}
+seed=()
+[[ -n ${FUZZ_SEED:-} ]] && seed=(-seed="$FUZZ_SEED")
 
 scripts/install_deps.sh
 # clang and its libFuzzer runtime (Debian 12: clang, libclang-rt-14-dev), installed like
@@ -48,10 +52,11 @@ for t in "${targets[@]}"; do
   [[ $t == fuzz_recover ]] && max_len=600
   echo "== $t: ${seconds}s"
   if ! nice -n "$nice_level" "build-fuzz/tests/fuzz/$t" -max_total_time="$seconds" -timeout="$timeout" \
-        -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 \
+        -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 "${seed[@]}" \
         -artifact_prefix="$art/" "$work" "tests/fuzz/corpus/$t" >"build-fuzz/$t.log" 2>&1; then
     echo "!! $t failed; log build-fuzz/$t.log; artifacts:"; ls -1 "$art"
     grep -m5 -E "ERROR|SUMMARY|finding|deadly|timeout" "build-fuzz/$t.log" || true
+    echo "-- last lines of build-fuzz/$t.log:"; tail -n 30 "build-fuzz/$t.log"
     failed+=("$t")
   else
     grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "build-fuzz/$t.log" | tr '\n' ' '; echo
