@@ -5,6 +5,22 @@
 // own output slot (by index), and reductions go through parallel_reduce_ordered(), whose
 // blocks are fixed by `block` alone (never by the thread count) and combined left to
 // right. So a result is the same bit for bit for any number of threads, including 1.
+//
+// Under ThreadSanitizer (scripts/run_tests.sh tsan) the loops run on std::thread instead
+// of TBB: Debian's libtbb is not built with TSan, so the hand-over of a loop to TBB's
+// workers (its own atomics and futexes) is invisible to TSan, which then reports false
+// races both inside TBB's headers and in whetstone's loop bodies (a body reading what the
+// caller wrote before the loop). pthread_create/join are seen, so every report left is
+// one in whetstone's code. Same contract: every index once, at most `threads` threads,
+// the caller works too, exceptions propagate (docs/hardening.md).
+#if defined(__SANITIZE_THREAD__)
+#define WHET_PARALLEL_STD_THREADS 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define WHET_PARALLEL_STD_THREADS 1
+#endif
+#endif
+
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -14,6 +30,12 @@
 #include <cstddef>
 #include <utility>
 #include <vector>
+#ifdef WHET_PARALLEL_STD_THREADS
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+#endif
 
 namespace whet {
 
@@ -37,11 +59,44 @@ void parallel_for(std::size_t n, int threads, Fn&& fn, std::size_t grain = 64) {
     fn(std::size_t{0}, n);
     return;
   }
+#ifdef WHET_PARALLEL_STD_THREADS
+  // Chunks of `grain` items handed out in order by an atomic counter; the first
+  // exception stops the hand-out and is rethrown after every thread has joined.
+  const std::size_t chunks = (n + grain - 1) / grain;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (std::size_t c = next++; c < chunks && !failed; c = next++) {
+      try {
+        fn(c * grain, std::min(n, (c + 1) * grain));
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const std::size_t helpers = std::min<std::size_t>(std::size_t(t), chunks) - 1;
+  try {
+    for (std::size_t i = 0; i < helpers; ++i) pool.emplace_back(work);
+  } catch (...) {  // no thread could be started: stop the others, then rethrow
+    failed = true;
+    for (auto& th : pool) th.join();
+    throw;
+  }
+  work();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+#else
   tbb::task_arena arena(t);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                       [&](const tbb::blocked_range<std::size_t>& r) { fn(r.begin(), r.end()); });
   });
+#endif
 }
 
 /// Deterministic reduction: [0, n) is cut into fixed blocks of `block` items (the cut
