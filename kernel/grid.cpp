@@ -11,6 +11,9 @@ namespace whet {
 
 namespace {
 constexpr double kMaxNodes = 2147483647.0;  // 2^31 - 1: node indices fit an int32
+// Smallest spacing relative to the largest coordinate magnitude of the grid (about 4500
+// units in the last place of a double).
+constexpr double kMinSpacingToCoordinate = 1e-12;
 }  // namespace
 
 std::array<int, 3> GridSpec::cells() const {
@@ -65,6 +68,19 @@ void check_grid_spec(const GridSpec& spec, const char* what) {
     total *= double(spec.dims[a]);
   }
   if (total > kMaxNodes) throw InvalidInput(w + ": more than 2^31 nodes");
+  // The nodes must be distinct (and far enough apart for interpolation) in double
+  // precision: a spacing of 0.5 at coordinates of 1e37 puts every node on one value, and
+  // marching cubes then makes folded, non-manifold output (found by fuzz_volume).
+  for (int a = 0; a < 3; ++a) {
+    const double far = std::max(std::abs(spec.origin[a]),
+                                std::abs(spec.origin[a] + spec.spacing * double(spec.dims[a] - 1)));
+    if (!(spec.spacing >= kMinSpacingToCoordinate * far)) {
+      std::ostringstream os;
+      os << w << ": spacing " << spec.spacing << " is too small for coordinates of magnitude " << far
+         << " on axis " << a << " (the grid nodes would not be distinct in double precision)";
+      throw InvalidInput(os.str());
+    }
+  }
 }
 
 void check_scalar_grid(const ScalarGrid& grid, const char* what) {

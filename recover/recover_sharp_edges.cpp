@@ -442,7 +442,17 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
     done_faces += faces;
   }
   std::vector<PointId> offset;
-  PatchComplex joined = join_scale_groups(complex, parts, &offset);
+  PatchComplex joined;
+  try {
+    joined = join_scale_groups(complex, parts, &offset);
+  } catch (const TopologyError& e) {
+    // (e.g. a recovered group holding an exactly zero-area triangle, which the rebuild
+    // drops) The original complex is untouched: recover it with one set of parameters.
+    RecoverReport r = Recoverer(complex, options).run();
+    r.warnings.push_back(std::string("scale groups could not be joined back (") + e.what() +
+                         "): recovered with the parameters of the global mean edge");
+    return r;
+  }
   std::size_t largest = 0;
   for (std::size_t k = 1; k < reports.size(); ++k)
     if (reports[k].input_faces > reports[largest].input_faces) largest = k;

@@ -106,3 +106,20 @@ TEST_CASE("fuzz: a JSON number that overflows (2e4444) is an IoError in volume s
   std::ofstream(scratch.dir / "b.json") << R"({"version": 2e4444, "jobs": []})";
   CHECK_THROWS_WITH_AS(whet::load_batch(scratch.dir / "b.json"), doctest::Contains("invalid JSON"), whet::IoError);
 }
+
+TEST_CASE("fuzz: a grid whose nodes coincide in double precision is an error (origin 2.78e37, spacing 0.5)") {
+  // Found by fuzz_volume: every node of the grid had the same coordinate, and marching
+  // cubes made non-manifold output from it.
+  whet::test::Scratch scratch("whet_fuzz_grid_precision");
+  std::ofstream(scratch.dir / "g.vtk") << "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n"
+                                          "DIMENSIONS 2 2 2\nORIGIN 1 2 2.78e37\nSPACING 0.5 0.5 0.5\n"
+                                          "POINT_DATA 8\nSCALARS v double 1\nLOOKUP_TABLE default\n"
+                                          "-1 1 1 1 1 1 1 1\n";
+  CHECK_THROWS_WITH_AS(whet::read_volume(scratch.dir / "g.vtk"), doctest::Contains("too small for coordinates"),
+                       whet::IoError);
+  whet::GridSpec ok;
+  ok.origin = whet::Vec3(1e6, 0, 0);
+  ok.spacing = 1e-4;
+  ok.dims = {2, 2, 2};
+  CHECK_NOTHROW(whet::check_grid_spec(ok, "grid"));
+}
