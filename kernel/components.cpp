@@ -1,5 +1,6 @@
 #include "kernel/components.h"
 
+#include "kernel/faces_around.h"
 #include "kernel/union_find.h"
 
 namespace whet {
@@ -30,16 +31,13 @@ ComponentScales component_scales(const PatchComplex& complex) {
     c.component_of_point[static_cast<std::size_t>(p)] = id_of_root[root];
   }
   std::vector<double> edges(c.mean_edge.size(), 0.0);
+  for_each_patch_edge(complex, [&](PatchId, const PatchMesh&, EdgeId, PointId a, PointId b) {
+    const auto k = static_cast<std::size_t>(c.component_of_point[static_cast<std::size_t>(a)]);
+    c.mean_edge[k] += (complex.position(a) - complex.position(b)).norm();
+    edges[k] += 1.0;
+  });
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
-    for (EdgeId e = 0; e < m.edges_size(); ++e) {
-      if (m.is_deleted_edge(e)) continue;
-      const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
-      const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
-      const auto k = static_cast<std::size_t>(c.component_of_point[static_cast<std::size_t>(a)]);
-      c.mean_edge[k] += (complex.position(a) - complex.position(b)).norm();
-      edges[k] += 1.0;
-    }
     for (FaceId f = 0; f < m.faces_size(); ++f)
       if (!m.is_deleted_face(f))
         ++c.faces[static_cast<std::size_t>(c.component_of_point[static_cast<std::size_t>(m.face_points(f)[0])])];

@@ -35,3 +35,22 @@ inline bool is_isolated_face(const PatchMesh& m, FaceId f) {
 }
 
 }  // namespace whet
+
+namespace whet {
+
+/// Calls fn(PatchId, const PatchMesh&, EdgeId, PointId a, PointId b) for every live edge
+/// of every patch (an edge shared by several patches is visited once per patch), a -> b
+/// along the edge's first half-edge.
+template <class Fn>
+void for_each_patch_edge(const PatchComplex& complex, Fn&& fn) {
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (EdgeId e = 0; e < m.edges_size(); ++e) {
+      if (m.is_deleted_edge(e)) continue;
+      const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
+      fn(i, m, e, m.point(m.from_vertex(h)), m.point(m.to_vertex(h)));
+    }
+  }
+}
+
+}  // namespace whet

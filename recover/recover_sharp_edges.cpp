@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "kernel/errors.h"
+#include "kernel/faces_around.h"
 
 namespace whet {
 
@@ -98,23 +99,18 @@ std::size_t hold_near_boundary(const PatchComplex& complex, int rings, std::vect
 // (or a junction of 3+ triangles) ends there.
 std::vector<char> points_on_sharp_edges(const PatchComplex& complex, double cos_theta) {
   std::vector<char> out(static_cast<std::size_t>(complex.points_size()), 0);
-  for (PatchId i = 0; i < complex.num_patches(); ++i) {
-    const PatchMesh& m = complex.patch(i);
-    for (EdgeId e = 0; e < m.edges_size(); ++e) {
-      if (m.is_deleted_edge(e)) continue;
+  for_each_patch_edge(complex, [&](PatchId, const PatchMesh& m, EdgeId e, PointId a, PointId b) {
+    bool sharp = complex.edge_copies(a, b).size() > 1;
+    if (!sharp && !m.is_boundary_edge(e)) {
+      auto normal = [&](FaceId f) {
+        const Tri t = m.face_points(f);
+        return triangle_normal(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      };
       const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
-      const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
-      bool sharp = complex.edge_copies(a, b).size() > 1;
-      if (!sharp && !m.is_boundary_edge(e)) {
-        auto normal = [&](FaceId f) {
-          const Tri t = m.face_points(f);
-          return triangle_normal(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-        };
-        sharp = normal(m.face(h)).dot(normal(m.face(PatchMesh::opposite(h)))) < cos_theta;
-      }
-      if (sharp) out[static_cast<std::size_t>(a)] = out[static_cast<std::size_t>(b)] = 1;
+      sharp = normal(m.face(h)).dot(normal(m.face(PatchMesh::opposite(h)))) < cos_theta;
     }
-  }
+    if (sharp) out[static_cast<std::size_t>(a)] = out[static_cast<std::size_t>(b)] = 1;
+  });
   return out;
 }
 
@@ -122,6 +118,20 @@ std::vector<PatchTopology> topology_of(const PatchComplex& complex) {
   std::vector<PatchTopology> t;
   for (PatchId i = 0; i < complex.num_patches(); ++i) t.push_back(patch_topology(complex, i));
   return t;
+}
+
+// The end-of-run checks: validate() (throws on a broken invariant), the output topology
+// against r.input_topology (a warning if it changed) and the output counts.
+void check_output(const PatchComplex& complex, double cos_theta, RecoverReport& r) {
+  complex.validate();
+  r.valid = true;
+  r.output_topology = topology_of(complex);
+  r.topology_unchanged = same_topology(r.input_topology, r.output_topology);
+  if (!r.topology_unchanged)
+    r.warnings.push_back("the topology of a patch changed (a bug): do not use the result");
+  r.output_points = static_cast<std::size_t>(complex.num_points());
+  r.output_faces = static_cast<std::size_t>(complex.num_faces());
+  r.output_sharp_edges = count_sharp_edges(complex, cos_theta);
 }
 
 // The worker: holds the complex, the options and the shared state of the operators.
@@ -165,17 +175,9 @@ class Recoverer {
     untangle();
     post_filter();
     const auto t0 = Clock::now();
-    complex_.validate();
-    report_.valid = true;
-    report_.output_topology = topology_of(complex_);
-    report_.topology_unchanged = same_topology(report_.input_topology, report_.output_topology);
-    if (!report_.topology_unchanged)
-      report_.warnings.push_back("the topology of a patch changed (a bug): do not use the result");
+    check_output(complex_, options_.recognition.cos_theta, report_);
     report_.sharp_point = state_.sharp_point;
     report_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
-    report_.output_points = static_cast<std::size_t>(complex_.num_points());
-    report_.output_faces = static_cast<std::size_t>(complex_.num_faces());
-    report_.output_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
     report_.seconds.checks += seconds_since(t0);
     report_.seconds.total = seconds_since(t_total);
     return report_;
@@ -484,16 +486,8 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
   }
   complex = std::move(joined);
   const auto t0 = Clock::now();
-  complex.validate();
-  r.valid = true;
-  r.output_topology = topology_of(complex);
-  r.topology_unchanged = same_topology(r.input_topology, r.output_topology);
-  if (!r.topology_unchanged)
-    warnings.push_back("the topology of a patch changed (a bug): do not use the result");
   r.warnings = std::move(warnings);
-  r.output_points = static_cast<std::size_t>(complex.num_points());
-  r.output_faces = static_cast<std::size_t>(complex.num_faces());
-  r.output_sharp_edges = count_sharp_edges(complex, options.recognition.cos_theta);
+  check_output(complex, options.recognition.cos_theta, r);
   r.seconds.checks += seconds_since(t0);
   r.seconds.total = seconds_since(t_total);
   return r;

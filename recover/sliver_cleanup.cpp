@@ -134,16 +134,10 @@ void collapse_sweep(PatchComplex& complex, double limit, double min_area, double
   auto length = [&](PointId a, PointId b) {
     return (complex.position(a) - complex.position(b)).norm();
   };
-  for (PatchId i = 0; i < complex.num_patches(); ++i) {
-    const PatchMesh& m = complex.patch(i);
-    for (EdgeId e = 0; e < m.edges_size(); ++e) {
-      if (m.is_deleted_edge(e)) continue;
-      const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
-      const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
-      const double l = length(a, b) / s(a);
-      if (l < limit) heap.emplace(l, std::min(a, b), std::max(a, b));
-    }
-  }
+  for_each_patch_edge(complex, [&](PatchId, const PatchMesh&, EdgeId, PointId a, PointId b) {
+    const double l = length(a, b) / s(a);
+    if (l < limit) heap.emplace(l, std::min(a, b), std::max(a, b));
+  });
   rep.candidates = heap.size();
   while (!heap.empty()) {
     const auto [l, a, b] = heap.top();
