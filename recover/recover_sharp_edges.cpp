@@ -428,9 +428,22 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
   std::vector<ScaleGroupPart> parts;
   std::vector<RecoverReport> reports;
   std::size_t total_faces = 0, done_faces = 0;
-  for (std::int32_t g = 0; g < groups.count(); ++g) {
-    parts.push_back(extract_scale_group(complex, groups, g));
-    total_faces += static_cast<std::size_t>(parts.back().complex.num_faces());
+  // If the groups cannot be cut out or joined back (a bug, or a recovered group holding
+  // an exactly zero-area triangle that the rebuild drops), the original complex is still
+  // untouched: it is recovered with one set of parameters instead.
+  auto fallback = [&](const char* what) {
+    RecoverReport r = Recoverer(complex, options).run();
+    r.warnings.push_back(std::string("scale groups could not be ") + what +
+                         ": recovered with the parameters of the global mean edge");
+    return r;
+  };
+  try {
+    for (std::int32_t g = 0; g < groups.count(); ++g) {
+      parts.push_back(extract_scale_group(complex, groups, g));
+      total_faces += static_cast<std::size_t>(parts.back().complex.num_faces());
+    }
+  } catch (const TopologyError&) {
+    return fallback("cut out");
   }
   for (ScaleGroupPart& part : parts) {
     RecoverOptions o = options;
@@ -447,13 +460,8 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
   PatchComplex joined;
   try {
     joined = join_scale_groups(complex, parts, &offset);
-  } catch (const TopologyError& e) {
-    // (e.g. a recovered group holding an exactly zero-area triangle, which the rebuild
-    // drops) The original complex is untouched: recover it with one set of parameters.
-    RecoverReport r = Recoverer(complex, options).run();
-    r.warnings.push_back(std::string("scale groups could not be joined back (") + e.what() +
-                         "): recovered with the parameters of the global mean edge");
-    return r;
+  } catch (const TopologyError&) {
+    return fallback("joined back");
   }
   std::size_t largest = 0;
   for (std::size_t k = 1; k < reports.size(); ++k)
