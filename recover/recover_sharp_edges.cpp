@@ -8,7 +8,6 @@
 #include <numbers>
 #include <string>
 #include <limits>
-#include <unordered_map>
 
 #include "kernel/errors.h"
 #include "kernel/faces_around.h"

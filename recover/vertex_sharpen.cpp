@@ -62,7 +62,7 @@ bool MeshRecoveringState::keeps_orientation(FaceRef f, const Vec3& cross, const 
   // inherit from) may at least not turn over from where it is.
   if (n.isZero(0.0) && n0.isZero(0.0)) return current.isZero(0.0) || cross.dot(current) > 0.0;
   if (!n.isZero(0.0) && !(cross.dot(n) > min_normal_cos * len)) return false;
-  return n0.isZero(0.0) || cross.dot(n0) > min_input_normal_cos * len;
+  return n0.isZero(0.0) || cross.dot(n0) > 0.0;
 }
 
 void MeshRecoveringState::record_normals(const PatchComplex& complex) {

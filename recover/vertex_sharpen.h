@@ -34,8 +34,6 @@ struct MeshRecoveringState {
   /// recorded normal is not above this (0: the paper's strict flip; larger values also
   /// refuse triangles that stand up on edge, the "fins" a sharp edge can grow).
   double min_normal_cos = 0.0;
-  /// The same bound against the input normals.
-  double min_input_normal_cos = 0.0;
 
   static std::uint64_t edge_key(PointId a, PointId b) {
     if (a > b) std::swap(a, b);
@@ -59,7 +57,7 @@ struct MeshRecoveringState {
   Vec3 input_normal_of(FaceRef f) const;
   /// True when a triangle of face f whose (unnormalised) cross product is `cross` keeps
   /// its orientation: cosine with the recorded normal above min_normal_cos and with the
-  /// input normal above min_input_normal_cos (a normal not recorded is not checked);
+  /// input normal above 0 (a normal not recorded is not checked);
   /// with neither recorded, a positive dot product with `current`, the face's cross
   /// product before the move.
   bool keeps_orientation(FaceRef f, const Vec3& cross, const Vec3& current) const;
