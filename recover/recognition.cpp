@@ -12,6 +12,7 @@
 #include "kernel/errors.h"
 #include "kernel/measures.h"
 #include "kernel/parallel.h"
+#include "kernel/patch_orientation.h"
 #include "kernel/spatial_grid.h"
 #include "recover/bilateral_filter.h"
 
@@ -119,6 +120,9 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
   std::vector<Vec3> normal(offset.back(), Vec3::Zero());
   std::vector<char> usable(offset.back(), 0);
   std::size_t degenerate = 0;
+  // Normals oriented consistently across seams where the builder cut an inverted piece
+  // off (kernel/patch_orientation.h): such a seam is not a 180-degree fold.
+  const auto seam_sign = seam_consistent_face_signs(complex);
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
     for (FaceId f = 0; f < m.faces_size(); ++f) {
@@ -136,7 +140,7 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
         ++degenerate;
         continue;
       }
-      normal[k] = n;
+      normal[k] = seam_sign[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)] * n;
       usable[k] = 1;
     }
   }

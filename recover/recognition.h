@@ -102,8 +102,9 @@ struct TauOptions {
 };
 
 /// Eq. 8 at every point at the given positions (aligned with the complex's points):
-/// min <n_i, n_j> over the non-degenerate faces of support_patches(p) within `radius`.
-/// 1 for a point with fewer than two such faces. Exposed for the baselines and tests.
+/// min <n_i, n_j> over the non-degenerate faces of support_patches(p) within `radius`,
+/// each normal oriented consistently across seams (seam_consistent_face_signs(), so an
+/// inverted piece the builder cut off is not a 180-degree fold). 1 for a point with fewer than two such faces. Exposed for the baselines and tests.
 /// Throws InvalidInput for a radius that is not finite and > 0.
 std::vector<double> compute_tau(const PatchComplex& complex, double radius,
                                 double degenerate_min_angle_deg,
