@@ -14,6 +14,7 @@
 #include "kernel/components.h"
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
+#include "recover/collapse_intersection_guard.h"
 
 namespace whet {
 namespace {
@@ -127,7 +128,7 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
 // edge over the model's (at most 1), so that a small shell is measured by its own edges.
 void collapse_sweep(PatchComplex& complex, double limit, double min_area, double sliver_area,
                     std::span<const double> scale, std::span<const char> protected_points,
-                    SliverCleanupReport& rep) {
+                    CollapseIntersectionGuard& guard, SliverCleanupReport& rep) {
   auto s = [&](PointId p) { return scale[static_cast<std::size_t>(p)]; };
   using Item = std::tuple<double, PointId, PointId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
@@ -148,14 +149,19 @@ void collapse_sweep(PatchComplex& complex, double limit, double min_area, double
     if (!(length(a, b) < limit * sa)) continue;
     const int ra = constraint_rank(complex, protected_points, a),
               rb = constraint_rank(complex, protected_points, b);
-    bool topology_ok = false, done = false;
+    bool topology_ok = false, done = false, through = false;
     for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
       const int rf = from == a ? ra : rb, rt = from == a ? rb : ra;
       if (rf > rt) continue;
       if (!complex.is_collapse_ok(from, to)) continue;
       topology_ok = true;
       if (!keeps_orientation(complex, from, to, min_area * sa * sa, sliver_area * sa * sa)) continue;
+      if (guard.creates_intersection(complex, from, to)) {
+        through = true;
+        continue;
+      }
       complex.collapse(from, to, complex.position(to));
+      guard.after_collapse(complex, to);
       ++rep.collapsed;
       for (const PointId q : complex.point_neighbours(to)) {
         const double lq = length(to, q) / sa;
@@ -164,7 +170,7 @@ void collapse_sweep(PatchComplex& complex, double limit, double min_area, double
       done = true;
       break;
     }
-    if (!done) ++(topology_ok ? rep.refused_flip : rep.refused_topology);
+    if (!done) ++(through ? rep.refused_intersection : topology_ok ? rep.refused_flip : rep.refused_topology);
   }
 }
 
@@ -206,14 +212,16 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
   // A refused collapse can become possible once a neighbouring sliver has gone (the
   // heap sees each edge in one configuration only), so the sweep repeats while it
   // collapses something; the refusals reported are those of the last sweep.
+  CollapseIntersectionGuard guard(complex, mean_edge);
   for (int sweep = 0; sweep < kMaxSliverSweeps; ++sweep) {
     SliverCleanupReport r;
-    collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, r);
+    collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, guard, r);
     if (sweep == 0) rep.candidates = r.candidates;
     rep.collapsed += r.collapsed;
     rep.refused_flip = r.refused_flip;
     rep.refused_topology = r.refused_topology;
-    if (r.collapsed == 0 || r.refused_flip + r.refused_topology == 0) break;
+    rep.refused_intersection = r.refused_intersection;
+    if (r.collapsed == 0 || r.refused_flip + r.refused_topology + r.refused_intersection == 0) break;
   }
   return rep;
 }

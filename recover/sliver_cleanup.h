@@ -32,6 +32,8 @@ struct SliverCleanupReport {
   std::size_t collapsed = 0;
   std::size_t refused_topology = 0;  ///< link condition / patch rule failed both ways
   std::size_t refused_flip = 0;      ///< the collapse would flip or squash a triangle
+  /// the collapse would push a triangle through another (CollapseIntersectionGuard)
+  std::size_t refused_intersection = 0;
 };
 
 /// Splits the flat caps (see SliverCleanupOptions::cap_min_angle_deg; not isolated
@@ -41,7 +43,8 @@ struct SliverCleanupReport {
 /// when PatchComplex::is_collapse_ok allows it and no surviving triangle flips: a
 /// triangle's new normal must agree with its old one when the old triangle was not
 /// itself a sliver, and with the local surface normal (area-weighted mean over the two
-/// one-rings) always. The mean edge is that of the connected component where it is
+/// one-rings) always, and no surviving triangle passes through a triangle it did not
+/// pass through before (recover/collapse_intersection_guard.h). The mean edge is that of the connected component where it is
 /// shorter than `mean_edge` (a small shell beside a big one is not collapsed whole).
 /// Collapses the heap refused are tried again (up to 4 sweeps) once their neighbours
 /// have changed. Surviving points keep their positions. `protected_points` (indexed by

@@ -7,10 +7,11 @@
 // Flips are counted against the exact surface the hostile soup samples (see run_hostile).
 // Cases marked may_fail are OPEN FINDINGS (docs/hardening.md, "hostile meshes"): they run
 // and report every failed check, but do not fail the suite: one marginal flip (91
-// degrees) at an edge of the open box; 5 more flipped triangles than the input's 36 next
-// to the single inverted triangles that from_soup cuts into patches of their own; one
-// more intersecting pair than the 38 of the 1e-9 crack. Remove the decorator when they
-// pass.
+// degrees) at an edge of the open box; more flipped triangles than the input's 36 next
+// to the single inverted triangles that from_soup cuts into patches of their own. Remove
+// the decorator when they pass. (The 1e-9 crack had one intersecting pair more than its
+// input's 38: a sliver collapse on a hole's rim pushed the surface through the
+// near-coincident copy floating in the hole; recover/collapse_intersection_guard.h.)
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -157,7 +158,7 @@ TEST_CASE("hostile: coincident points") {
   }
 }
 
-TEST_CASE("hostile: near-coincident points (a crack of 1e-9)" * doctest::may_fail()) {
+TEST_CASE("hostile: near-coincident points (a crack of 1e-9)") {
   {
     const HostileResult h = run_hostile(hostile::near_coincident(hostile::sampled_box(), 1e-9, 7), hostile::exact_box());
     CHECK(has_warning(h.report, "single triangle in the whole model"));

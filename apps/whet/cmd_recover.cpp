@@ -63,12 +63,15 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
-                  {"refused_flip", r.slivers.refused_flip}, {"caps_split", r.slivers.caps_split},
+                  {"refused_flip", r.slivers.refused_flip},
+                  {"refused_intersection", r.slivers.refused_intersection},
+                  {"caps_split", r.slivers.caps_split},
                   {"final", {{"caps_split", r.final_slivers.caps_split},
                              {"candidates", r.final_slivers.candidates},
                              {"collapsed", r.final_slivers.collapsed},
                              {"refused_topology", r.final_slivers.refused_topology},
-                             {"refused_flip", r.final_slivers.refused_flip}}}};
+                             {"refused_flip", r.final_slivers.refused_flip},
+                             {"refused_intersection", r.final_slivers.refused_intersection}}}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
