@@ -34,6 +34,28 @@ inline bool is_isolated_face(const PatchMesh& m, FaceId f) {
   return true;
 }
 
+/// True when some patch holding the edge {a, b} has an isolated face (is_isolated_face)
+/// on it. Splitting that edge would cut the isolated face in two: it cannot lose either
+/// half without vanishing, so a split there only adds a sliver (and, for an inverted
+/// triangle the builder cut off, one more flipped triangle).
+inline bool edge_has_isolated_face(const PatchComplex& complex, PointId a, PointId b) {
+  for (const HalfedgeRef& r : complex.edge_copies(a, b)) {
+    const PatchMesh& m = complex.patch(r.patch);
+    for (const HalfedgeId h : {r.halfedge, PatchMesh::opposite(r.halfedge)}) {
+      const FaceId f = m.face(h);
+      if (f != kInvalid && is_isolated_face(m, f)) return true;
+    }
+  }
+  return false;
+}
+
+/// True when split_triangle(f) would cut an isolated face, f itself or one of another
+/// patch across the split edge (edge_has_isolated_face). Pre-condition: f is live.
+inline bool split_cuts_isolated_face(const PatchComplex& complex, FaceRef f) {
+  const auto e = complex.triangle_split_edge(f);
+  return edge_has_isolated_face(complex, e[0], e[1]);
+}
+
 }  // namespace whet
 
 namespace whet {

@@ -194,6 +194,13 @@ PointId PatchComplex::split_triangle(FaceRef f) {
   return split_edge(t[s.edge], t[(s.edge + 1) % 3], foot);
 }
 
+std::array<PointId, 2> PatchComplex::triangle_split_edge(FaceRef f) const {
+  const Tri t = patches_[f.patch].face_points(f.face);
+  const Vec3 x[3] = {positions_[t[0]], positions_[t[1]], positions_[t[2]]};
+  const CapSplit s = cap_split(x);
+  return {t[s.edge], t[(s.edge + 1) % 3]};
+}
+
 bool PatchComplex::has_garbage() const {
   for (const auto& p : patches_)
     if (p.has_garbage()) return true;

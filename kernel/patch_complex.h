@@ -137,6 +137,9 @@ class PatchComplex {
   /// False when f has no interior foot point (its longest edge has zero length).
   bool is_triangle_split_ok(FaceRef f) const;
   PointId split_triangle(FaceRef f);
+  /// The edge that split_triangle(f) splits (f's longest edge), as its two points.
+  /// Pre-condition: f is a live face.
+  std::array<PointId, 2> triangle_split_edge(FaceRef f) const;
 
   /// Removes deleted points, vertices, edges and faces; returns the maps that keep the
   /// caller's per-element data aligned (see compact_by_map()).

@@ -54,9 +54,10 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
     for (FaceId f = 0; f < m.faces_size(); ++f) {
       if (m.is_deleted_face(f)) continue;
       const FaceRef fr{i, f};
-      // An isolated triangle (a sliver glued onto a non-manifold edge) cannot collapse
-      // the needles a split makes without vanishing: slicing would only add slivers.
-      if (is_isolated_face(m, f)) continue;
+      // An isolated triangle (a sliver glued onto a non-manifold edge, an inverted
+      // triangle cut off by the builder), this one or one across the split edge, cannot
+      // collapse the needles a split makes without vanishing: slicing would only add slivers.
+      if (split_cuts_isolated_face(complex, fr)) continue;
       if (state.is_pseudo_sharp_face(complex, fr) && is_cap(fr)) candidates.push_back(fr);
     }
   }
@@ -64,7 +65,8 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
   std::vector<Origin> origins;
   for (const FaceRef& f : candidates) {
     if (complex.patch(f.patch).is_deleted_face(f.face)) continue;
-    if (!state.is_pseudo_sharp_face(complex, f) || !is_cap(f) || !complex.is_triangle_split_ok(f))
+    if (!state.is_pseudo_sharp_face(complex, f) || !is_cap(f) || !complex.is_triangle_split_ok(f) ||
+        split_cuts_isolated_face(complex, f))
       continue;
     const Tri t = complex.face_points(f);
     origins.clear();

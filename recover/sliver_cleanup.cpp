@@ -111,13 +111,14 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
     // An isolated sliver (glued onto a non-manifold edge) cannot lose its split half
     // without vanishing, so splitting it would only double the slivers.
     for (FaceId f = 0; f < m.faces_size(); ++f)
-      if (!m.is_deleted_face(f) && !is_isolated_face(m, f) && is_flat_cap(FaceRef{i, f}))
+      if (!m.is_deleted_face(f) && !split_cuts_isolated_face(complex, FaceRef{i, f}) &&
+          is_flat_cap(FaceRef{i, f}))
         caps.push_back(FaceRef{i, f});
   }
   // A split changes the neighbour across the long edge, so each cap is checked again.
   for (const FaceRef f : caps) {
     if (complex.patch(f.patch).is_deleted_face(f.face) || !is_flat_cap(f)) continue;
-    if (!complex.is_triangle_split_ok(f)) continue;
+    if (!complex.is_triangle_split_ok(f) || split_cuts_isolated_face(complex, f)) continue;
     complex.split_triangle(f);
     ++rep.caps_split;
   }

@@ -7,8 +7,12 @@
 // Flips are counted against the exact surface the hostile soup samples (see run_hostile).
 // Cases marked may_fail are OPEN FINDINGS (docs/hardening.md, "hostile meshes"): they run
 // and report every failed check, but do not fail the suite: one marginal flip (91
-// degrees) at an edge of the open box; more flipped triangles than the input's 36 next
-// to the single inverted triangles that from_soup cuts into patches of their own. Remove
+// degrees) at an edge of the open box; one flipped triangle more than the input's 36
+// next to the single inverted triangles that from_soup cuts into patches of their own (it
+// was 44: splits cut the inverted triangles in two, and Eq. 8 saw their seams as folds;
+// both fixed). Both left are sliver-thin triangles along a recovered edge that lies a few
+// hundredths of an edge outside the true one: their centroid's nearest true face is the
+// other face of the edge. Remove
 // the decorator when they pass. (The 1e-9 crack had one intersecting pair more than its
 // input's 38: a sliver collapse on a hole's rim pushed the surface through the
 // near-coincident copy floating in the hole; recover/collapse_intersection_guard.h.)
