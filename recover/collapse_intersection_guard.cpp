@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "kernel/errors.h"
 #include "kernel/faces_around.h"
@@ -33,18 +34,21 @@ std::size_t CollapseIntersectionGuard::CellHash::operator()(const std::array<std
   return static_cast<std::size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
 }
 
-CollapseIntersectionGuard::CollapseIntersectionGuard(const PatchComplex& complex, double cell) {
+CollapseIntersectionGuard::CollapseIntersectionGuard(const PatchComplex& complex, double cell)
+    : cell_(cell), inv_cell_(1.0 / cell) {
   if (!(cell > 0.0) || !std::isfinite(cell))
     throw InvalidInput("CollapseIntersectionGuard: cell width must be finite and > 0");
-  inv_cell_ = 1.0 / cell;
-  for (PatchId i = 0; i < complex.num_patches(); ++i) {
-    const PatchMesh& m = complex.patch(i);
-    for (FaceId f = 0; f < m.faces_size(); ++f)
-      if (!m.is_deleted_face(f)) insert(complex, FaceRef{i, f});
-  }
+  changed_.resize(static_cast<std::size_t>(complex.num_patches()));
+  for (PatchId i = 0; i < complex.num_patches(); ++i)
+    changed_[static_cast<std::size_t>(i)].assign(static_cast<std::size_t>(complex.patch(i).faces_size()), 0);
 }
 
-void CollapseIntersectionGuard::insert(const PatchComplex& complex, FaceRef f) {
+bool CollapseIntersectionGuard::is_changed(FaceRef f) const {
+  return changed_[static_cast<std::size_t>(f.patch)][static_cast<std::size_t>(f.face)] != 0;
+}
+
+void CollapseIntersectionGuard::insert_changed(const PatchComplex& complex, FaceRef f) {
+  changed_[static_cast<std::size_t>(f.patch)][static_cast<std::size_t>(f.face)] = 1;
   const Corners c = corners_of(complex, complex.face_points(f));
   const Vec3 lo = c[0].cwiseMin(c[1]).cwiseMin(c[2]) * inv_cell_;
   const Vec3 hi = c[0].cwiseMax(c[1]).cwiseMax(c[2]) * inv_cell_;
@@ -56,79 +60,186 @@ void CollapseIntersectionGuard::insert(const PatchComplex& complex, FaceRef f) {
     span *= b[static_cast<std::size_t>(k)] - a[static_cast<std::size_t>(k)] + 1;
   }
   if (span > kMaxCellsPerFace) {
-    big_faces_.push_back(f);
+    changed_big_.push_back(f);
     return;
   }
   for (std::int64_t x = a[0]; x <= b[0]; ++x)
     for (std::int64_t y = a[1]; y <= b[1]; ++y)
-      for (std::int64_t z = a[2]; z <= b[2]; ++z) cells_[{x, y, z}].push_back(f);
+      for (std::int64_t z = a[2]; z <= b[2]; ++z) changed_cells_[{x, y, z}].push_back(f);
+}
+
+void CollapseIntersectionGuard::build_initial(const PatchComplex& complex) {
+  built_ = true;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  std::size_t faces = 0;
+  for (PatchId i = 0; i < complex.num_patches(); ++i) faces += static_cast<std::size_t>(complex.patch(i).num_faces());
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (!complex.users(p).empty()) {
+      lo = lo.cwiseMin(complex.position(p));
+      hi = hi.cwiseMax(complex.position(p));
+    }
+  if (faces == 0 || !(lo.array() <= hi.array()).all()) return;
+  // Cells of two mean edges, coarsened so that there are at most about 2 cells per face.
+  double w = 2.0 * cell_;
+  const Vec3 extent = hi - lo;
+  const double budget = std::max(64.0, 2.0 * static_cast<double>(faces));
+  while ((std::floor(extent.x() / w) + 1) * (std::floor(extent.y() / w) + 1) * (std::floor(extent.z() / w) + 1) > budget)
+    w *= 2.0;
+  initial_cell_ = w;
+  origin_ = lo;
+  for (int k = 0; k < 3; ++k) dims_[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor(extent[k] / w)) + 1;
+  auto cell_index = [&](const Vec3& c) {
+    std::int64_t idx = 0;
+    for (int k = 2; k >= 0; --k) {
+      const auto n = dims_[static_cast<std::size_t>(k)];
+      const auto v = std::clamp(static_cast<std::int64_t>(std::floor((c[k] - origin_[k]) / w)), std::int64_t{0}, n - 1);
+      idx = idx * n + v;
+    }
+    return static_cast<std::size_t>(idx);
+  };
+  const auto cells = static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]);
+  cell_start_.assign(cells + 1, 0);
+  std::vector<std::uint32_t> face_cell;
+  std::vector<FaceRef> binned;
+  face_cell.reserve(faces);
+  binned.reserve(faces);
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (FaceId f = 0; f < m.faces_size(); ++f) {
+      if (m.is_deleted_face(f)) continue;
+      const Corners c = corners_of(complex, m.face_points(f));
+      const Vec3 blo = c[0].cwiseMin(c[1]).cwiseMin(c[2]), bhi = c[0].cwiseMax(c[1]).cwiseMax(c[2]);
+      const Vec3 half = 0.5 * (bhi - blo);
+      if (half.maxCoeff() > w) {
+        initial_big_.push_back(FaceRef{i, f});
+        continue;
+      }
+      rho_ = rho_.cwiseMax(half);
+      const std::size_t cell = cell_index(0.5 * (blo + bhi));
+      face_cell.push_back(static_cast<std::uint32_t>(cell));
+      binned.push_back(FaceRef{i, f});
+      ++cell_start_[cell + 1];
+    }
+  }
+  for (std::size_t k = 0; k < cells; ++k) cell_start_[k + 1] += cell_start_[k];
+  entries_.resize(binned.size());
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t j = 0; j < binned.size(); ++j) entries_[fill[face_cell[j]]++] = binned[j];
 }
 
 template <class Fn>
-void CollapseIntersectionGuard::for_each_candidate(const Vec3& lo, const Vec3& hi, Fn&& fn) const {
-  std::vector<FaceRef> seen = big_faces_;
+void CollapseIntersectionGuard::for_each_candidate(const PatchComplex& complex, const Vec3& lo,
+                                                   const Vec3& hi, Fn&& fn) {
+  if (!built_) build_initial(complex);
+  // Unchanged faces whose box centre can make their box meet the query box.
+  scratch_.clear();
+  if (!entries_.empty()) {
+    std::array<std::int64_t, 3> qa{}, qb{};
+    for (int k = 0; k < 3; ++k) {
+      const auto n = dims_[static_cast<std::size_t>(k)];
+      const double reach = rho_[k] * (1.0 + 1e-9) + 1e-12 * (std::abs(lo[k]) + std::abs(hi[k]) + rho_[k]);
+      qa[static_cast<std::size_t>(k)] = std::clamp(
+          static_cast<std::int64_t>(std::floor((lo[k] - reach - origin_[k]) / initial_cell_)), std::int64_t{0}, n - 1);
+      qb[static_cast<std::size_t>(k)] = std::clamp(
+          static_cast<std::int64_t>(std::floor((hi[k] + reach - origin_[k]) / initial_cell_)), std::int64_t{0}, n - 1);
+    }
+    for (std::int64_t z = qa[2]; z <= qb[2]; ++z)
+      for (std::int64_t y = qa[1]; y <= qb[1]; ++y) {
+        const auto row = static_cast<std::size_t>((z * dims_[1] + y) * dims_[0]);
+        const std::uint32_t e0 = cell_start_[row + static_cast<std::size_t>(qa[0])];
+        const std::uint32_t e1 = cell_start_[row + static_cast<std::size_t>(qb[0]) + 1];
+        for (std::uint32_t e = e0; e < e1; ++e)
+          if (!is_changed(entries_[e])) scratch_.push_back(entries_[e]);
+      }
+  }
+  for (const FaceRef f : initial_big_)
+    if (!is_changed(f)) scratch_.push_back(f);
+  // Changed faces, by their current boxes.
+  scratch_.insert(scratch_.end(), changed_big_.begin(), changed_big_.end());
   std::array<std::int64_t, 3> a{}, b{};
   for (int k = 0; k < 3; ++k) {
     a[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor(lo[k] * inv_cell_));
     b[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor(hi[k] * inv_cell_));
   }
-  // (a query box is that of a triangle around a short edge: a few cells)
-  for (std::int64_t x = a[0]; x <= b[0]; ++x)
-    for (std::int64_t y = a[1]; y <= b[1]; ++y)
-      for (std::int64_t z = a[2]; z <= b[2]; ++z) {
-        const auto it = cells_.find({x, y, z});
-        if (it != cells_.end()) seen.insert(seen.end(), it->second.begin(), it->second.end());
-      }
-  std::sort(seen.begin(), seen.end(), [](FaceRef u, FaceRef v) {
+  if (!changed_cells_.empty())
+    for (std::int64_t x = a[0]; x <= b[0]; ++x)
+      for (std::int64_t y = a[1]; y <= b[1]; ++y)
+        for (std::int64_t z = a[2]; z <= b[2]; ++z) {
+          const auto it = changed_cells_.find({x, y, z});
+          if (it != changed_cells_.end()) scratch_.insert(scratch_.end(), it->second.begin(), it->second.end());
+        }
+  std::sort(scratch_.begin(), scratch_.end(), [](FaceRef u, FaceRef v) {
     return u.patch != v.patch ? u.patch < v.patch : u.face < v.face;
   });
-  seen.erase(std::unique(seen.begin(), seen.end(), same_face), seen.end());
-  for (const FaceRef f : seen)
+  scratch_.erase(std::unique(scratch_.begin(), scratch_.end(), same_face), scratch_.end());
+  for (const FaceRef f : scratch_)
     if (fn(f)) return;
 }
 
 bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex, PointId from,
-                                                     PointId to) const {
+                                                     PointId to) {
+  struct Moved {
+    Tri before, after;
+    Corners old_c, new_c;
+    Vec3 lo, hi;
+    bool old_ok;
+  };
   std::vector<FaceRef> changing;
   for_each_face_around(complex, from, [&](FaceRef f, const Tri&) { changing.push_back(f); });
-  bool found = false;
+  std::vector<Moved> moved;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const FaceRef f : changing) {
-    const Tri before = complex.face_points(f);
-    if (std::find(before.begin(), before.end(), to) != before.end()) continue;  // removed
-    Tri after = before;
-    for (PointId& p : after)
+    Moved m;
+    m.before = complex.face_points(f);
+    if (std::find(m.before.begin(), m.before.end(), to) != m.before.end()) continue;  // removed
+    m.after = m.before;
+    for (PointId& p : m.after)
       if (p == from) p = to;
-    const Corners old_c = corners_of(complex, before), new_c = corners_of(complex, after);
-    if (is_degenerate_triangle(new_c[0], new_c[1], new_c[2])) continue;  // the area test's job
-    const bool old_ok = !is_degenerate_triangle(old_c[0], old_c[1], old_c[2]);
-    const Vec3 lo = new_c[0].cwiseMin(new_c[1]).cwiseMin(new_c[2]);
-    const Vec3 hi = new_c[0].cwiseMax(new_c[1]).cwiseMax(new_c[2]);
-    for_each_candidate(lo, hi, [&](FaceRef g) {
-      if (complex.patch(g.patch).is_deleted_face(g.face)) return false;
-      if (std::any_of(changing.begin(), changing.end(), [&](FaceRef c) { return same_face(c, g); }))
-        return false;  // moves with this collapse; they all share `to` afterwards
-      const Tri other = complex.face_points(g);
-      if (shares_point(after, other)) return false;
-      const Corners oc = corners_of(complex, other);
-      const Vec3 olo = oc[0].cwiseMin(oc[1]).cwiseMin(oc[2]);
-      const Vec3 ohi = oc[0].cwiseMax(oc[1]).cwiseMax(oc[2]);
-      if ((olo.array() > hi.array()).any() || (ohi.array() < lo.array()).any()) return false;
-      if (is_degenerate_triangle(oc[0], oc[1], oc[2])) return false;
-      if (!triangles_intersect(new_c, oc)) return false;
+    m.old_c = corners_of(complex, m.before);
+    m.new_c = corners_of(complex, m.after);
+    if (is_degenerate_triangle(m.new_c[0], m.new_c[1], m.new_c[2])) continue;  // the area test's job
+    m.old_ok = !is_degenerate_triangle(m.old_c[0], m.old_c[1], m.old_c[2]);
+    m.lo = m.new_c[0].cwiseMin(m.new_c[1]).cwiseMin(m.new_c[2]);
+    m.hi = m.new_c[0].cwiseMax(m.new_c[1]).cwiseMax(m.new_c[2]);
+    lo = lo.cwiseMin(m.lo);
+    hi = hi.cwiseMax(m.hi);
+    moved.push_back(m);
+  }
+  if (moved.empty()) return false;
+  // One query for the whole collapse; each candidate is then tested against the new
+  // triangles whose boxes it meets.
+  bool found = false;
+  for_each_candidate(complex, lo, hi, [&](FaceRef g) {
+    if (complex.patch(g.patch).is_deleted_face(g.face)) return false;
+    if (std::any_of(changing.begin(), changing.end(), [&](FaceRef c) { return same_face(c, g); }))
+      return false;  // moves with this collapse; they all share `to` afterwards
+    const Tri other = complex.face_points(g);
+    const Corners oc = corners_of(complex, other);
+    const Vec3 olo = oc[0].cwiseMin(oc[1]).cwiseMin(oc[2]);
+    const Vec3 ohi = oc[0].cwiseMax(oc[1]).cwiseMax(oc[2]);
+    bool checked_degenerate = false;
+    for (const Moved& m : moved) {
+      if (shares_point(m.after, other)) continue;
+      if ((olo.array() > m.hi.array()).any() || (ohi.array() < m.lo.array()).any()) continue;
+      if (!checked_degenerate) {
+        if (is_degenerate_triangle(oc[0], oc[1], oc[2])) return false;
+        checked_degenerate = true;
+      }
+      if (!triangles_intersect(m.new_c, oc)) continue;
       // Already through each other before the collapse: not this collapse's doing.
-      if (old_ok && !shares_point(before, other) && triangles_intersect(old_c, oc)) return false;
+      if (m.old_ok && !shares_point(m.before, other) && triangles_intersect(m.old_c, oc)) continue;
       found = true;
       return true;
-    });
-    if (found) return true;
-  }
-  return false;
+    }
+    return false;
+  });
+  return found;
 }
 
 void CollapseIntersectionGuard::after_collapse(const PatchComplex& complex, PointId to) {
   std::vector<FaceRef> around;
   for_each_face_around(complex, to, [&](FaceRef f, const Tri&) { around.push_back(f); });
-  for (const FaceRef f : around) insert(complex, f);
+  for (const FaceRef f : around) insert_changed(complex, f);
 }
 
 }  // namespace whet

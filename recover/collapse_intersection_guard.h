@@ -13,21 +13,25 @@
 
 namespace whet {
 
-/// Faces binned by their bounding boxes in a uniform hash grid; updated after each
-/// collapse. Positions must not change while the guard is in use (collapses keep the
-/// surviving point's position).
+/// The faces as they were when the guard was made, binned by their box centres in a flat
+/// uniform grid (built at the first query, so a clean-up with nothing to collapse pays
+/// nothing; 8 bytes per face, no stored boxes, so that a million faces cost a few
+/// milliseconds rather than a hundred megabytes of fresh pages), and the faces a collapse
+/// has changed since, binned by their current boxes in a small hash grid. Positions must
+/// not change while the guard is in use (collapses keep the surviving point's position),
+/// and no face may be added.
 class CollapseIntersectionGuard {
  public:
-  /// Bins every live face of `complex`. `cell` (model units, > 0; the mean edge is a good
-  /// choice): the grid's cell width. A face whose box spans more than kMaxCellsPerFace cells
-  /// is kept on a list that every query checks.
+  /// `cell` (model units, finite and > 0; the mean edge is a good choice): the grids'
+  /// cell width. A changed face whose box spans more than kMaxCellsPerFace cells is kept
+  /// on a list that every query checks.
   CollapseIntersectionGuard(const PatchComplex& complex, double cell);
 
   /// True when collapsing `from` into `to` (to keeps its position) would leave a
   /// triangle around `from` intersecting (kernel/triangle_intersection.h, exact; pairs
   /// sharing a point do not count, as in count_self_intersections) a triangle that the
   /// same triangle before the collapse did not intersect.
-  bool creates_intersection(const PatchComplex& complex, PointId from, PointId to) const;
+  bool creates_intersection(const PatchComplex& complex, PointId from, PointId to);
 
   /// Re-bins the faces around `to` after a collapse into it (their boxes changed).
   void after_collapse(const PatchComplex& complex, PointId to);
@@ -38,13 +42,27 @@ class CollapseIntersectionGuard {
   struct CellHash {
     std::size_t operator()(const std::array<std::int64_t, 3>& c) const noexcept;
   };
-  void insert(const PatchComplex& complex, FaceRef f);
+  void insert_changed(const PatchComplex& complex, FaceRef f);
+  bool is_changed(FaceRef f) const;
   template <class Fn>
-  void for_each_candidate(const Vec3& lo, const Vec3& hi, Fn&& fn) const;
+  void for_each_candidate(const PatchComplex& complex, const Vec3& lo, const Vec3& hi, Fn&& fn);
 
-  double inv_cell_;
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<FaceRef>, CellHash> cells_;
-  std::vector<FaceRef> big_faces_;
+  double cell_, inv_cell_;
+  void build_initial(const PatchComplex& complex);
+
+  // The faces before any collapse, binned by box centre (CSR over cells).
+  bool built_ = false;
+  double initial_cell_ = 0.0;
+  Vec3 origin_ = Vec3::Zero();
+  std::array<std::int64_t, 3> dims_{0, 0, 0};
+  Vec3 rho_ = Vec3::Zero();                     ///< largest half-extent of a binned box
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<FaceRef> entries_;
+  std::vector<FaceRef> initial_big_;            ///< boxes wider than a cell: every query
+  std::vector<std::vector<char>> changed_;      ///< per patch, per face
+  std::unordered_map<std::array<std::int64_t, 3>, std::vector<FaceRef>, CellHash> changed_cells_;
+  std::vector<FaceRef> changed_big_;
+  std::vector<FaceRef> scratch_;
 };
 
 }  // namespace whet

@@ -43,7 +43,7 @@ PointId point_at(const PatchComplex& c, double x, double y) {
 
 TEST_CASE("recover: the collapse guard refuses a collapse that covers a floating triangle") {
   const PatchComplex c = PatchComplex::from_soup(grid_with_floating_triangle(true, 0.0));
-  const CollapseIntersectionGuard guard(c, 1.0);
+  CollapseIntersectionGuard guard(c, 1.0);
   // Collapsing the hole's corner (1,0) into (1,1) turns the triangle below the hole's
   // edge (0,0)-(1,0) into one that reaches (1,1): across the hole, through the copy.
   CHECK(guard.creates_intersection(c, point_at(c, 1.0, 0.0), point_at(c, 1.0, 1.0)));
