@@ -8,7 +8,7 @@
 //
 //   bench_recognition [--models-dir DIR] [--models a,b] [--cells N] [--no-baselines]
 //                     [--no-boxes] [--sigma-c X] [--sigma-s X] [--cos-theta X]
-//                     [--passes N] [--agree K] [--agree-deg D] [--prune M] [--smooth-normals R]
+//                     [--passes N] [--plain-check N] [--area-ref K] [--stretch T] [--agree K] [--agree-deg D] [--prune M] [--smooth-normals R]
 //                     [--threads T] [--degenerate-min DEG] [--degenerate-max DEG]
 //
 // Run from the repository root. Prints a Markdown table. "joins": for two_grooves, the
@@ -158,6 +158,9 @@ int run(int argc, char** argv) {
     else if (a == "--passes") args.options.mollification_passes = std::stoi(value());
     else if (a == "--agree") args.options.tau_min_agreeing = std::stoi(value());
     else if (a == "--agree-deg") args.options.agree_cos = std::cos(std::stod(value()) * M_PI / 180.0);
+    else if (a == "--plain-check") args.options.plain_check_passes = std::stoi(value());
+    else if (a == "--area-ref") args.options.area_reference_passes = std::stoi(value());
+    else if (a == "--stretch") args.options.edge_stretch_tolerance = std::stod(value());
     else if (a == "--prune") args.options.min_sharp_neighbours = std::stoi(value());
     else if (a == "--smooth-normals") args.options.normal_smoothing_rel = std::stod(value());
     else if (a == "--threads") args.options.threads = std::stoi(value());

@@ -254,6 +254,15 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
                "agree_cos must be in [-1, 1], got " + std::to_string(options.agree_cos));
   check_option(std::isfinite(options.normal_smoothing_rel) && options.normal_smoothing_rel >= 0.0,
                "normal_smoothing_rel must be >= 0, got " + std::to_string(options.normal_smoothing_rel));
+  check_option(options.area_reference_passes >= 0 &&
+                   options.area_reference_passes <= options.mollification_passes,
+               "area_reference_passes must be in [0, mollification_passes], got " +
+                   std::to_string(options.area_reference_passes));
+  check_option(std::isfinite(options.edge_stretch_tolerance),
+               "edge_stretch_tolerance must be finite, got " +
+                   std::to_string(options.edge_stretch_tolerance));
+  check_option(options.plain_check_passes >= 0,
+               "plain_check_passes must be >= 0, got " + std::to_string(options.plain_check_passes));
   check_option(options.min_sharp_neighbours >= 0,
                "min_sharp_neighbours must be >= 0, got " +
                    std::to_string(options.min_sharp_neighbours));
@@ -275,7 +284,10 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   PatchComplex mollified = complex;
   FilterPassOptions pass;
   pass.threads = options.threads;
-  bilateral_passes(mollified, params, options.mollification_passes, pass);
+  bilateral_passes(mollified, params, options.area_reference_passes, pass);
+  const std::vector<Vec3> reference = mollified.positions();  // the area test's "before"
+  bilateral_passes(mollified, params, options.mollification_passes - options.area_reference_passes,
+                   pass);
   rep.seconds_mollify = seconds_since(t0);
 
   // 2. Sharp vertices, Eq. 8 over faces within sigma_c.
@@ -292,6 +304,19 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   out.sharp_point.assign(out.tau.size(), 0);
   for (std::size_t p = 0; p < out.tau.size(); ++p)
     if (out.tau[p] < options.cos_theta) out.sharp_point[p] = 1;
+  if (options.plain_check_passes > 0) {
+    // The plain mollification: the same filter with the range weight W_s made 1 (sigma_s
+    // a million sigma_c: W_s >= exp(-2e-12) over the 2 sigma_c support).
+    PatchComplex plain = complex;
+    bilateral_passes(plain, BilateralParams{params.sigma_c, 1e6 * params.sigma_c},
+                     options.plain_check_passes, pass);
+    const std::vector<double> plain_tau = compute_tau(plain, params.sigma_c, tau_options);
+    for (std::size_t p = 0; p < out.tau.size(); ++p)
+      if (out.sharp_point[p] && plain_tau[p] >= options.cos_theta) {
+        out.sharp_point[p] = 0;
+        ++rep.unmarked_by_plain_check;
+      }
+  }
   if (options.min_sharp_neighbours > 0)
     rep.pruned_points = prune_isolated(complex, params.sigma_c, options.min_sharp_neighbours,
                                        out.sharp_point);
@@ -311,8 +336,8 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
           !out.sharp_point[static_cast<std::size_t>(t[2])])
         continue;
       ++rep.pseudo_sharp_faces;
-      const double before =
-          triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      const auto at = [&](int k) { return reference[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])]; };
+      const double before = triangle_area(at(0), at(1), at(2));
       const double after = triangle_area(mollified.position(t[0]), mollified.position(t[1]),
                                          mollified.position(t[2]));
       const bool grew = after > (1.0 + options.area_growth_tolerance) * before;
@@ -325,6 +350,20 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   }
   sort_unique(pseudo);
   sort_unique(unmarked);
+  if (options.edge_stretch_tolerance >= 0.0) {
+    std::vector<std::array<PointId, 2>> stretched;
+    for (const auto& e : pseudo) {
+      const auto i = static_cast<std::size_t>(e[0]), j = static_cast<std::size_t>(e[1]);
+      const double before = (reference[i] - reference[j]).norm();
+      const double after = (mollified.position(e[0]) - mollified.position(e[1])).norm();
+      if (after > (1.0 + options.edge_stretch_tolerance) * before &&
+          !std::binary_search(unmarked.begin(), unmarked.end(), e))
+        stretched.push_back(e);
+    }
+    rep.unmarked_by_stretch = stretched.size();
+    unmarked.insert(unmarked.end(), stretched.begin(), stretched.end());
+    sort_unique(unmarked);
+  }
   std::set_difference(pseudo.begin(), pseudo.end(), unmarked.begin(), unmarked.end(),
                       std::back_inserter(out.sharp_region_edges));
   rep.sharp_region_edges = out.sharp_region_edges.size();

@@ -28,6 +28,26 @@ struct RecognitionOptions {
   /// Area test: a pseudo-sharp triangle unmarks its edges when its mollified area is
   /// larger than (1 + area_growth_tolerance) times its input area.
   double area_growth_tolerance = 0.0;
+  /// The area the test compares with (ours, for noisy inputs): 0 = the input area (the
+  /// paper); k > 0 = the area after the first k mollification passes. Noise inflates the
+  /// input area of every triangle and the first passes take it away, which hides the
+  /// growth of a triangle stretched between two features; after k passes the noise is
+  /// mostly gone and the remaining passes still pull such a triangle apart.
+  int area_reference_passes = 0;
+  /// Stretch test (ours): a pseudo-sharp edge whose mollified length exceeds (1 +
+  /// edge_stretch_tolerance) times its length at the area reference is not a sharp-region
+  /// edge (the area test per edge: a sliver spanning two features can lose area while its
+  /// long edge is pulled apart). Negative = off.
+  double edge_stretch_tolerance = -1.0;
+  /// Plain-mollification check (ours): when > 0, tau is also evaluated (same support,
+  /// same normal mollification) on a copy smoothed by this many passes of the filter
+  /// without its range weight (W_s = 1, the plain mollification of Jones et al.), and a
+  /// point is sharp only when it is sharp there too. The bilateral mollification
+  /// sharpens blends of small radius (~3 ||e||) into creases (the paper's Sec. 6:
+  /// "unwanted sharpening on small radius blends"); a plain mollification removes noise
+  /// but cannot create a crease, so a blend fails the check and a crease passes it.
+  /// 0 = off (the paper).
+  int plain_check_passes = 0;
   /// Robust Eq. 8 (ours, for noisy inputs): a face normal takes part in the min only
   /// when at least this many other normals of the support lie within
   /// acos(agree_cos) of it, so a single tilted triangle cannot make v sharp. 0 = the
@@ -72,10 +92,12 @@ struct RecognitionReport {
   std::size_t sharp_points = 0;
   std::size_t pseudo_sharp_faces = 0;
   std::size_t unmarked_by_area = 0;  ///< pseudo-sharp faces whose area grew
+  std::size_t unmarked_by_stretch = 0;  ///< pseudo-sharp edges (not unmarked by area) that stretched
   std::size_t sharp_region_edges = 0;
   std::size_t sharp_region_faces = 0;
   std::size_t degenerate_faces = 0;  ///< left out of Eq. 8
   std::size_t pruned_points = 0;     ///< unmarked by min_sharp_neighbours
+  std::size_t unmarked_by_plain_check = 0;  ///< sharp on the bilateral copy, not on the plain one
   double seconds_mollify = 0.0, seconds_tau = 0.0, seconds_regions = 0.0;
   double sigma_c = 0.0, sigma_s = 0.0, mean_edge = 0.0;  ///< absolute, model units
 };
