@@ -132,10 +132,10 @@ std::string cell(const CoveragePurity& p) {
 
 void print_row(const Row& r, bool baselines) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %.3f | %s | %s | %s | %zu | %.2f / %.2f |\n", r.model.c_str(),
+  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %.3f | %s | %s | %s | %zu | %zu | %.2f / %.2f |\n", r.model.c_str(),
                 r.input.c_str(), r.tris, cell(r.ours).c_str(), r.max_coverage, baselines ? cell(r.dih).c_str() : "-",
                 baselines ? cell(r.filt).c_str() : "-", r.joins < 0 ? "-" : std::to_string(r.joins).c_str(),
-                r.rep.sharp_points, r.rep.seconds_mollify, r.rep.seconds_tau);
+                r.rep.sharp_points, r.rep.sharp_region_edges, r.rep.seconds_mollify, r.rep.seconds_tau);
   std::cout << buf << std::flush;
 }
 
@@ -169,7 +169,7 @@ int run(int argc, char** argv) {
     else throw InvalidInput("unknown option " + a);
   }
   std::cout << "| model | input | triangles | ours cov / pur | max cov | dihedral cov / pur | 30-pass cov / pur | "
-               "joins | sharp | s mollify / tau |\n|---|---|---:|---|---:|---|---|---:|---:|---|\n";
+               "joins | sharp | region edges | s mollify / tau |\n|---|---|---:|---|---:|---|---|---:|---:|---:|---|\n";
   const Transform t = Transform::rotation_deg(Vec3(1, 2, 3), 27.0);
   if (args.boxes) {
     struct Box { const char* name; Vec3 lo, hi; };

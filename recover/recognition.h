@@ -33,12 +33,12 @@ struct RecognitionOptions {
   /// input area of every triangle and the first passes take it away, which hides the
   /// growth of a triangle stretched between two features; after k passes the noise is
   /// mostly gone and the remaining passes still pull such a triangle apart.
-  int area_reference_passes = 0;
+  int area_reference_passes = 2;
   /// Stretch test (ours): a pseudo-sharp edge whose mollified length exceeds (1 +
   /// edge_stretch_tolerance) times its length at the area reference is not a sharp-region
   /// edge (the area test per edge: a sliver spanning two features can lose area while its
   /// long edge is pulled apart). Negative = off.
-  double edge_stretch_tolerance = -1.0;
+  double edge_stretch_tolerance = 0.2;
   /// Plain-mollification check (ours): when > 0, tau is also evaluated (same support,
   /// same normal mollification) on a copy smoothed by this many passes of the filter
   /// without its range weight (W_s = 1, the plain mollification of Jones et al.), and a
@@ -47,7 +47,7 @@ struct RecognitionOptions {
   /// "unwanted sharpening on small radius blends"); a plain mollification removes noise
   /// but cannot create a crease, so a blend fails the check and a crease passes it.
   /// 0 = off (the paper).
-  int plain_check_passes = 0;
+  int plain_check_passes = 1;
   /// Robust Eq. 8 (ours, for noisy inputs): a face normal takes part in the min only
   /// when at least this many other normals of the support lie within
   /// acos(agree_cos) of it, so a single tilted triangle cannot make v sharp. 0 = the
