@@ -161,6 +161,7 @@ int run(int argc, char** argv) {
     else if (a == "--plain-check") args.options.plain_check_passes = std::stoi(value());
     else if (a == "--area-ref") args.options.area_reference_passes = std::stoi(value());
     else if (a == "--stretch") args.options.edge_stretch_tolerance = std::stod(value());
+    else if (a == "--plain-radius") args.options.plain_check_radius_rel = std::stod(value());
     else if (a == "--prune") args.options.min_sharp_neighbours = std::stoi(value());
     else if (a == "--smooth-normals") args.options.normal_smoothing_rel = std::stod(value());
     else if (a == "--threads") args.options.threads = std::stoi(value());

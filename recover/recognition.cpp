@@ -254,15 +254,17 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
                "agree_cos must be in [-1, 1], got " + std::to_string(options.agree_cos));
   check_option(std::isfinite(options.normal_smoothing_rel) && options.normal_smoothing_rel >= 0.0,
                "normal_smoothing_rel must be >= 0, got " + std::to_string(options.normal_smoothing_rel));
-  check_option(options.area_reference_passes >= 0 &&
-                   options.area_reference_passes <= options.mollification_passes,
-               "area_reference_passes must be in [0, mollification_passes], got " +
+  check_option(options.area_reference_passes >= 0,
+               "area_reference_passes must be >= 0, got " +
                    std::to_string(options.area_reference_passes));
   check_option(std::isfinite(options.edge_stretch_tolerance),
                "edge_stretch_tolerance must be finite, got " +
                    std::to_string(options.edge_stretch_tolerance));
   check_option(options.plain_check_passes >= 0,
                "plain_check_passes must be >= 0, got " + std::to_string(options.plain_check_passes));
+  check_option(std::isfinite(options.plain_check_radius_rel) && options.plain_check_radius_rel >= 0.0,
+               "plain_check_radius_rel must be >= 0, got " +
+                   std::to_string(options.plain_check_radius_rel));
   check_option(options.min_sharp_neighbours >= 0,
                "min_sharp_neighbours must be >= 0, got " +
                    std::to_string(options.min_sharp_neighbours));
@@ -284,10 +286,10 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   PatchComplex mollified = complex;
   FilterPassOptions pass;
   pass.threads = options.threads;
-  bilateral_passes(mollified, params, options.area_reference_passes, pass);
+  const int reference_passes = std::min(options.area_reference_passes, options.mollification_passes);
+  bilateral_passes(mollified, params, reference_passes, pass);
   const std::vector<Vec3> reference = mollified.positions();  // the area test's "before"
-  bilateral_passes(mollified, params, options.mollification_passes - options.area_reference_passes,
-                   pass);
+  bilateral_passes(mollified, params, options.mollification_passes - reference_passes, pass);
   rep.seconds_mollify = seconds_since(t0);
 
   // 2. Sharp vertices, Eq. 8 over faces within sigma_c.
@@ -311,11 +313,26 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
     bilateral_passes(plain, BilateralParams{params.sigma_c, 1e6 * params.sigma_c},
                      options.plain_check_passes, pass);
     const std::vector<double> plain_tau = compute_tau(plain, params.sigma_c, tau_options);
-    for (std::size_t p = 0; p < out.tau.size(); ++p)
-      if (out.sharp_point[p] && plain_tau[p] >= options.cos_theta) {
-        out.sharp_point[p] = 0;
+    // A point passes when a point sharp on the plain copy lies within
+    // plain_check_radius_rel * ||e|| of it (input positions): the plain mollification may
+    // shift or thin the band of a weak crease, but it leaves none on a blend.
+    std::vector<Vec3> plain_sharp;
+    for (PointId p = 0; p < complex.points_size(); ++p)
+      if (plain_tau[static_cast<std::size_t>(p)] < options.cos_theta && !complex.users(p).empty())
+        plain_sharp.push_back(complex.position(p));
+    const double radius = options.plain_check_radius_rel * rep.mean_edge;
+    std::vector<std::int32_t> near;
+    const PointGrid grid(plain_sharp, std::max(radius, rep.mean_edge));
+    for (PointId p = 0; p < complex.points_size(); ++p) {
+      const auto i = static_cast<std::size_t>(p);
+      if (!out.sharp_point[i] || plain_tau[i] < options.cos_theta) continue;
+      near.clear();
+      if (radius > 0.0 && !plain_sharp.empty()) grid.points_within(complex.position(p), radius, near);
+      if (near.empty()) {
+        out.sharp_point[i] = 0;
         ++rep.unmarked_by_plain_check;
       }
+    }
   }
   if (options.min_sharp_neighbours > 0)
     rep.pruned_points = prune_isolated(complex, params.sigma_c, options.min_sharp_neighbours,

@@ -32,7 +32,8 @@ struct RecognitionOptions {
   /// paper); k > 0 = the area after the first k mollification passes. Noise inflates the
   /// input area of every triangle and the first passes take it away, which hides the
   /// growth of a triangle stretched between two features; after k passes the noise is
-  /// mostly gone and the remaining passes still pull such a triangle apart.
+  /// mostly gone and the remaining passes still pull such a triangle apart. Clamped to
+  /// mollification_passes.
   int area_reference_passes = 2;
   /// Stretch test (ours): a pseudo-sharp edge whose mollified length exceeds (1 +
   /// edge_stretch_tolerance) times its length at the area reference is not a sharp-region
@@ -42,12 +43,16 @@ struct RecognitionOptions {
   /// Plain-mollification check (ours): when > 0, tau is also evaluated (same support,
   /// same normal mollification) on a copy smoothed by this many passes of the filter
   /// without its range weight (W_s = 1, the plain mollification of Jones et al.), and a
-  /// point is sharp only when it is sharp there too. The bilateral mollification
-  /// sharpens blends of small radius (~3 ||e||) into creases (the paper's Sec. 6:
-  /// "unwanted sharpening on small radius blends"); a plain mollification removes noise
-  /// but cannot create a crease, so a blend fails the check and a crease passes it.
-  /// 0 = off (the paper).
+  /// sharp point stays sharp only when a point sharp on that copy lies within
+  /// plain_check_radius_rel * ||e|| of it. The bilateral mollification sharpens blends
+  /// of small radius (~3.5 ||e||) into creases (the paper's Sec. 6: "unwanted sharpening
+  /// on small radius blends"); a plain pass cannot create a crease, so the part of a
+  /// blend away from any crease fails the check. The radius is there because the plain
+  /// pass may thin or shift the band of a weak (~57 degree) marching-cubes crease by
+  /// about an edge: 1.5 keeps every crease covered on tests/recognition_blend_test.cpp,
+  /// 1.0 does not. 0 = off (the paper).
   int plain_check_passes = 1;
+  double plain_check_radius_rel = 1.5;
   /// Robust Eq. 8 (ours, for noisy inputs): a face normal takes part in the min only
   /// when at least this many other normals of the support lie within
   /// acos(agree_cos) of it, so a single tilted triangle cannot make v sharp. 0 = the

@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "kernel/errors.h"
 #include "kernel/measures.h"
 #include "recover/baselines.h"
@@ -151,6 +153,21 @@ TEST_CASE("recognition: bad options throw InvalidInput") {
   o = {};
   o.normal_smoothing_rel = -0.5;
   CHECK_THROWS_AS(recognize_sharp_features(c, o), InvalidInput);
+  o = {};
+  o.plain_check_passes = -1;
+  CHECK_THROWS_WITH_AS(recognize_sharp_features(c, o), doctest::Contains("plain_check_passes"), InvalidInput);
+  o = {};
+  o.plain_check_radius_rel = std::nan("");
+  CHECK_THROWS_WITH_AS(recognize_sharp_features(c, o), doctest::Contains("plain_check_radius_rel"), InvalidInput);
+  o = {};
+  o.area_reference_passes = -1;
+  CHECK_THROWS_WITH_AS(recognize_sharp_features(c, o), doctest::Contains("area_reference_passes"), InvalidInput);
+  o = {};
+  o.edge_stretch_tolerance = INFINITY;
+  CHECK_THROWS_WITH_AS(recognize_sharp_features(c, o), doctest::Contains("edge_stretch_tolerance"), InvalidInput);
+  o = {};
+  o.area_reference_passes = 9;  // more than mollification_passes: clamped, not an error
+  CHECK_NOTHROW(recognize_sharp_features(c, o));
   CHECK_THROWS_AS(recognize_sharp_features(PatchComplex{}), InvalidInput);
 }
 
@@ -212,6 +229,7 @@ TEST_CASE("recognition: robust tau ignores one tilted triangle; pruning drops an
   RecognitionOptions o;
   o.mollification_passes = 0;
   o.normal_smoothing_rel = 0.0;  // the raw normals: the bump is what pruning must see
+  o.plain_check_passes = 0;      // (a plain pass would smooth the bump away before pruning)
   o.degenerate_min_angle_deg = 0.0;
   o.degenerate_max_angle_deg = 180.0;
   RecognitionReport rep;
