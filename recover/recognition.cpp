@@ -14,6 +14,7 @@
 #include "kernel/parallel.h"
 #include "kernel/spatial_grid.h"
 #include "recover/bilateral_filter.h"
+#include "recover/laplacian_relaxation.h"
 
 namespace whet {
 namespace {
@@ -307,11 +308,13 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   for (std::size_t p = 0; p < out.tau.size(); ++p)
     if (out.tau[p] < options.cos_theta) out.sharp_point[p] = 1;
   if (options.plain_check_passes > 0) {
-    // The plain mollification: the same filter with the range weight W_s made 1 (sigma_s
-    // a million sigma_c: W_s >= exp(-2e-12) over the 2 sigma_c support).
+    // The plain mollification: umbrella-Laplacian passes over every point (lambda 0.5,
+    // patch-aware and flip-guarded, recover/laplacian_relaxation.h).
     PatchComplex plain = complex;
-    bilateral_passes(plain, BilateralParams{params.sigma_c, 1e6 * params.sigma_c},
-                     options.plain_check_passes, pass);
+    LaplacianRelaxationOptions smooth;
+    smooth.passes = options.plain_check_passes;
+    smooth.lambda = 0.5;
+    relax_sharp_points(plain, std::vector<char>(static_cast<std::size_t>(plain.points_size()), 1), smooth);
     const std::vector<double> plain_tau = compute_tau(plain, params.sigma_c, tau_options);
     // A point passes when a point sharp on the plain copy lies within
     // plain_check_radius_rel * ||e|| of it (input positions): the plain mollification may

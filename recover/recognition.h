@@ -41,18 +41,17 @@ struct RecognitionOptions {
   /// long edge is pulled apart). Negative = off.
   double edge_stretch_tolerance = 0.2;
   /// Plain-mollification check (ours): when > 0, tau is also evaluated (same support,
-  /// same normal mollification) on a copy smoothed by this many passes of the filter
-  /// without its range weight (W_s = 1, the plain mollification of Jones et al.), and a
-  /// sharp point stays sharp only when a point sharp on that copy lies within
-  /// plain_check_radius_rel * ||e|| of it. The bilateral mollification sharpens blends
-  /// of small radius (~3.5 ||e||) into creases (the paper's Sec. 6: "unwanted sharpening
-  /// on small radius blends"); a plain pass cannot create a crease, so the part of a
-  /// blend away from any crease fails the check. The radius is there because the plain
-  /// pass may thin or shift the band of a weak (~57 degree) marching-cubes crease by
-  /// about an edge: 1.5 keeps every crease covered on tests/recognition_blend_test.cpp,
-  /// 1.0 does not. 0 = off (the paper).
-  int plain_check_passes = 1;
-  double plain_check_radius_rel = 1.5;
+  /// same normal mollification) on a copy smoothed by this many passes of the umbrella
+  /// Laplacian (lambda 0.5, every point, recover/laplacian_relaxation.h), and a sharp
+  /// point stays sharp only when a point sharp on that copy lies within
+  /// plain_check_radius_rel * ||e|| of it. The bilateral mollification sharpens blends of
+  /// small radius (~3.5 ||e||) into creases (the paper's Sec. 6: "unwanted sharpening on
+  /// small radius blends"); a low-pass smoothing removes noise but cannot create a crease,
+  /// so the part of a blend away from any crease fails the check. It rounds a real crease
+  /// by about an edge, hence the radius: 1.25 keeps the freeform model's 57-degree creases
+  /// covered (0.99; 0.5 gives 0.96). 0 = off (the paper).
+  int plain_check_passes = 2;
+  double plain_check_radius_rel = 1.25;
   /// Robust Eq. 8 (ours, for noisy inputs): a face normal takes part in the min only
   /// when at least this many other normals of the support lie within
   /// acos(agree_cos) of it, so a single tilted triangle cannot make v sharp. 0 = the
@@ -73,10 +72,13 @@ struct RecognitionOptions {
 };
 
 /// The recognition options recover_sharp_edges() uses by default: the defaults above
-/// without the normal mollification.
+/// without the normal mollification and without the plain-mollification check (both
+/// thin the band recovery needs on noisy input: with the check, recovery's mean f1 at
+/// 64^3 went 0.977 -> 0.983 clean but 0.868 -> 0.860 noisy).
 inline RecognitionOptions recovery_recognition_options() {
   RecognitionOptions o;
   o.normal_smoothing_rel = 0.0;
+  o.plain_check_passes = 0;
   return o;
 }
 
