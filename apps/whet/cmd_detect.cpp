@@ -85,6 +85,19 @@ const bool registered = whet::app::register_command("detect", [](CLI::App& root)
                   "Mollify face normals over this radius x mean edge before Eq. 8 (default 1.0, 0 = "
                   "the paper's raw normals)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--plain-check", args->options.plain_check_passes,
+                  "Keep a sharp point only when a point within --plain-radius is also sharp after this "
+                  "many plain (umbrella) smoothing passes: small blends are not creases (0 = off)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--plain-radius", args->options.plain_check_radius_rel,
+                  "Radius of the plain-smoothing check, in mean edge lengths")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--area-ref", args->options.area_reference_passes,
+                  "The area test compares with the area after this many passes (0 = the input's, as the paper)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--stretch", args->options.edge_stretch_tolerance,
+                  "A pseudo-sharp edge stretched by more than this fraction is not a sharp-region edge "
+                  "(negative = off)");
   sub->add_option("--threads", args->options.threads, "Worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--sharp-vertices", args->sharp_vertices, "Also write the sharp vertices, one `x y z` line each");
