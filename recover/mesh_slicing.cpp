@@ -1,5 +1,7 @@
 #include "recover/mesh_slicing.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -78,6 +80,13 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
         a = t[k];
         b = t[(k + 1) % 3];
       }
+    if (a != kInvalid) {
+      const Vec3 d = complex.position(b) - complex.position(a);
+      const double len2 = d.squaredNorm();
+      const double t_split =
+          len2 > 0.0 ? std::clamp((complex.position(m) - complex.position(a)).dot(d) / len2, 0.0, 1.0) : 0.5;
+      rep.splits.push_back({m, a, b, t_split});
+    }
     if (state.sharp_point.size() < static_cast<std::size_t>(complex.points_size()))
       state.sharp_point.resize(static_cast<std::size_t>(complex.points_size()), 0);
     state.sharp_point[static_cast<std::size_t>(m)] =

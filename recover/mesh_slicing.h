@@ -6,6 +6,8 @@
 // sharp-region triangles alone miss most caps, see docs/recover.md); the
 // recorded normal of each split triangle is copied to the triangles it becomes so that
 // flip prevention keeps working.
+#include <vector>
+
 #include "kernel/patch_complex.h"
 #include "recover/vertex_sharpen.h"
 
@@ -16,10 +18,21 @@ struct MeshSlicingOptions {
   double cap_min_angle_deg = 150.0;  ///< a triangle whose largest angle exceeds this is a cap
 };
 
+/// One split MeshSlicing made: the new point lies on the old edge (a, b) at
+/// (1 - t) x_a + t x_b (t in [0, 1], positions at the time of the split).
+struct MeshSlicingSplit {
+  PointId point = kInvalid;
+  PointId a = kInvalid, b = kInvalid;
+  double t = 0.5;
+};
+
 /// What MeshSlicing did.
 struct MeshSlicingReport {
   std::size_t caps = 0;    ///< sharp-region caps found
   std::size_t sliced = 0;  ///< caps split
+  /// Every split in the order made (so a point made by an earlier split may be an end
+  /// of a later one): lets a caller carry per-point data to the new points.
+  std::vector<MeshSlicingSplit> splits;
 };
 
 /// Splits every pseudo-sharp cap of the complex once (PatchComplex::split_triangle, in

@@ -242,6 +242,22 @@ class Recoverer {
                                 Vec3::Constant(std::numeric_limits<double>::quiet_NaN()).eval());
   }
 
+  // A point made by MeshSlicing starts where its split edge started: at the same
+  // parameter between the ends' reference positions (NaN when an end has none), so the
+  // untangling can move it back too. Splits in order: a later split may use an earlier
+  // split's point. Reports keep only the counts (the records are dropped here).
+  void carry_references(MeshSlicingReport& slicing) {
+    const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    reference_.resize(static_cast<std::size_t>(complex_.points_size()), none);
+    for (const MeshSlicingSplit& s : slicing.splits) {
+      const Vec3& ra = reference_[static_cast<std::size_t>(s.a)];
+      const Vec3& rb = reference_[static_cast<std::size_t>(s.b)];
+      reference_[static_cast<std::size_t>(s.point)] = (1.0 - s.t) * ra + s.t * rb;
+    }
+    slicing.splits.clear();
+    slicing.splits.shrink_to_fit();
+  }
+
   // Self-intersections the operators let through go back towards the input.
   void untangle() {
     const auto t0 = Clock::now();
@@ -316,6 +332,7 @@ class Recoverer {
     MeshSlicingOptions s;
     s.cap_min_angle_deg = options_.cap_min_angle_deg;
     rr.slicing = slice_caps(complex_, state_, s);
+    carry_references(rr.slicing);
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("MeshSlicing (round " + std::to_string(r + 1) + ")");
 
@@ -339,6 +356,7 @@ class Recoverer {
     MeshSlicingOptions s;
     s.cap_min_angle_deg = options_.cap_min_angle_deg;
     report_.cleanup.slicing = slice_caps(complex_, state_, s);
+    carry_references(report_.cleanup.slicing);
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("final MeshSlicing");
     t0 = Clock::now();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "kernel/bvh.h"
@@ -146,13 +147,37 @@ class PairFinder {
 
 }  // namespace
 
+std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<const Vec3> reference) {
+  const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<Vec3> out(static_cast<std::size_t>(complex.points_size()), none);
+  auto given = [&](PointId q) {
+    const auto k = static_cast<std::size_t>(q);
+    return k < reference.size() && reference[k].allFinite();
+  };
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (given(p)) out[static_cast<std::size_t>(p)] = reference[static_cast<std::size_t>(p)];
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (given(p) || complex.kind(p) == PointKind::Unused) continue;
+    Vec3 shift = Vec3::Zero();
+    int n = 0;
+    for (const PointId q : complex.point_neighbours(p)) {
+      if (!given(q)) continue;
+      shift += reference[static_cast<std::size_t>(q)] - complex.position(q);
+      ++n;
+    }
+    if (n > 0) out[static_cast<std::size_t>(p)] = complex.position(p) + shift / n;
+  }
+  return out;
+}
+
 UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshRecoveringState& state,
                                            std::span<const Vec3> reference,
                                            const UntangleOptions& options) {
   UntangleReport rep;
+  const std::vector<Vec3> ref = complete_references(complex, reference);
   auto has_reference = [&](PointId p) {
     const auto k = static_cast<std::size_t>(p);
-    return k < reference.size() && reference[k].allFinite() && reference[k] != complex.position(p);
+    return ref[k].allFinite() && ref[k] != complex.position(p);
   };
   MeshSoup soup = soup_by_point_id(complex);
   std::vector<char> moved(soup.positions.size(), 0);
@@ -172,8 +197,11 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
     // In point order, each half way back when that flips nothing (Gauss-Seidel).
     std::vector<PointId> moved_now;
     for (const PointId p : points) {
-      const Vec3 x = 0.5 * (complex.position(p) + reference[static_cast<std::size_t>(p)]);
-      if (!move_keeps_orientation(complex, state, p, x, options.min_area)) continue;
+      // Half way back, or as far towards it as flips nothing (a shorter step still
+      // separates sheets that cross by less than the step).
+      const Vec3 half = 0.5 * (complex.position(p) + ref[static_cast<std::size_t>(p)]);
+      const Vec3 x = flip_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
+      if (x == complex.position(p)) continue;
       complex.set_position(p, x);
       soup.positions[static_cast<std::size_t>(p)] = x;
       ++rep.moves;

@@ -8,6 +8,7 @@
 // rather than the surface passing through itself.
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include "kernel/patch_complex.h"
 #include "recover/vertex_sharpen.h"
@@ -17,6 +18,9 @@ namespace whet {
 /// Options of untangle_self_intersections().
 struct UntangleOptions {
   int rounds = 8;           ///< halvings of the way back (>= 0)
+  /// Halvings of the binary search that shortens a step back which would flip a
+  /// triangle (flip_safe_position); 0: such a point does not move.
+  int bisection_steps = 6;
   double min_area = 0.0;    ///< smallest area a moved triangle may keep (model units^2)
   int threads = 1;          ///< for the intersection search; the result does not depend on it
 };
@@ -30,9 +34,18 @@ struct UntangleReport {
   std::size_t moves = 0;         ///< point moves made
 };
 
+/// The reference positions untangling uses, one per PointId: `reference[p]` where it is
+/// finite; for a point without one (made by a split after the references were taken)
+/// its current position shifted by the mean of its neighbours' shifts back to their
+/// references (a split point goes back with the points around it); NaN when no
+/// neighbour has a reference either.
+std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<const Vec3> reference);
+
 /// Resolves self-intersections by moving points back towards `reference` (per PointId,
-/// the positions before the recovery; a non-finite entry or a missing one = no reference,
-/// the point stays). A move is made only when move_keeps_orientation() accepts it.
+/// the positions before the recovery, completed by complete_references(); a point still
+/// without one stays). Each move goes half way back, shortened by a binary search
+/// (options.bisection_steps) when the half way would flip a triangle: a move is made only
+/// when move_keeps_orientation() accepts it.
 /// After the first full search, each round re-tests only the triangles around the points
 /// it moved.
 /// Pre-condition: the complex has no garbage (call garbage_collection() first).

@@ -1,0 +1,120 @@
+// Tests of the untangling's reference positions: points made by splits after the
+// references were taken (MeshSlicing, the final sliver clean-up) go back too.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "kernel/measures.h"
+#include "kernel/patch_complex.h"
+#include "kernel/quality_metrics.h"
+#include "recover/mesh_slicing.h"
+#include "recover/untangle.h"
+#include "recover/vertex_sharpen.h"
+#include "test_shapes.h"
+
+using namespace whet;
+
+namespace {
+
+/// The square [0,n]^2 at z (n x n quads, two triangles each, unit edges) appended to s.
+void add_flat_grid(MeshSoup& s, int n, double z) {
+  const auto offset = static_cast<std::int32_t>(s.positions.size());
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) s.positions.push_back(Vec3(i, j, z));
+  auto id = [&](int i, int j) { return offset + j * (n + 1) + i; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      s.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+}
+
+std::size_t intersecting_pairs(const PatchComplex& c) {
+  MeshSoup s;
+  s.positions = c.positions();
+  for (PatchId i = 0; i < c.num_patches(); ++i)
+    for (FaceId f = 0; f < c.patch(i).faces_size(); ++f)
+      if (!c.patch(i).is_deleted_face(f)) s.triangles.push_back(c.patch(i).face_points(f));
+  return count_self_intersections(s, 1);
+}
+
+}  // namespace
+
+TEST_CASE("recover: complete_references shifts a point without a reference with its neighbours") {
+  MeshSoup s;
+  add_flat_grid(s, 4, 0.0);
+  const PatchComplex c = PatchComplex::from_soup(s);
+  const PointId p = 12;  // lattice (2, 2): inner, 6 neighbours with these diagonals
+  std::vector<Vec3> reference = c.positions();
+  for (const PointId q : c.point_neighbours(p)) reference[static_cast<std::size_t>(q)] += Vec3(0.0, 0.0, 0.4);
+  reference[static_cast<std::size_t>(p)] = Vec3::Constant(std::nan(""));
+  reference.resize(static_cast<std::size_t>(c.points_size()) - 1);  // the last point: none given
+  const std::vector<Vec3> out = complete_references(c, reference);
+  REQUIRE(out.size() == static_cast<std::size_t>(c.points_size()));
+  CHECK((out[static_cast<std::size_t>(p)] - (c.position(p) + Vec3(0.0, 0.0, 0.4))).norm() < 1e-12);
+  // The last point (lattice (4, 4)) has no reference either; of its neighbours (3, 4),
+  // (4, 3) and (3, 3) only (3, 3) (a neighbour of p) was shifted: a third of 0.4.
+  const PointId last = c.points_size() - 1;
+  CHECK((out[static_cast<std::size_t>(last)] - (c.position(last) + Vec3(0.0, 0.0, 0.4 / 3.0))).norm() < 1e-12);
+  // A point none of whose neighbours has a reference gets none.
+  std::vector<Vec3> lone(static_cast<std::size_t>(c.points_size()), Vec3::Constant(std::nan("")));
+  lone[0] = c.position(0);
+  CHECK_FALSE(complete_references(c, lone)[static_cast<std::size_t>(last)].allFinite());
+  // Given references are kept as they are.
+  for (PointId q = 0; q < last; ++q)
+    if (q != p) CHECK(out[static_cast<std::size_t>(q)] == reference[static_cast<std::size_t>(q)]);
+}
+
+TEST_CASE("recover: untangling moves back a point made after the references were taken") {
+  // Regression (mm_stepped_shaft at 64^3 kept 3 new self-intersecting pairs): a point
+  // made by a split has no reference position, so untangling could not move it, and the
+  // triangles around it kept crossing the other sheet while its neighbours went back.
+  MeshSoup s;
+  add_flat_grid(s, 4, 0.0);
+  const auto offset = static_cast<PointId>(s.positions.size());
+  add_flat_grid(s, 4, 0.3);
+  PatchComplex c = PatchComplex::from_soup(s);
+  std::vector<Vec3> reference = c.positions();
+  MeshRecoveringState state;
+  state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 0);
+  state.record_normals(c);
+  // The upper sheet's point (2, 2) and its neighbours pushed through the lower sheet;
+  // the point itself has no reference (as if a split had made it).
+  const PointId p = offset + 12;
+  REQUIRE(c.kind(p) == PointKind::Inner);
+  c.set_position(p, c.position(p) - Vec3(0.0, 0.0, 0.5));
+  for (const PointId q : c.point_neighbours(p)) c.set_position(q, c.position(q) - Vec3(0.0, 0.0, 0.5));
+  reference[static_cast<std::size_t>(p)] = Vec3::Constant(std::nan(""));
+  REQUIRE(intersecting_pairs(c) > 0);
+  const UntangleReport r = untangle_self_intersections(c, state, reference);
+  INFO("pairs " << r.pairs_before << " -> " << r.pairs_after << ", moves " << r.moves);
+  CHECK(r.pairs_before > 0);
+  CHECK(r.pairs_after == 0);
+  CHECK(intersecting_pairs(c) == 0);
+  CHECK(c.position(p).z() > 0.0);  // back above the lower sheet
+  c.validate();
+}
+
+TEST_CASE("recover: MeshSlicing reports where each new point lies on its split edge") {
+  // A flat strip whose middle point is pushed next to the opposite edge makes caps.
+  MeshSoup s;
+  add_flat_grid(s, 4, 0.0);
+  PatchComplex c = PatchComplex::from_soup(s);
+  MeshRecoveringState state;
+  state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 1);
+  state.record_normals(c);
+  state.record_input_normals(c);
+  const PointId p = 12;  // (2, 2), moved next to the edge (1, 3)-(2, 3): caps around it
+  c.set_position(p, Vec3(1.98, 2.97, 0.0));
+  const MeshSlicingReport r = slice_caps(c, state);
+  REQUIRE(r.sliced > 0);
+  CHECK(r.splits.size() == r.sliced);
+  for (const MeshSlicingSplit& sp : r.splits) {
+    CHECK(sp.t >= 0.0);
+    CHECK(sp.t <= 1.0);
+    const Vec3 on_edge = (1.0 - sp.t) * c.position(sp.a) + sp.t * c.position(sp.b);
+    CHECK((c.position(sp.point) - on_edge).norm() < 1e-12);
+  }
+  c.validate();
+}
