@@ -213,6 +213,8 @@ class Recoverer {
     if (complex_.has_garbage()) complex_.garbage_collection();
     reference_ = complex_.positions();  // where every point starts, for the untangling
     report_.mean_edge = mean_edge_length(complex_);
+    // The input's triangles as units, for the fold repair's local input surface.
+    if (report_.mean_edge > 0.0) input_units_ = HermiteCollection(encode_hermite_units(complex_), report_.mean_edge);
     report_.seconds.slivers = seconds_since(t0);
     checkpoint("sliver clean-up");
   }
@@ -258,13 +260,24 @@ class Recoverer {
     slicing.splits.shrink_to_fit();
   }
 
-  // Self-intersections the operators let through go back towards the input.
+  // Folds and self-intersections the operators let through go back towards the input.
   void untangle() {
     const auto t0 = Clock::now();
     UntangleOptions u;
     u.min_area = min_area_;
     u.threads = options_.threads;
-    if (options_.untangle) report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);
+    if (options_.untangle) {
+      // Folds against the input surface first (they move few points), then crossings.
+      UnfoldReport folds;
+      if (report_.mean_edge > 0.0) {
+        UnfoldOptions f;
+        f.radius = report_.mean_edge;
+        f.min_area = min_area_;
+        folds = unfold_triangles(complex_, state_, reference_, input_units_, f);
+      }
+      report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);
+      report_.untangle.unfold = folds;
+    }
     report_.seconds.untangle = seconds_since(t0);
     checkpoint("untangling");
   }
@@ -405,6 +418,7 @@ class Recoverer {
   RecoverReport report_;
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
+  HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
   double total_steps_ = 1.0;
   double done_steps_ = 0.0;

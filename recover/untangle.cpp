@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "kernel/bvh.h"
+#include "kernel/faces_around.h"
 #include "kernel/mesh_soup.h"
 #include "kernel/parallel.h"
 #include "kernel/triangle_intersection.h"
@@ -211,6 +212,102 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
     pairs = finder.update(moved_now, pairs);
   }
   rep.pairs_after = pairs.size();
+  return rep;
+}
+
+Vec3 local_input_normal(const HermiteCollection& input, const Vec3& x, PatchId patch, double r) {
+  std::vector<std::int32_t> near;
+  const PatchId only[1] = {patch};
+  input.gather_indices(x, r, std::span<const PatchId>(only, 1), near);
+  Vec3 sum = Vec3::Zero();
+  for (const std::int32_t i : near) {
+    const HermiteUnit& u = input.units()[static_cast<std::size_t>(i)];
+    sum += u.area * u.normal;
+  }
+  return sum;
+}
+
+double fold_cosine(const PatchComplex& complex, const HermiteCollection& input, FaceRef f, double r) {
+  const Tri t = complex.face_points(f);
+  const Vec3 &a = complex.position(t[0]), &b = complex.position(t[1]), &c = complex.position(t[2]);
+  const Vec3 cr = triangle_cross(a, b, c);
+  const Vec3 m = local_input_normal(input, triangle_centroid(a, b, c), f.patch, r);
+  const double len = cr.norm() * m.norm();
+  if (!(len > 0.0)) return 1.0;
+  return cr.dot(m) / len;
+}
+
+bool is_folded(const PatchComplex& complex, const HermiteCollection& input, FaceRef f, double r) {
+  return fold_cosine(complex, input, f, r) < 0.0;
+}
+
+UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& state,
+                              std::span<const Vec3> reference, const HermiteCollection& input,
+                              const UnfoldOptions& options) {
+  UnfoldReport rep;
+  const double r = options.radius;
+  const std::vector<Vec3> ref = complete_references(complex, reference);
+  // Faces around p whose cosine with the local input normal is below `min_cos`.
+  auto folded_around = [&](PointId p, double min_cos) {
+    std::size_t n = 0;
+    for_each_face_around(complex, p, [&](FaceRef f, const Tri&) { n += fold_cosine(complex, input, f, r) < min_cos; });
+    return n;
+  };
+  auto all_folded = [&] {
+    std::vector<FaceRef> out;
+    for (PatchId i = 0; i < complex.num_patches(); ++i) {
+      const PatchMesh& m = complex.patch(i);
+      for (FaceId f = 0; f < m.faces_size(); ++f)
+        if (!m.is_deleted_face(f) && is_folded(complex, input, FaceRef{i, f}, r)) out.push_back(FaceRef{i, f});
+    }
+    return out;
+  };
+  std::vector<FaceRef> folded = all_folded();
+  rep.folded_before = folded.size();
+  for (int round = 0; round < options.rounds && !folded.empty(); ++round) {
+    std::vector<PointId> points;
+    for (const FaceRef& f : folded)
+      for (const PointId p : complex.face_points(f)) {
+        const Vec3& x = ref[static_cast<std::size_t>(p)];
+        if (x.allFinite() && x != complex.position(p)) points.push_back(p);
+      }
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    bool moved = false;
+    for (const PointId p : points) {  // Gauss-Seidel, in point order
+      const Vec3 v = complex.position(p);
+      const Vec3 half = 0.5 * (v + ref[static_cast<std::size_t>(p)]);
+      const Vec3 x = flip_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
+      if (x == v) continue;
+      const std::size_t before = folded_around(p, 0.0);
+      const std::size_t before_margin = folded_around(p, options.repaired_cos);
+      complex.set_position(p, x);
+      const std::size_t after = folded_around(p, 0.0);
+      if (after > before) {
+        complex.set_position(p, v);
+        continue;
+      }
+      if (after < before && folded_around(p, options.repaired_cos) < before_margin) {
+        // Only as far as needed: the shortest step (binary search) that still leaves
+        // fewer triangles around p below repaired_cos, so that a recovered edge loses no
+        // more sharpness than the repair needs.
+        double lo = 0.0, hi = 1.0;
+        for (int s = 0; s < options.bisection_steps; ++s) {
+          const double mid = 0.5 * (lo + hi);
+          complex.set_position(p, v + mid * (x - v));
+          (folded_around(p, 0.0) <= after && folded_around(p, options.repaired_cos) < before_margin ? hi : lo) = mid;
+        }
+        const Vec3 y = v + hi * (x - v);
+        complex.set_position(p, v);
+        complex.set_position(p, move_keeps_orientation(complex, state, p, y, options.min_area) ? y : x);
+      }
+      ++rep.moves;
+      moved = true;
+    }
+    if (!moved) break;
+    folded = all_folded();
+  }
+  rep.folded_after = folded.size();
   return rep;
 }
 

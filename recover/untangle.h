@@ -11,9 +11,29 @@
 #include <vector>
 
 #include "kernel/patch_complex.h"
+#include "recover/hermite.h"
 #include "recover/vertex_sharpen.h"
 
 namespace whet {
+
+/// Options of unfold_triangles().
+struct UnfoldOptions {
+  double radius = 0.0;      ///< the local input surface: units within this of a centroid (model units, > 0)
+  int rounds = 8;           ///< halvings of the way back (>= 0)
+  int bisection_steps = 6;  ///< as UntangleOptions::bisection_steps
+  double min_area = 0.0;    ///< smallest area a moved triangle may keep (model units^2)
+  /// A step back is cut down to the shortest one after which fewer triangles around the
+  /// point have a fold_cosine() below this (60 degrees): a repaired triangle ends with
+  /// a margin, not just past 90 degrees from the input surface.
+  double repaired_cos = 0.5;
+};
+
+/// What unfold_triangles() did.
+struct UnfoldReport {
+  std::size_t folded_before = 0;  ///< triangles folded against the local input surface
+  std::size_t folded_after = 0;
+  std::size_t moves = 0;          ///< point moves made
+};
 
 /// Options of untangle_self_intersections().
 struct UntangleOptions {
@@ -32,6 +52,8 @@ struct UntangleReport {
   std::size_t pairs_before = 0;
   std::size_t pairs_after = 0;
   std::size_t moves = 0;         ///< point moves made
+  /// The fold repair that the recoverer runs just before (unfold_triangles()).
+  UnfoldReport unfold;
 };
 
 /// The reference positions untangling uses, one per PointId: `reference[p]` where it is
@@ -52,5 +74,34 @@ std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<con
 UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshRecoveringState& state,
                                            std::span<const Vec3> reference,
                                            const UntangleOptions& options = {});
+
+/// The normal of the input surface around x in patch `patch`: the area-weighted sum of
+/// the normals of the `input` units of that patch whose centre is within r of x (zero
+/// when there is none). Not normalised.
+Vec3 local_input_normal(const HermiteCollection& input, const Vec3& x, PatchId patch, double r);
+
+/// True when face f turns against the input surface around it: its normal has a
+/// negative dot product with local_input_normal() at its centroid (degenerate faces and
+/// faces with no input unit near them are not folded). Unlike the flip guard's per-face
+/// normals, this does not depend on where the face was first: a face that collapses and
+/// sharpening carried next to an edge is judged by the surface it now lies on.
+bool is_folded(const PatchComplex& complex, const HermiteCollection& input, FaceRef f, double r);
+
+/// The cosine between face f's normal and local_input_normal() at its centroid (1 for a
+/// degenerate face or one with no input unit near it); is_folded() is fold_cosine() < 0.
+double fold_cosine(const PatchComplex& complex, const HermiteCollection& input, FaceRef f, double r);
+
+/// Fold repair (ours, after the final sliver clean-up): every triangle folded against the
+/// local input surface (is_folded) sends its points back towards `reference` (completed
+/// by complete_references()), half the way at a time, shortened when the step would flip
+/// a triangle (flip_safe_position, the operators' guard) and refused when it would leave
+/// more folded triangles around the point than before, for options.rounds rounds. A step
+/// that leaves fewer folded triangles is cut down (binary search, bisection_steps) to the
+/// shortest one that still leaves fewer triangles below options.repaired_cos.
+/// `input` holds the units of the input triangles (encode_hermite_units before any
+/// operator). Pre-condition: the complex has no garbage; options.radius > 0.
+UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& state,
+                              std::span<const Vec3> reference, const HermiteCollection& input,
+                              const UnfoldOptions& options);
 
 }  // namespace whet

@@ -8,6 +8,7 @@
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
+#include "recover/hermite.h"
 #include "recover/mesh_slicing.h"
 #include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
@@ -117,4 +118,46 @@ TEST_CASE("recover: MeshSlicing reports where each new point lies on its split e
     CHECK((c.position(sp.point) - on_edge).norm() < 1e-12);
   }
   c.validate();
+}
+
+TEST_CASE("recover: unfold_triangles sends the points of a folded triangle back") {
+  // Regression (two_grooves at 64^3 kept a sliver turned 141 degrees from the truth): a
+  // triangle can satisfy the flip guard (within its recorded normal's cone) and still
+  // face away from the input surface it now lies on. Here the guard's recorded normal
+  // (0.6, 0, 0.8) accepts both the flat plane and the fold; the local input surface is
+  // the plane z = 0.
+  MeshSoup s;
+  add_flat_grid(s, 4, 0.0);
+  PatchComplex c = PatchComplex::from_soup(s);
+  const std::vector<Vec3> reference = c.positions();
+  const HermiteCollection input(encode_hermite_units(c), 1.0);
+  MeshRecoveringState state;
+  state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 0);
+  state.record_normals(c);
+  for (auto& normals : state.recorded_normal)
+    for (Vec3& n : normals) n = Vec3(0.6, 0.0, 0.8);
+  UnfoldOptions o;
+  o.radius = 1.0;
+  SUBCASE("nothing folded: nothing moves") {
+    const UnfoldReport r = unfold_triangles(c, state, reference, input, o);
+    CHECK(r.folded_before == 0);
+    CHECK(r.moves == 0);
+    CHECK(c.positions() == reference);
+  }
+  SUBCASE("a point moved past its neighbours' edge") {
+    const PointId p = 12;  // lattice (2, 2), moved past the edge (3, 2)-(3, 3)
+    c.set_position(p, Vec3(3.5, 2.5, 0.1));
+    std::size_t folded = 0;
+    for (FaceId f = 0; f < c.patch(0).faces_size(); ++f) folded += is_folded(c, input, FaceRef{0, f}, 1.0);
+    REQUIRE(folded > 0);
+    const UnfoldReport r = unfold_triangles(c, state, reference, input, o);
+    INFO("folded " << r.folded_before << " -> " << r.folded_after << ", moves " << r.moves);
+    CHECK(r.folded_before == folded);
+    CHECK(r.folded_after == 0);
+    CHECK(r.moves > 0);
+    for (FaceId f = 0; f < c.patch(0).faces_size(); ++f) CHECK_FALSE(is_folded(c, input, FaceRef{0, f}, 1.0));
+    for (PointId q = 0; q < c.points_size(); ++q)
+      if (q != p) CHECK(c.position(q) == reference[static_cast<std::size_t>(q)]);  // only p's way back
+    c.validate();
+  }
 }
