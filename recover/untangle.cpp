@@ -146,6 +146,39 @@ class PairFinder {
   std::vector<std::vector<FaceId>> faces_of_point_;
 };
 
+// The repair's guard: moving p to x may not make a face around p fail the operators'
+// guard (state.keeps_orientation, area above min_area) when it passes now. A face that
+// fails already (the fold being repaired often does) does not block the move: with
+// move_keeps_orientation() it would block every move of its three points.
+bool no_face_gets_worse(const PatchComplex& complex, const MeshRecoveringState& state, PointId p,
+                        const Vec3& x, double min_area) {
+  bool ok = true;
+  for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
+    if (!ok) return;
+    const Vec3 now = triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    if (!(0.5 * now.norm() > min_area) || !state.keeps_orientation(f, now, now)) return;
+    const Vec3& a = t[0] == p ? x : complex.position(t[0]);
+    const Vec3& b = t[1] == p ? x : complex.position(t[1]);
+    const Vec3& c = t[2] == p ? x : complex.position(t[2]);
+    const Vec3 moved = triangle_cross(a, b, c);
+    ok = 0.5 * moved.norm() > min_area && state.keeps_orientation(f, moved, now);
+  });
+  return ok;
+}
+
+// As flip_safe_position() with no_face_gets_worse() as the test.
+Vec3 repair_safe_position(const PatchComplex& complex, const MeshRecoveringState& state, PointId p,
+                          const Vec3& target, double min_area, int steps) {
+  if (no_face_gets_worse(complex, state, p, target, min_area)) return target;
+  const Vec3 v = complex.position(p);
+  double lo = 0.0, hi = 1.0;
+  for (int s = 0; s < steps; ++s) {
+    const double mid = 0.5 * (lo + hi);
+    (no_face_gets_worse(complex, state, p, v + mid * (target - v), min_area) ? lo : hi) = mid;
+  }
+  return v + lo * (target - v);
+}
+
 }  // namespace
 
 std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<const Vec3> reference) {
@@ -277,7 +310,7 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
     for (const PointId p : points) {  // Gauss-Seidel, in point order
       const Vec3 v = complex.position(p);
       const Vec3 half = 0.5 * (v + ref[static_cast<std::size_t>(p)]);
-      const Vec3 x = flip_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
+      const Vec3 x = repair_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
       if (x == v) continue;
       const std::size_t before = folded_around(p, 0.0);
       const std::size_t before_margin = folded_around(p, options.repaired_cos);
@@ -299,7 +332,7 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
         }
         const Vec3 y = v + hi * (x - v);
         complex.set_position(p, v);
-        complex.set_position(p, move_keeps_orientation(complex, state, p, y, options.min_area) ? y : x);
+        complex.set_position(p, no_face_gets_worse(complex, state, p, y, options.min_area) ? y : x);
       }
       ++rep.moves;
       moved = true;

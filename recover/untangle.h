@@ -93,9 +93,11 @@ double fold_cosine(const PatchComplex& complex, const HermiteCollection& input, 
 
 /// Fold repair (ours, after the final sliver clean-up): every triangle folded against the
 /// local input surface (is_folded) sends its points back towards `reference` (completed
-/// by complete_references()), half the way at a time, shortened when the step would flip
-/// a triangle (flip_safe_position, the operators' guard) and refused when it would leave
-/// more folded triangles around the point than before, for options.rounds rounds. A step
+/// by complete_references()), half the way at a time, shortened (binary search) when the
+/// step would make a triangle that passes the operators' guard now fail it
+/// (MeshRecoveringState::keeps_orientation, area above min_area; a triangle that fails
+/// already, as a fold often does, does not block) and refused when it would leave more
+/// folded triangles around the point than before, for options.rounds rounds. A step
 /// that leaves fewer folded triangles is cut down (binary search, bisection_steps) to the
 /// shortest one that still leaves fewer triangles below options.repaired_cos.
 /// `input` holds the units of the input triangles (encode_hermite_units before any

@@ -160,4 +160,24 @@ TEST_CASE("recover: unfold_triangles sends the points of a folded triangle back"
       if (q != p) CHECK(c.position(q) == reference[static_cast<std::size_t>(q)]);  // only p's way back
     c.validate();
   }
+  SUBCASE("a fold that fails the guard itself does not block its repair") {
+    // Regression (two_grooves rounded64 kept 3 folded slivers): with the operators'
+    // guard (move_keeps_orientation) every move of a point of a face that fails the guard
+    // already was refused, so the fold could never be repaired.
+    const PointId p = 12;
+    c.set_position(p, Vec3(3.5, 2.5, 0.1));
+    std::size_t folded = 0;
+    for (FaceId f = 0; f < c.patch(0).faces_size(); ++f)
+      if (is_folded(c, input, FaceRef{0, f}, 1.0)) {
+        state.recorded_normal[0][static_cast<std::size_t>(f)] = Vec3(-1.0, 0.0, 0.0);  // fails now and after
+        ++folded;
+      }
+    REQUIRE(folded > 0);
+    REQUIRE_FALSE(move_keeps_orientation(c, state, p, 0.5 * (c.position(p) + reference[12]), 0.0));
+    const UnfoldReport r = unfold_triangles(c, state, reference, input, o);
+    INFO("folded " << r.folded_before << " -> " << r.folded_after << ", moves " << r.moves);
+    CHECK(r.folded_after == 0);
+    CHECK(r.moves > 0);
+    c.validate();
+  }
 }
