@@ -306,7 +306,7 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
       }
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
-    bool moved = false;
+    std::vector<PointId> moved_now;
     for (const PointId p : points) {  // Gauss-Seidel, in point order
       const Vec3 v = complex.position(p);
       const Vec3 half = 0.5 * (v + ref[static_cast<std::size_t>(p)]);
@@ -335,10 +335,24 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
         complex.set_position(p, no_face_gets_worse(complex, state, p, y, options.min_area) ? y : x);
       }
       ++rep.moves;
-      moved = true;
+      moved_now.push_back(p);
     }
-    if (!moved) break;
-    folded = all_folded();
+    if (moved_now.empty()) break;
+    // Only the faces around moved points can have changed (the input units are fixed).
+    std::vector<FaceRef> touched;
+    for (const PointId p : moved_now)
+      for_each_face_around(complex, p, [&](FaceRef f, const Tri&) { touched.push_back(f); });
+    auto less = [](const FaceRef& a, const FaceRef& b) { return a.patch != b.patch ? a.patch < b.patch : a.face < b.face; };
+    auto same = [](const FaceRef& a, const FaceRef& b) { return a.patch == b.patch && a.face == b.face; };
+    std::sort(touched.begin(), touched.end(), less);
+    touched.erase(std::unique(touched.begin(), touched.end(), same), touched.end());
+    std::vector<FaceRef> next;
+    for (const FaceRef& f : folded)
+      if (!std::binary_search(touched.begin(), touched.end(), f, less)) next.push_back(f);
+    for (const FaceRef& f : touched)
+      if (is_folded(complex, input, f, r)) next.push_back(f);
+    std::sort(next.begin(), next.end(), less);
+    folded = std::move(next);
   }
   rep.folded_after = folded.size();
   return rep;
