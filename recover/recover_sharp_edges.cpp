@@ -213,6 +213,8 @@ class Recoverer {
     if (complex_.has_garbage()) complex_.garbage_collection();
     reference_ = complex_.positions();  // where every point starts, for the untangling
     report_.mean_edge = mean_edge_length(complex_);
+    // The input's triangles as units, for the fold repair's local input surface.
+    if (report_.mean_edge > 0.0) input_units_ = HermiteCollection(encode_hermite_units(complex_), report_.mean_edge);
     report_.seconds.slivers = seconds_since(t0);
     checkpoint("sliver clean-up");
   }
@@ -242,13 +244,40 @@ class Recoverer {
                                 Vec3::Constant(std::numeric_limits<double>::quiet_NaN()).eval());
   }
 
-  // Self-intersections the operators let through go back towards the input.
+  // A point made by MeshSlicing starts where its split edge started: at the same
+  // parameter between the ends' reference positions (NaN when an end has none), so the
+  // untangling can move it back too. Splits in order: a later split may use an earlier
+  // split's point. Reports keep only the counts (the records are dropped here).
+  void carry_references(MeshSlicingReport& slicing) {
+    const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    reference_.resize(static_cast<std::size_t>(complex_.points_size()), none);
+    for (const MeshSlicingSplit& s : slicing.splits) {
+      const Vec3& ra = reference_[static_cast<std::size_t>(s.a)];
+      const Vec3& rb = reference_[static_cast<std::size_t>(s.b)];
+      reference_[static_cast<std::size_t>(s.point)] = (1.0 - s.t) * ra + s.t * rb;
+    }
+    slicing.splits.clear();
+    slicing.splits.shrink_to_fit();
+  }
+
+  // Folds and self-intersections the operators let through go back towards the input.
   void untangle() {
     const auto t0 = Clock::now();
     UntangleOptions u;
     u.min_area = min_area_;
     u.threads = options_.threads;
-    if (options_.untangle) report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);
+    if (options_.untangle) {
+      // Folds against the input surface first (they move few points), then crossings.
+      UnfoldReport folds;
+      if (report_.mean_edge > 0.0) {
+        UnfoldOptions f;
+        f.radius = report_.mean_edge;
+        f.min_area = min_area_;
+        folds = unfold_triangles(complex_, state_, reference_, input_units_, f);
+      }
+      report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);
+      report_.untangle.unfold = folds;
+    }
     report_.seconds.untangle = seconds_since(t0);
     checkpoint("untangling");
   }
@@ -316,6 +345,7 @@ class Recoverer {
     MeshSlicingOptions s;
     s.cap_min_angle_deg = options_.cap_min_angle_deg;
     rr.slicing = slice_caps(complex_, state_, s);
+    carry_references(rr.slicing);
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("MeshSlicing (round " + std::to_string(r + 1) + ")");
 
@@ -339,6 +369,7 @@ class Recoverer {
     MeshSlicingOptions s;
     s.cap_min_angle_deg = options_.cap_min_angle_deg;
     report_.cleanup.slicing = slice_caps(complex_, state_, s);
+    carry_references(report_.cleanup.slicing);
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("final MeshSlicing");
     t0 = Clock::now();
@@ -387,6 +418,7 @@ class Recoverer {
   RecoverReport report_;
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
+  HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
   double total_steps_ = 1.0;
   double done_steps_ = 0.0;

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "kernel/bvh.h"
+#include "kernel/faces_around.h"
 #include "kernel/mesh_soup.h"
 #include "kernel/parallel.h"
 #include "kernel/triangle_intersection.h"
@@ -144,15 +146,72 @@ class PairFinder {
   std::vector<std::vector<FaceId>> faces_of_point_;
 };
 
+// The repair's guard: moving p to x may not make a face around p fail the operators'
+// guard (state.keeps_orientation, area above min_area) when it passes now. A face that
+// fails already (the fold being repaired often does) does not block the move: with
+// move_keeps_orientation() it would block every move of its three points.
+bool no_face_gets_worse(const PatchComplex& complex, const MeshRecoveringState& state, PointId p,
+                        const Vec3& x, double min_area) {
+  bool ok = true;
+  for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
+    if (!ok) return;
+    const Vec3 now = triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    if (!(0.5 * now.norm() > min_area) || !state.keeps_orientation(f, now, now)) return;
+    const Vec3& a = t[0] == p ? x : complex.position(t[0]);
+    const Vec3& b = t[1] == p ? x : complex.position(t[1]);
+    const Vec3& c = t[2] == p ? x : complex.position(t[2]);
+    const Vec3 moved = triangle_cross(a, b, c);
+    ok = 0.5 * moved.norm() > min_area && state.keeps_orientation(f, moved, now);
+  });
+  return ok;
+}
+
+// As flip_safe_position() with no_face_gets_worse() as the test.
+Vec3 repair_safe_position(const PatchComplex& complex, const MeshRecoveringState& state, PointId p,
+                          const Vec3& target, double min_area, int steps) {
+  if (no_face_gets_worse(complex, state, p, target, min_area)) return target;
+  const Vec3 v = complex.position(p);
+  double lo = 0.0, hi = 1.0;
+  for (int s = 0; s < steps; ++s) {
+    const double mid = 0.5 * (lo + hi);
+    (no_face_gets_worse(complex, state, p, v + mid * (target - v), min_area) ? lo : hi) = mid;
+  }
+  return v + lo * (target - v);
+}
+
 }  // namespace
+
+std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<const Vec3> reference) {
+  const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<Vec3> out(static_cast<std::size_t>(complex.points_size()), none);
+  auto given = [&](PointId q) {
+    const auto k = static_cast<std::size_t>(q);
+    return k < reference.size() && reference[k].allFinite();
+  };
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (given(p)) out[static_cast<std::size_t>(p)] = reference[static_cast<std::size_t>(p)];
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (given(p) || complex.kind(p) == PointKind::Unused) continue;
+    Vec3 shift = Vec3::Zero();
+    int n = 0;
+    for (const PointId q : complex.point_neighbours(p)) {
+      if (!given(q)) continue;
+      shift += reference[static_cast<std::size_t>(q)] - complex.position(q);
+      ++n;
+    }
+    if (n > 0) out[static_cast<std::size_t>(p)] = complex.position(p) + shift / n;
+  }
+  return out;
+}
 
 UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshRecoveringState& state,
                                            std::span<const Vec3> reference,
                                            const UntangleOptions& options) {
   UntangleReport rep;
+  const std::vector<Vec3> ref = complete_references(complex, reference);
   auto has_reference = [&](PointId p) {
     const auto k = static_cast<std::size_t>(p);
-    return k < reference.size() && reference[k].allFinite() && reference[k] != complex.position(p);
+    return ref[k].allFinite() && ref[k] != complex.position(p);
   };
   MeshSoup soup = soup_by_point_id(complex);
   std::vector<char> moved(soup.positions.size(), 0);
@@ -172,8 +231,11 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
     // In point order, each half way back when that flips nothing (Gauss-Seidel).
     std::vector<PointId> moved_now;
     for (const PointId p : points) {
-      const Vec3 x = 0.5 * (complex.position(p) + reference[static_cast<std::size_t>(p)]);
-      if (!move_keeps_orientation(complex, state, p, x, options.min_area)) continue;
+      // Half way back, or as far towards it as flips nothing (a shorter step still
+      // separates sheets that cross by less than the step).
+      const Vec3 half = 0.5 * (complex.position(p) + ref[static_cast<std::size_t>(p)]);
+      const Vec3 x = flip_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
+      if (x == complex.position(p)) continue;
       complex.set_position(p, x);
       soup.positions[static_cast<std::size_t>(p)] = x;
       ++rep.moves;
@@ -183,6 +245,116 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
     pairs = finder.update(moved_now, pairs);
   }
   rep.pairs_after = pairs.size();
+  return rep;
+}
+
+Vec3 local_input_normal(const HermiteCollection& input, const Vec3& x, PatchId patch, double r) {
+  std::vector<std::int32_t> near;
+  const PatchId only[1] = {patch};
+  input.gather_indices(x, r, std::span<const PatchId>(only, 1), near);
+  Vec3 sum = Vec3::Zero();
+  for (const std::int32_t i : near) {
+    const HermiteUnit& u = input.units()[static_cast<std::size_t>(i)];
+    sum += u.area * u.normal;
+  }
+  return sum;
+}
+
+double fold_cosine(const PatchComplex& complex, const HermiteCollection& input, FaceRef f, double r) {
+  const Tri t = complex.face_points(f);
+  const Vec3 &a = complex.position(t[0]), &b = complex.position(t[1]), &c = complex.position(t[2]);
+  const Vec3 cr = triangle_cross(a, b, c);
+  const Vec3 m = local_input_normal(input, triangle_centroid(a, b, c), f.patch, r);
+  const double len = cr.norm() * m.norm();
+  if (!(len > 0.0)) return 1.0;
+  return cr.dot(m) / len;
+}
+
+bool is_folded(const PatchComplex& complex, const HermiteCollection& input, FaceRef f, double r) {
+  return fold_cosine(complex, input, f, r) < 0.0;
+}
+
+UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& state,
+                              std::span<const Vec3> reference, const HermiteCollection& input,
+                              const UnfoldOptions& options) {
+  UnfoldReport rep;
+  const double r = options.radius;
+  const std::vector<Vec3> ref = complete_references(complex, reference);
+  // Faces around p whose cosine with the local input normal is below `min_cos`.
+  auto folded_around = [&](PointId p, double min_cos) {
+    std::size_t n = 0;
+    for_each_face_around(complex, p, [&](FaceRef f, const Tri&) { n += fold_cosine(complex, input, f, r) < min_cos; });
+    return n;
+  };
+  auto all_folded = [&] {
+    std::vector<FaceRef> out;
+    for (PatchId i = 0; i < complex.num_patches(); ++i) {
+      const PatchMesh& m = complex.patch(i);
+      for (FaceId f = 0; f < m.faces_size(); ++f)
+        if (!m.is_deleted_face(f) && is_folded(complex, input, FaceRef{i, f}, r)) out.push_back(FaceRef{i, f});
+    }
+    return out;
+  };
+  std::vector<FaceRef> folded = all_folded();
+  rep.folded_before = folded.size();
+  for (int round = 0; round < options.rounds && !folded.empty(); ++round) {
+    std::vector<PointId> points;
+    for (const FaceRef& f : folded)
+      for (const PointId p : complex.face_points(f)) {
+        const Vec3& x = ref[static_cast<std::size_t>(p)];
+        if (x.allFinite() && x != complex.position(p)) points.push_back(p);
+      }
+    std::sort(points.begin(), points.end());
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    std::vector<PointId> moved_now;
+    for (const PointId p : points) {  // Gauss-Seidel, in point order
+      const Vec3 v = complex.position(p);
+      const Vec3 half = 0.5 * (v + ref[static_cast<std::size_t>(p)]);
+      const Vec3 x = repair_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
+      if (x == v) continue;
+      const std::size_t before = folded_around(p, 0.0);
+      const std::size_t before_margin = folded_around(p, options.repaired_cos);
+      complex.set_position(p, x);
+      const std::size_t after = folded_around(p, 0.0);
+      if (after > before) {
+        complex.set_position(p, v);
+        continue;
+      }
+      if (after < before && folded_around(p, options.repaired_cos) < before_margin) {
+        // Only as far as needed: the shortest step (binary search) that still leaves
+        // fewer triangles around p below repaired_cos, so that a recovered edge loses no
+        // more sharpness than the repair needs.
+        double lo = 0.0, hi = 1.0;
+        for (int s = 0; s < options.bisection_steps; ++s) {
+          const double mid = 0.5 * (lo + hi);
+          complex.set_position(p, v + mid * (x - v));
+          (folded_around(p, 0.0) <= after && folded_around(p, options.repaired_cos) < before_margin ? hi : lo) = mid;
+        }
+        const Vec3 y = v + hi * (x - v);
+        complex.set_position(p, v);
+        complex.set_position(p, no_face_gets_worse(complex, state, p, y, options.min_area) ? y : x);
+      }
+      ++rep.moves;
+      moved_now.push_back(p);
+    }
+    if (moved_now.empty()) break;
+    // Only the faces around moved points can have changed (the input units are fixed).
+    std::vector<FaceRef> touched;
+    for (const PointId p : moved_now)
+      for_each_face_around(complex, p, [&](FaceRef f, const Tri&) { touched.push_back(f); });
+    auto less = [](const FaceRef& a, const FaceRef& b) { return a.patch != b.patch ? a.patch < b.patch : a.face < b.face; };
+    auto same = [](const FaceRef& a, const FaceRef& b) { return a.patch == b.patch && a.face == b.face; };
+    std::sort(touched.begin(), touched.end(), less);
+    touched.erase(std::unique(touched.begin(), touched.end(), same), touched.end());
+    std::vector<FaceRef> next;
+    for (const FaceRef& f : folded)
+      if (!std::binary_search(touched.begin(), touched.end(), f, less)) next.push_back(f);
+    for (const FaceRef& f : touched)
+      if (is_folded(complex, input, f, r)) next.push_back(f);
+    std::sort(next.begin(), next.end(), less);
+    folded = std::move(next);
+  }
+  rep.folded_after = folded.size();
   return rep;
 }
 
