@@ -98,7 +98,10 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
                         {"blocked", r.final_sharpen.blocked}};
   j["untangle"] = {{"pairs_before", r.untangle.pairs_before},
-                   {"pairs_after", r.untangle.pairs_after}, {"moves", r.untangle.moves}};
+                   {"pairs_after", r.untangle.pairs_after}, {"moves", r.untangle.moves},
+                   {"unfold", {{"folded_before", r.untangle.unfold.folded_before},
+                               {"folded_after", r.untangle.unfold.folded_after},
+                               {"moves", r.untangle.unfold.moves}}}};
   j["post_filter"] = {{"noise_deg", r.noise_deg}, {"noisy", r.noisy}, {"applied", r.post_filtered},
                       {"moved", r.post_filter.moved}};
   j["counts"] = {{"input_points", r.input_points}, {"input_faces", r.input_faces},
