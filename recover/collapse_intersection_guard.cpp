@@ -28,10 +28,22 @@ bool shares_point(const Tri& a, const Tri& b) {
 
 bool same_face(FaceRef a, FaceRef b) { return a.patch == b.patch && a.face == b.face; }
 
+// floor(x) as an integer, clamped far inside the int64 range (a cell index of a point
+// 1e18 cells from the origin, or of a NaN, is meaningless but must not be UB).
+std::int64_t cell_floor(double x) {
+  constexpr double kLimit = 4.0e18;
+  if (!(x > -kLimit)) return static_cast<std::int64_t>(-kLimit);
+  if (!(x < kLimit)) return static_cast<std::int64_t>(kLimit);
+  return static_cast<std::int64_t>(std::floor(x));
+}
+
 }  // namespace
 
 std::size_t CollapseIntersectionGuard::CellHash::operator()(const std::array<std::int64_t, 3>& c) const noexcept {
-  return static_cast<std::size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
+  // (unsigned arithmetic: wraps instead of overflowing)
+  return static_cast<std::size_t>(static_cast<std::uint64_t>(c[0]) * 73856093u ^
+                                  static_cast<std::uint64_t>(c[1]) * 19349663u ^
+                                  static_cast<std::uint64_t>(c[2]) * 83492791u);
 }
 
 CollapseIntersectionGuard::CollapseIntersectionGuard(const PatchComplex& complex, double cell)
@@ -48,18 +60,20 @@ bool CollapseIntersectionGuard::is_changed(FaceRef f) const {
 }
 
 void CollapseIntersectionGuard::insert_changed(const PatchComplex& complex, FaceRef f) {
-  changed_[static_cast<std::size_t>(f.patch)][static_cast<std::size_t>(f.face)] = 1;
+  char& flag = changed_[static_cast<std::size_t>(f.patch)][static_cast<std::size_t>(f.face)];
+  if (!flag) changed_list_.push_back(f);
+  flag = 1;
   const Corners c = corners_of(complex, complex.face_points(f));
   const Vec3 lo = c[0].cwiseMin(c[1]).cwiseMin(c[2]) * inv_cell_;
   const Vec3 hi = c[0].cwiseMax(c[1]).cwiseMax(c[2]) * inv_cell_;
   std::array<std::int64_t, 3> a{}, b{};
-  std::int64_t span = 1;
+  double span = 1.0;  // (in double: a product of three spans can overflow int64)
   for (int k = 0; k < 3; ++k) {
-    a[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor(lo[k]));
-    b[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor(hi[k]));
-    span *= b[static_cast<std::size_t>(k)] - a[static_cast<std::size_t>(k)] + 1;
+    a[static_cast<std::size_t>(k)] = cell_floor(lo[k]);
+    b[static_cast<std::size_t>(k)] = cell_floor(hi[k]);
+    span *= static_cast<double>(b[static_cast<std::size_t>(k)] - a[static_cast<std::size_t>(k)]) + 1.0;
   }
-  if (span > kMaxCellsPerFace) {
+  if (span > static_cast<double>(kMaxCellsPerFace)) {
     changed_big_.push_back(f);
     return;
   }
@@ -79,6 +93,13 @@ void CollapseIntersectionGuard::build_initial(const PatchComplex& complex) {
       hi = hi.cwiseMax(complex.position(p));
     }
   if (faces == 0 || !(lo.array() <= hi.array()).all()) return;
+  if (!(hi - lo).allFinite() || !(cell_ > 0.0)) {
+    // Coordinates spanning more than DBL_MAX: no grid; every query tests every face.
+    for (PatchId i = 0; i < complex.num_patches(); ++i)
+      for (FaceId f = 0; f < complex.patch(i).faces_size(); ++f)
+        if (!complex.patch(i).is_deleted_face(f)) initial_big_.push_back(FaceRef{i, f});
+    return;
+  }
   // Cells of two mean edges, coarsened so that there are at most about 2 cells per face.
   double w = 2.0 * cell_;
   const Vec3 extent = hi - lo;
@@ -92,7 +113,7 @@ void CollapseIntersectionGuard::build_initial(const PatchComplex& complex) {
     std::int64_t idx = 0;
     for (int k = 2; k >= 0; --k) {
       const auto n = dims_[static_cast<std::size_t>(k)];
-      const auto v = std::clamp(static_cast<std::int64_t>(std::floor((c[k] - origin_[k]) / w)), std::int64_t{0}, n - 1);
+      const auto v = std::clamp(cell_floor((c[k] - origin_[k]) / w), std::int64_t{0}, n - 1);
       idx = idx * n + v;
     }
     return static_cast<std::size_t>(idx);
@@ -139,9 +160,9 @@ void CollapseIntersectionGuard::for_each_candidate(const PatchComplex& complex, 
       const auto n = dims_[static_cast<std::size_t>(k)];
       const double reach = rho_[k] * (1.0 + 1e-9) + 1e-12 * (std::abs(lo[k]) + std::abs(hi[k]) + rho_[k]);
       qa[static_cast<std::size_t>(k)] = std::clamp(
-          static_cast<std::int64_t>(std::floor((lo[k] - reach - origin_[k]) / initial_cell_)), std::int64_t{0}, n - 1);
+          cell_floor((lo[k] - reach - origin_[k]) / initial_cell_), std::int64_t{0}, n - 1);
       qb[static_cast<std::size_t>(k)] = std::clamp(
-          static_cast<std::int64_t>(std::floor((hi[k] + reach - origin_[k]) / initial_cell_)), std::int64_t{0}, n - 1);
+          cell_floor((hi[k] + reach - origin_[k]) / initial_cell_), std::int64_t{0}, n - 1);
     }
     for (std::int64_t z = qa[2]; z <= qb[2]; ++z)
       for (std::int64_t y = qa[1]; y <= qb[1]; ++y) {
@@ -157,11 +178,16 @@ void CollapseIntersectionGuard::for_each_candidate(const PatchComplex& complex, 
   // Changed faces, by their current boxes.
   scratch_.insert(scratch_.end(), changed_big_.begin(), changed_big_.end());
   std::array<std::int64_t, 3> a{}, b{};
+  double span = 1.0;
   for (int k = 0; k < 3; ++k) {
-    a[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor(lo[k] * inv_cell_));
-    b[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(std::floor(hi[k] * inv_cell_));
+    a[static_cast<std::size_t>(k)] = cell_floor(lo[k] * inv_cell_);
+    b[static_cast<std::size_t>(k)] = cell_floor(hi[k] * inv_cell_);
+    span *= static_cast<double>(b[static_cast<std::size_t>(k)] - a[static_cast<std::size_t>(k)]) + 1.0;
   }
-  if (!changed_cells_.empty())
+  if (span > static_cast<double>(changed_list_.size())) {
+    // A query wider than there are changed faces: the list is shorter than the cells.
+    scratch_.insert(scratch_.end(), changed_list_.begin(), changed_list_.end());
+  } else if (!changed_cells_.empty())
     for (std::int64_t x = a[0]; x <= b[0]; ++x)
       for (std::int64_t y = a[1]; y <= b[1]; ++y)
         for (std::int64_t z = a[2]; z <= b[2]; ++z) {

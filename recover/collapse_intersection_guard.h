@@ -62,6 +62,7 @@ class CollapseIntersectionGuard {
   std::vector<std::vector<char>> changed_;      ///< per patch, per face
   std::unordered_map<std::array<std::int64_t, 3>, std::vector<FaceRef>, CellHash> changed_cells_;
   std::vector<FaceRef> changed_big_;
+  std::vector<FaceRef> changed_list_;           ///< every face changed so far, once
   std::vector<FaceRef> scratch_;
 };
 
