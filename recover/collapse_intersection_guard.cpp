@@ -19,6 +19,14 @@ Corners corners_of(const PatchComplex& complex, const Tri& t) {
   return {complex.position(t[0]), complex.position(t[1]), complex.position(t[2])};
 }
 
+struct Box {
+  Vec3 lo, hi;
+};
+
+Box box_of(const Corners& c) {
+  return {c[0].cwiseMin(c[1]).cwiseMin(c[2]), c[0].cwiseMax(c[1]).cwiseMax(c[2])};
+}
+
 bool shares_point(const Tri& a, const Tri& b) {
   for (const PointId p : a)
     for (const PointId q : b)
@@ -63,9 +71,8 @@ void CollapseIntersectionGuard::insert_changed(const PatchComplex& complex, Face
   char& flag = changed_[static_cast<std::size_t>(f.patch)][static_cast<std::size_t>(f.face)];
   if (!flag) changed_list_.push_back(f);
   flag = 1;
-  const Corners c = corners_of(complex, complex.face_points(f));
-  const Vec3 lo = c[0].cwiseMin(c[1]).cwiseMin(c[2]) * inv_cell_;
-  const Vec3 hi = c[0].cwiseMax(c[1]).cwiseMax(c[2]) * inv_cell_;
+  const Box box = box_of(corners_of(complex, complex.face_points(f)));
+  const Vec3 lo = box.lo * inv_cell_, hi = box.hi * inv_cell_;
   std::array<std::int64_t, 3> a{}, b{};
   double span = 1.0;  // (in double: a product of three spans can overflow int64)
   for (int k = 0; k < 3; ++k) {
@@ -128,8 +135,9 @@ void CollapseIntersectionGuard::build_initial(const PatchComplex& complex) {
     const PatchMesh& m = complex.patch(i);
     for (FaceId f = 0; f < m.faces_size(); ++f) {
       if (m.is_deleted_face(f)) continue;
-      const Corners c = corners_of(complex, m.face_points(f));
-      const Vec3 blo = c[0].cwiseMin(c[1]).cwiseMin(c[2]), bhi = c[0].cwiseMax(c[1]).cwiseMax(c[2]);
+      const Box box = box_of(corners_of(complex, m.face_points(f)));
+      const Vec3& blo = box.lo;
+      const Vec3& bhi = box.hi;
       const Vec3 half = 0.5 * (bhi - blo);
       if (half.maxCoeff() > w) {
         initial_big_.push_back(FaceRef{i, f});
@@ -225,8 +233,9 @@ bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex
     m.new_c = corners_of(complex, m.after);
     if (is_degenerate_triangle(m.new_c[0], m.new_c[1], m.new_c[2])) continue;  // the area test's job
     m.old_ok = !is_degenerate_triangle(m.old_c[0], m.old_c[1], m.old_c[2]);
-    m.lo = m.new_c[0].cwiseMin(m.new_c[1]).cwiseMin(m.new_c[2]);
-    m.hi = m.new_c[0].cwiseMax(m.new_c[1]).cwiseMax(m.new_c[2]);
+    const Box box = box_of(m.new_c);
+    m.lo = box.lo;
+    m.hi = box.hi;
     lo = lo.cwiseMin(m.lo);
     hi = hi.cwiseMax(m.hi);
     moved.push_back(m);
@@ -241,8 +250,9 @@ bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex
       return false;  // moves with this collapse; they all share `to` afterwards
     const Tri other = complex.face_points(g);
     const Corners oc = corners_of(complex, other);
-    const Vec3 olo = oc[0].cwiseMin(oc[1]).cwiseMin(oc[2]);
-    const Vec3 ohi = oc[0].cwiseMax(oc[1]).cwiseMax(oc[2]);
+    const Box obox = box_of(oc);
+    const Vec3& olo = obox.lo;
+    const Vec3& ohi = obox.hi;
     bool checked_degenerate = false;
     for (const Moved& m : moved) {
       if (shares_point(m.after, other)) continue;
