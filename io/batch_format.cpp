@@ -65,14 +65,16 @@ const std::map<std::string, Section>& option_table() {
                     {"min_area_rel", number(0.0)},
                     {"post_filter", choice({"automatic", "always", "never"})},
                     {"noise_threshold_deg", number(0.0)},
-                    {"validate_each_step", boolean()}};
+                    {"validate_each_step", boolean()},
+                    {"plain_check_on_noisy_input", boolean()}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},
                         {"mollification_passes", integer(0)},
                         {"degenerate_min_angle_deg", number(0.0, 60.0)},
                         {"degenerate_max_angle_deg", number(60.0, 180.0)},
-                        {"area_growth_tolerance", number(0.0)}};
+                        {"area_growth_tolerance", number(0.0)},
+                        {"plain_check_passes", integer(0)}};
     t["compare"] = {{"samples", integer(1, 1e8)},
                     {"seed", integer(0, 9.007199254740992e15)},
                     {"self_intersections", boolean()},

@@ -72,13 +72,12 @@ struct RecognitionOptions {
 };
 
 /// The recognition options recover_sharp_edges() uses by default: the defaults above
-/// without the normal mollification and without the plain-mollification check (both
-/// thin the band recovery needs on noisy input: with the check, recovery's mean f1 at
-/// 64^3 went 0.977 -> 0.983 clean but 0.868 -> 0.860 noisy).
+/// without the normal mollification (it thins the band recovery needs). The
+/// plain-mollification check stays, but recover_sharp_edges() turns it off on noisy
+/// input (RecoverOptions::plain_check_on_noisy_input): there it thins the band too.
 inline RecognitionOptions recovery_recognition_options() {
   RecognitionOptions o;
   o.normal_smoothing_rel = 0.0;
-  o.plain_check_passes = 0;
   return o;
 }
 

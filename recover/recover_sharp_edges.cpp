@@ -286,6 +286,7 @@ class Recoverer {
     const auto t0 = Clock::now();
     RecognitionOptions ro = options_.recognition;
     ro.threads = options_.threads;
+    if (report_.noisy && !options_.plain_check_on_noisy_input) ro.plain_check_passes = 0;
     SharpRegions regions = recognize_sharp_features(complex_, ro, &report_.recognition);
     state_.sharp_point = regions.sharp_point;
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);

@@ -95,6 +95,13 @@ struct RecoverOptions {
   /// Sliver clean-up edge limit for noisy input (x ||e||; replaces slivers.max_edge_rel):
   /// edges shorter than a few noise amplitudes carry no shape, only random normals.
   double noisy_sliver_edge_rel = 0.6;
+  /// Keep recognition's plain-mollification check (RecognitionOptions::plain_check_passes)
+  /// on noisy input. Off by default: measured at 64^3 on the bundled models, the check
+  /// lifts clean recovery (mean f1 0.976 -> 0.983; the cylinder 0.949 -> 1.000, its
+  /// normal error 1.08 -> 0.87 degrees) because the bilateral copy sharpens the curved
+  /// side next to a rim and the plain copy does not, but on noisy input it thins the band
+  /// recovery needs (mean f1 0.868 -> 0.860).
+  bool plain_check_on_noisy_input = false;
   /// Check validate() and every patch's topology after every operator (slow; tests).
   bool validate_each_step = false;
   /// Worker threads for the parallel loops (0 = all cores). The result does not depend

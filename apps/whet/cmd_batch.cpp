@@ -49,6 +49,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "min_area_rel", r.min_area_rel);
   take(o, "noise_threshold_deg", r.noise_threshold_deg);
   take(o, "validate_each_step", r.validate_each_step);
+  take(o, "plain_check_on_noisy_input", r.plain_check_on_noisy_input);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;
@@ -61,6 +62,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
     take(g, "degenerate_min_angle_deg", r.recognition.degenerate_min_angle_deg);
     take(g, "degenerate_max_angle_deg", r.recognition.degenerate_max_angle_deg);
     take(g, "area_growth_tolerance", r.recognition.area_growth_tolerance);
+    take(g, "plain_check_passes", r.recognition.plain_check_passes);
   }
   r.recognition.threads = threads;
   return r;

@@ -49,7 +49,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"recognition",
        {{"sigma_c_rel", o.recognition.sigma_c_rel}, {"sigma_s_rel", o.recognition.sigma_s_rel},
         {"cos_theta", o.recognition.cos_theta},
-        {"mollification_passes", o.recognition.mollification_passes}}},
+        {"mollification_passes", o.recognition.mollification_passes},
+        {"plain_check_passes", o.recognition.plain_check_passes},
+        {"plain_check_on_noisy_input", o.plain_check_on_noisy_input}}},
       {"sigma_c_rel", o.sigma_c_rel}, {"sigma_s_rel", o.sigma_s_rel},
       {"sigma_c", r.params.sigma_c}, {"sigma_s", r.params.sigma_s},
       {"geometry_passes", o.geometry_passes}, {"relaxation_passes", o.relaxation_passes},
@@ -77,6 +79,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                       {"sharp_region_faces", r.sharp_region_faces},
                       {"held_near_boundary", r.held_near_boundary},
                       {"unmarked_by_area", r.recognition.unmarked_by_area},
+                      {"unmarked_by_plain_check", r.recognition.unmarked_by_plain_check},
                       {"degenerate_faces", r.recognition.degenerate_faces}};
   j["geometry_recovering"] = {{"passes", r.geometry.passes},
                               {"filtered_points", r.geometry.filtered_points},
@@ -174,6 +177,13 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
                   "paper's plain min)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--plain-check", o.recognition.plain_check_passes,
+                  "Recognition keeps a sharp point only when one within 1.25 mean edges is also "
+                  "sharp after this many plain smoothing passes (default 2, 0 = off; clean input "
+                  "only unless --plain-check-noisy)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--plain-check-noisy", o.plain_check_on_noisy_input,
+                "Apply --plain-check on noisy input too (default: off there)");
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")

@@ -1,0 +1,84 @@
+// Recovery keeps recognition's plain-mollification check on clean input and turns it off
+// on noisy input (RecoverOptions::plain_check_on_noisy_input). On a marching-cubes
+// cylinder the bilateral copy turns the curved side next to a rim into a crease; without
+// the check recovery sharpens it and pulls the rim off its true place.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "kernel/measures.h"
+#include "kernel/noise.h"
+#include "kernel/quality_metrics.h"
+#include "io/mesh_io.h"
+#include "recover/recover_sharp_edges.h"
+#include "kernel/grid.h"
+#include "kernel/implicit.h"
+#include "kernel/multi_material.h"
+
+namespace {
+using namespace whet;
+
+constexpr double kRadius = 0.4, kHalfHeight = 0.8;
+
+/// The bundled cylinder model (r = 0.4, h = 1.6 along z) sampled as `whet sample` and the
+/// quality harness do: labels on the grid, multi-material marching cubes with the exact
+/// label function.
+PatchComplex sampled_cylinder(int cells, double noise_rel) {
+  ImplicitScene scene;
+  scene.materials.push_back({"steel", make_revolution({Vec2(0.0, -kHalfHeight), Vec2(kRadius, -kHalfHeight),
+                                                       Vec2(kRadius, kHalfHeight), Vec2(0.0, kHalfHeight)})});
+  const Bounds b = scene_bounds(scene);
+  MultiMaterialOptions opt;
+  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
+  MeshSoup soup = extract_multi_material(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, cells, 2)), opt);
+  if (noise_rel > 0.0) add_gaussian_noise(soup, NoiseOptions{noise_rel, 5, false});
+  return PatchComplex::from_soup(soup);
+}
+
+/// The recovered cylinder against the bundled ground truth (models/gt/cylinder.obj).
+QualityReport against_truth(const PatchComplex& c, const MeshSoup& input) {
+  static const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/cylinder.obj");
+  QualityOptions q;
+  q.samples = 20000;
+  return compare_quality(c.to_soup(), truth, q, &input);
+}
+
+}  // namespace
+
+TEST_CASE("recover: the plain check puts a clean cylinder's rims where they belong") {
+  const PatchComplex input = sampled_cylinder(64, 0.0);
+  const MeshSoup input_soup = input.to_soup();
+  PatchComplex checked = input, unchecked = input;
+  const RecoverReport with = recover_sharp_edges(checked);
+  RecoverOptions paper;
+  paper.recognition.plain_check_passes = 0;
+  const RecoverReport without = recover_sharp_edges(unchecked, paper);
+  CHECK_FALSE(with.noisy);
+  CHECK(with.recognition.unmarked_by_plain_check > 0);
+  CHECK(without.recognition.unmarked_by_plain_check == 0);
+  const QualityReport q_with = against_truth(checked, input_soup), q_without = against_truth(unchecked, input_soup);
+  CAPTURE(q_with.f1);
+  CAPTURE(q_without.f1);
+  CAPTURE(q_with.normal_err_deg);
+  CAPTURE(q_without.normal_err_deg);
+  // Without the check the side next to the rims gets sharp points, and sharpening them
+  // pulls the rims off their true place (measured: f1 0.949, normal error 1.08 degrees
+  // against the input's 1.62); with it the rims are single-wide where they belong.
+  CHECK(q_with.f1 >= 0.99);
+  CHECK(q_with.f1 > q_without.f1);
+  CHECK(q_with.normal_err_deg < q_without.normal_err_deg);
+  CHECK(q_with.input->new_flipped == 0);
+  checked.validate();
+}
+
+TEST_CASE("recover: the plain check is off on noisy input unless asked for") {
+  PatchComplex noisy = sampled_cylinder(40, 0.2), asked = noisy;
+  const RecoverReport by_default = recover_sharp_edges(noisy);
+  CHECK(by_default.noisy);
+  CHECK(by_default.recognition.unmarked_by_plain_check == 0);
+  RecoverOptions o;
+  o.plain_check_on_noisy_input = true;
+  const RecoverReport on = recover_sharp_edges(asked, o);
+  CHECK(on.noisy);
+  CHECK(on.recognition.unmarked_by_plain_check > 0);
+}
