@@ -48,7 +48,8 @@ void check_options(const RecoverOptions& o) {
   non_negative(o.post_filter_mollification_passes, "post_filter_mollification_passes");
   non_negative(o.post_filter_passes, "post_filter_passes");
   non_negative(o.threads, "threads");
-  non_negative(o.boundary_hold_rings, "boundary_hold_rings");
+  if (o.boundary_hold_rings != RecoverOptions::kAutomaticBoundaryHold)
+    non_negative(o.boundary_hold_rings, "boundary_hold_rings");
   if (!(o.scale_group_ratio == 0.0 || o.scale_group_ratio > 1.0) || !std::isfinite(o.scale_group_ratio))
     throw InvalidInput("RecoverOptions.scale_group_ratio must be 0 (off) or > 1, got " +
                        std::to_string(o.scale_group_ratio));
@@ -65,6 +66,15 @@ void check_options(const RecoverOptions& o) {
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
+
+}  // namespace
+
+int boundary_hold_rings(const RecoverOptions& o) {
+  if (o.boundary_hold_rings != RecoverOptions::kAutomaticBoundaryHold) return o.boundary_hold_rings;
+  return static_cast<int>(std::ceil(2.0 * o.sigma_c_rel - 1e-9));
+}
+
+namespace {
 
 // Unmarks the sharp points within `rings` edge rings of a boundary point; returns how many.
 std::size_t hold_near_boundary(const PatchComplex& complex, int rings, std::vector<char>& sharp_point) {
@@ -291,7 +301,7 @@ class Recoverer {
     state_.sharp_point = regions.sharp_point;
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const auto& e : regions.sharp_region_edges) state_.add_sharp_edge(e[0], e[1]);
-    report_.held_near_boundary = hold_near_boundary(complex_, options_.boundary_hold_rings, state_.sharp_point);
+    report_.held_near_boundary = hold_near_boundary(complex_, boundary_hold_rings(options_), state_.sharp_point);
     report_.sharp_points = regions.num_sharp_points();
     report_.sharp_region_edges = regions.sharp_region_edges.size();
     for (const auto& faces : regions.sharp_region_face)

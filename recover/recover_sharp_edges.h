@@ -66,8 +66,11 @@ struct RecoverOptions {
   /// rim of an open surface) are held like the keel: their filter support is cut off
   /// by the boundary, so the prediction is biased and sharpening folds the triangles
   /// between them and the held boundary points (measured on the hostile meshes with
-  /// holes and cracks, docs/hardening.md). 0 = only the boundary points are held.
-  int boundary_hold_rings = 2;
+  /// holes and cracks, docs/hardening.md). 0 = only the boundary points are held;
+  /// kAutomaticBoundaryHold (the default) = the rings the filter support spans,
+  /// ceil(2 * sigma_c_rel) (3 at the default sigma_c = 1.5 ||e||).
+  int boundary_hold_rings = kAutomaticBoundaryHold;
+  static constexpr int kAutomaticBoundaryHold = -1;
   /// Connected components whose mean edges differ by more than this factor are
   /// recovered separately, each with parameters from its own mean edge
   /// (recover/scale_groups.h); 0 = one set of parameters for the whole model.
@@ -169,6 +172,11 @@ struct RecoverReport {
 /// message names the field) or a complex without edges; TopologyError if an invariant
 /// breaks (a bug).
 RecoverReport recover_sharp_edges(PatchComplex& complex, const RecoverOptions& options = {});
+
+/// The rings RecoverOptions::boundary_hold_rings stands for: the value itself, or for
+/// kAutomaticBoundaryHold ceil(2 * sigma_c_rel), the rings that VertexSharpen's support
+/// of 2 sigma_c spans.
+int boundary_hold_rings(const RecoverOptions& options);
 
 /// True when two patch topologies have the same invariants (Euler characteristic,
 /// boundary loops, components, genus); element counts may differ.

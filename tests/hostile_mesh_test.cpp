@@ -6,14 +6,13 @@
 //
 // Flips are counted against the exact surface the hostile soup samples (see run_hostile).
 // Cases marked may_fail are OPEN FINDINGS (docs/hardening.md, "hostile meshes"): they run
-// and report every failed check, but do not fail the suite: one marginal flip (91
-// degrees) at an edge of the open box; one flipped triangle more than the input's 36
-// next to the single inverted triangles that from_soup cuts into patches of their own (it
-// was 44: splits cut the inverted triangles in two, and Eq. 8 saw their seams as folds;
-// both fixed). Both left are sliver-thin triangles along a recovered edge that lies a few
-// hundredths of an edge outside the true one: their centroid's nearest true face is the
-// other face of the edge. Remove
-// the decorator when they pass. (The 1e-9 crack had one intersecting pair more than its
+// and report every failed check, but do not fail the suite: two flipped triangles more
+// than the input's 36 next to the single inverted triangles that from_soup cuts into
+// patches of their own (it was 44: splits cut the inverted triangles in two, and Eq. 8
+// saw their seams as folds; both fixed). The two left are triangles 0.004 ||e|| across at
+// corners where seams of those patches meet, whose points the final sliver clean-up may
+// not merge (the patch rule refuses). Remove the decorator when it passes. (The open box
+// had one marginal flip, 90.7 degrees, until the boundary hold followed the support.) (The 1e-9 crack had one intersecting pair more than its
 // input's 38: a sliver collapse on a hole's rim pushed the surface through the
 // near-coincident copy floating in the hole; recover/collapse_intersection_guard.h.)
 #include <doctest/doctest.h>
@@ -143,9 +142,27 @@ TEST_CASE("hostile: holes") {
   CHECK(h.report.held_near_boundary > 0);
 }
 
-TEST_CASE("hostile: an open surface" * doctest::may_fail()) {
+TEST_CASE("hostile: an open surface") {
+  // With 2 rings held (before the hold followed the support, 2 sigma_c = 3 rings) one
+  // triangle next to the open rim turned by 90.7 degrees: the sharp points of the third
+  // ring had half a support and put the edge 0.024 outside the true one.
   const HostileResult h = run_hostile(hostile::clipped(hostile::sampled_box(), 0.2), hostile::exact_box());
   CHECK(has_warning(h.report, "single triangle in the whole model"));
+  CHECK(h.report.held_near_boundary > 0);
+}
+
+TEST_CASE("hostile: the sharp points held next to a boundary are those whose support it cuts") {
+  RecoverOptions o;
+  CHECK(boundary_hold_rings(o) == 3);  // 2 sigma_c = 3 ||e|| at the default sigma_c
+  o.sigma_c_rel = 1.0;
+  CHECK(boundary_hold_rings(o) == 2);
+  o.sigma_c_rel = 1.1;
+  CHECK(boundary_hold_rings(o) == 3);
+  o.boundary_hold_rings = 1;
+  CHECK(boundary_hold_rings(o) == 1);
+  o.boundary_hold_rings = -2;
+  PatchComplex c = PatchComplex::from_soup(hostile::sampled_box(6));
+  CHECK_THROWS_WITH_AS(recover_sharp_edges(c, o), doctest::Contains("boundary_hold_rings"), InvalidInput);
 }
 
 TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped" * doctest::may_fail()) {

@@ -60,7 +60,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
-      {"boundary_hold_rings", o.boundary_hold_rings}, {"scale_group_ratio", o.scale_group_ratio},
+      {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
@@ -190,7 +190,8 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
       ->check(CLI::Range(0.0, 0.999));
   sub->add_option("--boundary-hold", o.boundary_hold_rings,
                   "Hold sharp points within N edge rings of an open boundary (hole, crack, rim; "
-                  "default 2, 0 = only boundary points)")
+                  "default: the rings the filter support spans, ceil(2 sigma_c) = 3; 0 = only "
+                  "boundary points)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--scale-groups", o.scale_group_ratio,
                   "Recover connected components whose mean edges differ by more than this factor "
