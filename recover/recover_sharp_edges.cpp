@@ -525,6 +525,8 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
     r.sharp_region_faces += q.sharp_region_faces;
     r.held_near_boundary += q.held_near_boundary;
     r.noisy = r.noisy || q.noisy;
+    r.scale_groups.push_back({q.mean_edge, q.input_faces, q.output_faces, q.sharp_points, q.output_sharp_edges,
+                              q.slivers.collapsed + q.final_slivers.collapsed, q.noisy, q.post_filtered});
     r.post_filtered = r.post_filtered || q.post_filtered;
     add_timings(r.seconds, q.seconds);
     for (std::size_t p = 0; p < q.sharp_point.size(); ++p)

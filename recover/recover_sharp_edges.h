@@ -129,6 +129,16 @@ struct RecoverTimings {
          collapse = 0, compaction = 0, untangle = 0, post_filter = 0, checks = 0, total = 0;
 };
 
+/// One scale group of a model recovered group by group (see RecoverOptions::
+/// scale_group_ratio): its size, the mean edge its parameters came from, and its counts.
+struct RecoverScaleGroupSummary {
+  double mean_edge = 0.0;  ///< ||e|| of the group (model units)
+  std::size_t input_faces = 0, output_faces = 0;
+  std::size_t sharp_points = 0, output_sharp_edges = 0;
+  std::size_t slivers_collapsed = 0;  ///< first and final sliver clean-ups
+  bool noisy = false, post_filtered = false;
+};
+
 /// What recover_sharp_edges() did.
 struct RecoverReport {
   double mean_edge = 0.0;  ///< ||e|| of the input (model units)
@@ -160,6 +170,10 @@ struct RecoverReport {
   /// tiny, open, skinny, unwelded, multi-scale or far-off input; a changed topology).
   std::vector<std::string> warnings;
   RecoverTimings seconds;
+  /// Recovered group by group (scale groups): one summary per group, smallest mean edge
+  /// first; the per-step reports above (slivers ... post_filter) are then the largest
+  /// group's. Empty when the model was recovered as one.
+  std::vector<RecoverScaleGroupSummary> scale_groups;
 };
 
 /// Recovers single-wide sharp edges and corners on `complex` in place (the paper's whole

@@ -83,6 +83,14 @@ TEST_CASE("scale groups: a small shell beside a big one is recovered as if it we
   CHECK(sorted_positions(two, -2.0, 2.0) == sorted_positions(big, -2.0, 2.0));
   CHECK(r.output_faces == rs.output_faces + rb.output_faces);
   CHECK(r.sharp_points == rs.sharp_points + rb.sharp_points);
+  // One summary per group, finest first, each that group's own figures.
+  REQUIRE(r.scale_groups.size() == 2);
+  CHECK(r.scale_groups[0].mean_edge == rs.mean_edge);
+  CHECK(r.scale_groups[1].mean_edge == rb.mean_edge);
+  CHECK(r.scale_groups[0].output_faces == rs.output_faces);
+  CHECK(r.scale_groups[1].output_sharp_edges == rb.output_sharp_edges);
+  CHECK(r.scale_groups[0].slivers_collapsed == rs.slivers.collapsed + rs.final_slivers.collapsed);
+  CHECK(rs.scale_groups.empty());
   // Without the groups, the big shell's parameters flatten the small one.
   PatchComplex global = PatchComplex::from_soup(two_scales());
   o.scale_group_ratio = 0.0;

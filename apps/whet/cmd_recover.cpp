@@ -114,6 +114,14 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["topology"] = {{"unchanged", r.topology_unchanged}, {"valid", r.valid},
                    {"input", topology_json(r.input_topology)},
                    {"output", topology_json(r.output_topology)}};
+  nlohmann::json groups = nlohmann::json::array();
+  for (const auto& g : r.scale_groups)
+    groups.push_back({{"mean_edge", g.mean_edge}, {"input_faces", g.input_faces},
+                      {"output_faces", g.output_faces}, {"sharp_points", g.sharp_points},
+                      {"output_sharp_edges", g.output_sharp_edges},
+                      {"slivers_collapsed", g.slivers_collapsed}, {"noisy", g.noisy},
+                      {"post_filtered", g.post_filtered}});
+  j["scale_groups"] = groups;
   const auto& s = r.seconds;
   j["seconds"] = {{"slivers", s.slivers}, {"recognition", s.recognition}, {"geometry", s.geometry},
                   {"relaxation", s.relaxation},   {"sharpen", s.sharpen},
