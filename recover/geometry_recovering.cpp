@@ -1,8 +1,12 @@
 #include "recover/geometry_recovering.h"
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "kernel/errors.h"
+#include "kernel/faces_around.h"
+#include "kernel/measures.h"
 
 namespace whet {
 
@@ -18,6 +22,73 @@ std::vector<char> movable_sharp_points(const PatchComplex& complex,
   return move;
 }
 
+namespace {
+
+void check_side_lock(const GeometryRecoveringOptions& o) {
+  if (!(o.side_lock_free == 0.0 ||
+        (std::isfinite(o.side_lock_free) && o.side_lock_full >= 0.0 && o.side_lock_free > o.side_lock_full)))
+    throw InvalidInput("recover_geometry: side lock needs 0 <= side_lock_full < side_lock_free (or side_lock_free = 0 "
+                       "for none), got " + std::to_string(o.side_lock_full) + " and " +
+                       std::to_string(o.side_lock_free));
+  if (o.side_lock_free > 0.0 && !(o.side_lock_cone_deg > 0.0 && o.side_lock_cone_deg <= 90.0))
+    throw InvalidInput("recover_geometry: side_lock_cone_deg must be in (0, 90], got " +
+                       std::to_string(o.side_lock_cone_deg));
+}
+
+struct SideLock {
+  PointId point = kInvalid;
+  Vec3 normal = Vec3::Zero();  ///< input normal (area-weighted over the point's faces)
+  double weight = 0.0;         ///< 1: no motion along the normal; 0: free
+};
+
+/// The filtered points whose input surface is flat at the filter's scale (see
+/// GeometryRecoveringOptions::side_lock_full). Points shared by several patches lie on a
+/// junction curve and are never locked.
+std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const char> move,
+                                 const BilateralParams& params,
+                                 const GeometryRecoveringOptions& options) {
+  std::vector<SideLock> out;
+  if (!(options.side_lock_free > 0.0)) return out;
+  const double k_full = options.side_lock_full / (2.0 * params.sigma_c);
+  const double k_free = options.side_lock_free / (2.0 * params.sigma_c);
+  const double cone = std::cos(options.side_lock_cone_deg * 3.14159265358979323846 / 180.0);
+  const HermiteCollection faces(encode_hermite_units(complex), params.sigma_c);
+  const std::span<const HermiteUnit> units = faces.units();
+  std::vector<std::int32_t> near;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (!move[static_cast<std::size_t>(p)] || complex.kind(p) != PointKind::Inner) continue;
+    Vec3 sum = Vec3::Zero();
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      sum += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    });
+    const double len = sum.norm();
+    if (!(len > 0.0)) continue;
+    const Vec3 n = sum / len;
+    const Vec3& v = complex.position(p);
+    near.clear();
+    faces.gather_indices(v, params.sigma_c, complex.patches_around(p), near);
+    double num = 0.0, den = 0.0;
+    for (const std::int32_t i : near) {
+      const HermiteUnit& u = units[static_cast<std::size_t>(i)];
+      if (!(u.area > 0.0)) continue;
+      const double c = n.dot(u.normal);
+      if (c < cone) continue;
+      const double d = (u.center - v).norm();
+      num += u.area * std::atan2(n.cross(u.normal).norm(), c) * d;
+      den += u.area * d * d;
+    }
+    if (!(den > 0.0)) continue;
+    const double kappa = num / den;
+    const double w = kappa <= k_full ? 1.0
+                     : kappa >= k_free ? 0.0
+                                       : (k_free - kappa) / (k_free - k_full);
+    if (w > 0.0) out.push_back(SideLock{p, n, w});
+  }
+  return out;
+}
+
+}  // namespace
+
 HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> sharp_point,
                                    const BilateralParams& params,
                                    const GeometryRecoveringOptions& options,
@@ -29,6 +100,7 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
   if (options.passes < 0)
     throw InvalidInput("recover_geometry: passes must be >= 0, got " +
                        std::to_string(options.passes));
+  check_side_lock(options);
   const std::vector<Vec3> saved = complex.positions();
   const std::vector<char> move = movable_sharp_points(complex, sharp_point);
   GeometryRecoveringReport rep;
@@ -37,7 +109,22 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
     FilterPassOptions pass;
     pass.move_mask = move;
     pass.threads = options.threads;
-    bilateral_passes(complex, params, options.passes, pass);
+    const std::vector<SideLock> locks = side_locks(complex, move, params, options);
+    rep.locked_points = locks.size();
+    if (locks.empty()) {
+      bilateral_passes(complex, params, options.passes, pass);
+    } else {
+      std::vector<Vec3> before(locks.size());
+      for (int i = 0; i < options.passes; ++i) {
+        for (std::size_t k = 0; k < locks.size(); ++k) before[k] = complex.position(locks[k].point);
+        bilateral_pass(complex, params, pass);
+        for (std::size_t k = 0; k < locks.size(); ++k) {
+          const SideLock& l = locks[k];
+          const Vec3 step = complex.position(l.point) - before[k];
+          complex.set_position(l.point, before[k] + step - l.weight * step.dot(l.normal) * l.normal);
+        }
+      }
+    }
     rep.passes = options.passes;
   }
   double sum = 0.0;

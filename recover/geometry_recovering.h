@@ -17,6 +17,17 @@ struct GeometryRecoveringOptions {
   int passes = 10;  ///< filter passes on the sharp vertices ("several passes", Sec. 4.1)
   /// Threads for the filter passes (0 = all cores); the result does not depend on it.
   int threads = 1;
+  /// Side lock (ours, see docs/recover.md): a filtered point whose input surface is
+  /// nearly flat at the filter's scale only slides along it during the passes (the
+  /// component of each step along its input normal is removed). Flatness: the faces
+  /// within sigma_c of the point whose normal is within `side_lock_cone_deg` of the
+  /// point's normal turn away from it at a rate kappa (radians per model unit,
+  /// least-squares slope of angle against distance); the lock is full for
+  /// kappa <= side_lock_full / (2 sigma_c), none for kappa >= side_lock_free /
+  /// (2 sigma_c), linear between. side_lock_free = 0 turns it off (the paper's filter).
+  double side_lock_full = 0.0;
+  double side_lock_free = 0.0;
+  double side_lock_cone_deg = 30.0;
 };
 
 /// What geometry recovering did.
@@ -25,14 +36,16 @@ struct GeometryRecoveringReport {
   std::size_t filtered_points = 0;  ///< sharp points the filter was allowed to move
   double max_displacement = 0.0;    ///< largest distance a sharp point travelled (model units)
   double mean_displacement = 0.0;   ///< over the filtered points (model units)
+  std::size_t locked_points = 0;    ///< filtered points with a side lock (any weight > 0)
 };
 
 /// Sec. 4.1: filters the sharp points (`sharp_point[p] != 0`, except points on an open
 /// patch boundary, which never move) `options.passes` times, encodes every triangle as a
 /// Hermite data unit of its patch, and restores every position: the complex's positions
 /// are bit for bit the same on return. The collection's grid is built for queries of
-/// radius 2 sigma_c. Throws InvalidInput when sharp_point has the wrong size or the
-/// parameters are not positive.
+/// radius 2 sigma_c. Throws InvalidInput when sharp_point has the wrong size, the
+/// parameters are not positive or the side lock's limits are not 0 <= full < free (or
+/// free = 0).
 HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> sharp_point,
                                    const BilateralParams& params,
                                    const GeometryRecoveringOptions& options = {},

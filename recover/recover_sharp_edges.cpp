@@ -62,6 +62,14 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.min_area_rel must be finite and >= 0");
   if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
     throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
+  if (!(o.side_lock_free == 0.0 || (std::isfinite(o.side_lock_free) && o.side_lock_full >= 0.0 &&
+                                     o.side_lock_free > o.side_lock_full)))
+    throw InvalidInput("RecoverOptions.side_lock_full and side_lock_free must satisfy 0 <= full < free "
+                       "(free = 0: no side lock), got " + std::to_string(o.side_lock_full) + " and " +
+                       std::to_string(o.side_lock_free));
+  if (o.side_lock_free > 0.0 && !(o.side_lock_cone_deg > 0.0 && o.side_lock_cone_deg <= 90.0))
+    throw InvalidInput("RecoverOptions.side_lock_cone_deg must be in (0, 90], got " +
+                       std::to_string(o.side_lock_cone_deg));
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
@@ -305,6 +313,9 @@ class Recoverer {
     GeometryRecoveringOptions g;
     g.passes = options_.geometry_passes;
     g.threads = options_.threads;
+    g.side_lock_full = options_.side_lock_full;
+    g.side_lock_free = options_.side_lock_free;
+    g.side_lock_cone_deg = options_.side_lock_cone_deg;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     report_.seconds.geometry = seconds_since(t0);
