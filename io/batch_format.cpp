@@ -66,7 +66,10 @@ const std::map<std::string, Section>& option_table() {
                     {"post_filter", choice({"automatic", "always", "never"})},
                     {"noise_threshold_deg", number(0.0)},
                     {"validate_each_step", boolean()},
-                    {"plain_check_on_noisy_input", boolean()}};
+                    {"plain_check_on_noisy_input", boolean()},
+                    {"side_lock_full", number(0.0)},
+                    {"side_lock_free", number(0.0)},
+                    {"side_lock_cone_deg", number(0.0, 90.0, true)}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

@@ -7,6 +7,8 @@
 #include "kernel/errors.h"
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
+#include "kernel/parallel.h"
+#include "kernel/spatial_grid.h"
 
 namespace whet {
 
@@ -114,15 +116,48 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
     if (locks.empty()) {
       bilateral_passes(complex, params, options.passes, pass);
     } else {
-      std::vector<Vec3> before(locks.size());
+      // Each pass: the filter moves every point (Jacobi); then a locked point gives back
+      // `weight` times the part of its step that the faces across the cone (another face
+      // of the model) pushed along its normal, computed at the positions the pass read.
+      const double radius = 2.0 * params.sigma_c;
+      const double inv_2c2 = 1.0 / (2.0 * params.sigma_c * params.sigma_c);
+      const double inv_2s2 = 1.0 / (2.0 * params.sigma_s * params.sigma_s);
+      const double cone = std::cos(options.side_lock_cone_deg * 3.14159265358979323846 / 180.0);
+      std::vector<std::vector<PatchId>> patches(locks.size());
+      for (std::size_t k = 0; k < locks.size(); ++k) patches[k] = support_patches(complex, locks[k].point);
+      std::vector<double> give_back(locks.size(), 0.0);
       for (int i = 0; i < options.passes; ++i) {
-        for (std::size_t k = 0; k < locks.size(); ++k) before[k] = complex.position(locks[k].point);
+        const SpatialGrid grid(complex, radius);
+        parallel_for(locks.size(), options.threads, [&](std::size_t b, std::size_t e) {
+          std::vector<FaceRef> faces;
+          for (std::size_t k = b; k < e; ++k) {
+            const Vec3 v = complex.position(locks[k].point);
+            faces.clear();
+            grid.faces_within(complex, v, radius, faces, patches[k]);
+            double total = 0.0, across = 0.0;
+            for (const FaceRef f : faces) {
+              const Tri t = complex.face_points(f);
+              const Vec3& a = complex.position(t[0]);
+              const Vec3& bb = complex.position(t[1]);
+              const Vec3& c = complex.position(t[2]);
+              const Vec3 cr = triangle_cross(a, bb, c);
+              const double n2 = cr.norm();
+              if (!(n2 > 0.0)) continue;
+              const Vec3 n = cr / n2;
+              const Vec3 d = triangle_centroid(a, bb, c) - v;
+              const double h = d.dot(n);
+              const double w = 0.5 * n2 * std::exp(-d.squaredNorm() * inv_2c2 - h * h * inv_2s2);
+              if (!(w > 0.0)) continue;
+              total += w;
+              if (n.dot(locks[k].normal) < cone) across += w * h * n.dot(locks[k].normal);
+            }
+            give_back[k] = total > 0.0 ? locks[k].weight * across / total : 0.0;
+          }
+        }, 64);
         bilateral_pass(complex, params, pass);
-        for (std::size_t k = 0; k < locks.size(); ++k) {
-          const SideLock& l = locks[k];
-          const Vec3 step = complex.position(l.point) - before[k];
-          complex.set_position(l.point, before[k] + step - l.weight * step.dot(l.normal) * l.normal);
-        }
+        for (std::size_t k = 0; k < locks.size(); ++k)
+          complex.set_position(locks[k].point,
+                               complex.position(locks[k].point) - give_back[k] * locks[k].normal);
       }
     }
     rep.passes = options.passes;

@@ -18,13 +18,16 @@ struct GeometryRecoveringOptions {
   /// Threads for the filter passes (0 = all cores); the result does not depend on it.
   int threads = 1;
   /// Side lock (ours, see docs/recover.md): a filtered point whose input surface is
-  /// nearly flat at the filter's scale only slides along it during the passes (the
-  /// component of each step along its input normal is removed). Flatness: the faces
-  /// within sigma_c of the point whose normal is within `side_lock_cone_deg` of the
-  /// point's normal turn away from it at a rate kappa (radians per model unit,
-  /// least-squares slope of angle against distance); the lock is full for
-  /// kappa <= side_lock_full / (2 sigma_c), none for kappa >= side_lock_free /
-  /// (2 sigma_c), linear between. side_lock_free = 0 turns it off (the paper's filter).
+  /// nearly flat at the filter's scale may not be pushed off it by another face of the
+  /// model: in each pass, the part of its step that faces turned by more than
+  /// `side_lock_cone_deg` from its input normal n push along n is taken back (the faces
+  /// of its own side still correct it along n). Flatness: the faces within sigma_c of the
+  /// point whose normal is within `side_lock_cone_deg` of n turn away from n at a rate
+  /// kappa (radians per model unit, least-squares slope of angle against distance); the
+  /// lock is full for kappa <= side_lock_full / (2 sigma_c) (the surface turns by less
+  /// than side_lock_full radians across the support radius), none for kappa >=
+  /// side_lock_free / (2 sigma_c), linear between. Points shared by several patches are
+  /// never locked. side_lock_free = 0 turns it off (the paper's filter).
   double side_lock_full = 0.0;
   double side_lock_free = 0.0;
   double side_lock_cone_deg = 30.0;

@@ -45,14 +45,15 @@ struct RecoverOptions {
   int geometry_passes = 10;       ///< Sec. 4.1 filter passes on the sharp vertices
   /// Geometry recovering's side lock (ours; GeometryRecoveringOptions::side_lock_full):
   /// a filtered point whose input surface turns by less than `side_lock_full` radians
-  /// across the support radius 2 sigma_c only slides along it, one turning by more than
-  /// `side_lock_free` moves freely (a chamfer, blend, junction or noise), linearly
-  /// between. Without it the passes pull the points beside a crease that turns by less
-  /// than 90 degrees onto the other face's plane (docs/recover.md). side_lock_free = 0
-  /// gives the paper's filter.
+  /// across the support radius 2 sigma_c may not be pushed off it by the faces of another
+  /// side (turned by more than `side_lock_cone_deg`); one turning by more than
+  /// `side_lock_free` is free (a chamfer, blend, junction or noise), linearly between.
+  /// Without it the passes pull the points beside a crease that turns by less than 90
+  /// degrees onto the other face's plane (docs/recover.md). side_lock_free = 0 gives the
+  /// paper's filter.
   double side_lock_full = 0.25;
   double side_lock_free = 0.5;
-  double side_lock_cone_deg = 30.0;  ///< faces counted in the turn: within this of the point's normal
+  double side_lock_cone_deg = 30.0;  ///< faces beyond this from the point's normal belong to another side
   int relaxation_passes = 3;      ///< Laplacian relaxation passes before the loop
   double relaxation_lambda = 0.5; ///< umbrella step
   int rounds = 4;                 ///< loop rounds (the paper: 3 to 5)

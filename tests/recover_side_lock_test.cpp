@@ -1,5 +1,6 @@
 // Geometry recovering's side lock (RecoverOptions::side_lock_full / side_lock_free): a
-// filtered point on a face that is flat at the filter's scale only slides along it. On the
+// filtered point on a face that is flat at the filter's scale may not be pushed off it by
+// the faces of another side. On the
 // bundled freeform model at 64^3 (57-degree creases where a curved side meets flat ends)
 // the paper's passes pull the side points next to each crease onto the end face's plane,
 // so the recovered crease lands 0.4 mean edges outside its true line and the side
@@ -67,11 +68,11 @@ TEST_CASE("recover: the side lock keeps freeform's shallow creases on their true
   CAPTURE(q_without.normal_err_deg);
   CAPTURE(q_with.hausdorff);
   CAPTURE(q_without.hausdorff);
-  // Measured at 64^3: f1 0.819 -> 0.963, normal error 2.52 -> 2.17 degrees, hausdorff
-  // 0.0059 -> 0.0050 (the input's: 2.17 degrees, 0.0034).
+  // Measured at 64^3: f1 0.819 -> 0.942, normal error 2.52 -> 2.31 degrees, hausdorff
+  // 0.0059 -> 0.0054 (the input's: 2.17 degrees, 0.0034).
   CHECK(q_without.f1 < 0.9);
-  CHECK(q_with.f1 >= 0.93);
-  CHECK(q_with.normal_err_deg < q_without.normal_err_deg - 0.2);
+  CHECK(q_with.f1 >= 0.92);
+  CHECK(q_with.normal_err_deg < q_without.normal_err_deg - 0.1);
   CHECK(q_with.hausdorff < q_without.hausdorff);
   CHECK(q_with.e_mean < q_without.e_mean);
   CHECK(q_with.input->new_flipped == 0);

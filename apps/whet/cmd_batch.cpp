@@ -50,6 +50,9 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "noise_threshold_deg", r.noise_threshold_deg);
   take(o, "validate_each_step", r.validate_each_step);
   take(o, "plain_check_on_noisy_input", r.plain_check_on_noisy_input);
+  take(o, "side_lock_full", r.side_lock_full);
+  take(o, "side_lock_free", r.side_lock_free);
+  take(o, "side_lock_cone_deg", r.side_lock_cone_deg);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

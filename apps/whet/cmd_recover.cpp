@@ -55,6 +55,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"sigma_c_rel", o.sigma_c_rel}, {"sigma_s_rel", o.sigma_s_rel},
       {"sigma_c", r.params.sigma_c}, {"sigma_s", r.params.sigma_s},
       {"geometry_passes", o.geometry_passes}, {"relaxation_passes", o.relaxation_passes},
+      {"side_lock_full", o.side_lock_full}, {"side_lock_free", o.side_lock_free},
+      {"side_lock_cone_deg", o.side_lock_cone_deg},
       {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
       {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
@@ -83,6 +85,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                       {"degenerate_faces", r.recognition.degenerate_faces}};
   j["geometry_recovering"] = {{"passes", r.geometry.passes},
                               {"filtered_points", r.geometry.filtered_points},
+                              {"locked_points", r.geometry.locked_points},
                               {"max_displacement", r.geometry.max_displacement},
                               {"mean_displacement", r.geometry.mean_displacement}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
@@ -184,6 +187,14 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--plain-check-noisy", o.plain_check_on_noisy_input,
                 "Apply --plain-check on noisy input too (default: off there)");
+  sub->add_option("--side-lock-full", o.side_lock_full,
+                  "Geometry recovering: a sharp point whose input surface turns by less than this "
+                  "(radians across 2 sigma_c) only slides along it (default 0.25)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--side-lock-free", o.side_lock_free,
+                  "... and moves freely above this turn, linearly between (default 0.5; 0 = no "
+                  "side lock, the paper's filter)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")
