@@ -189,11 +189,12 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                 "Apply --plain-check on noisy input too (default: off there)");
   sub->add_option("--side-lock-full", o.side_lock_full,
                   "Geometry recovering: a sharp point whose input surface turns by less than this "
-                  "(radians across 2 sigma_c) only slides along it (default 0.25)")
+                  "(radians across 2 sigma_c) is not pushed off it by another side's faces "
+                  "(default 0.25)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--side-lock-free", o.side_lock_free,
-                  "... and moves freely above this turn, linearly between (default 0.5; 0 = no "
-                  "side lock, the paper's filter)")
+                  "... and is free above this turn, linearly between (default 0.5; 0 = no side "
+                  "lock, the paper's filter)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
