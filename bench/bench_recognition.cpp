@@ -8,7 +8,7 @@
 //
 //   bench_recognition [--models-dir DIR] [--models a,b] [--cells N] [--no-baselines]
 //                     [--no-boxes] [--sigma-c X] [--sigma-s X] [--cos-theta X]
-//                     [--passes N] [--plain-check N] [--area-ref K] [--stretch T] [--agree K] [--agree-deg D] [--prune M] [--smooth-normals R]
+//                     [--passes N] [--plain-check N] [--area-ref K] [--stretch T] [--no-sides] [--side-cos X] [--agree K] [--agree-deg D] [--prune M] [--smooth-normals R]
 //                     [--threads T] [--degenerate-min DEG] [--degenerate-max DEG]
 //
 // Run from the repository root. Prints a Markdown table. "joins": for two_grooves, the
@@ -132,10 +132,10 @@ std::string cell(const CoveragePurity& p) {
 
 void print_row(const Row& r, bool baselines) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %.3f | %s | %s | %s | %zu | %zu | %.2f / %.2f |\n", r.model.c_str(),
+  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %.3f | %s | %s | %s | %zu | %zu | %zu | %.2f / %.2f |\n", r.model.c_str(),
                 r.input.c_str(), r.tris, cell(r.ours).c_str(), r.max_coverage, baselines ? cell(r.dih).c_str() : "-",
                 baselines ? cell(r.filt).c_str() : "-", r.joins < 0 ? "-" : std::to_string(r.joins).c_str(),
-                r.rep.sharp_points, r.rep.sharp_region_edges, r.rep.seconds_mollify, r.rep.seconds_tau);
+                r.rep.sharp_points, r.rep.sharp_region_edges, r.rep.unmarked_by_sides, r.rep.seconds_mollify, r.rep.seconds_tau);
   std::cout << buf << std::flush;
 }
 
@@ -161,6 +161,8 @@ int run(int argc, char** argv) {
     else if (a == "--plain-check") args.options.plain_check_passes = std::stoi(value());
     else if (a == "--area-ref") args.options.area_reference_passes = std::stoi(value());
     else if (a == "--stretch") args.options.edge_stretch_tolerance = std::stod(value());
+    else if (a == "--no-sides") args.options.split_feature_sides = false;
+    else if (a == "--side-cos") args.options.feature_side_cos = std::stod(value());
     else if (a == "--plain-radius") args.options.plain_check_radius_rel = std::stod(value());
     else if (a == "--prune") args.options.min_sharp_neighbours = std::stoi(value());
     else if (a == "--smooth-normals") args.options.normal_smoothing_rel = std::stod(value());
@@ -170,7 +172,7 @@ int run(int argc, char** argv) {
     else throw InvalidInput("unknown option " + a);
   }
   std::cout << "| model | input | triangles | ours cov / pur | max cov | dihedral cov / pur | 30-pass cov / pur | "
-               "joins | sharp | region edges | s mollify / tau |\n|---|---|---:|---|---:|---|---|---:|---:|---:|---|\n";
+               "joins | sharp | region edges | side cuts | s mollify / tau |\n|---|---|---:|---|---:|---|---|---:|---:|---:|---:|---|\n";
   const Transform t = Transform::rotation_deg(Vec3(1, 2, 3), 27.0);
   if (args.boxes) {
     struct Box { const char* name; Vec3 lo, hi; };

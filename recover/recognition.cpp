@@ -16,6 +16,8 @@
 #include "kernel/spatial_grid.h"
 #include "recover/bilateral_filter.h"
 #include "recover/laplacian_relaxation.h"
+#include "recover/recognition_sides.h"
+#include "recover/recognition_tau.h"
 
 namespace whet {
 namespace {
@@ -99,27 +101,25 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
   return compute_tau(complex, radius, o, degenerate_faces);
 }
 
-std::vector<double> compute_tau(const PatchComplex& complex, double radius,
-                                const TauOptions& options, std::size_t* degenerate_faces) {
-  const double degenerate_min_angle_deg = options.degenerate_min_angle_deg;
-  const double degenerate_max_angle_deg = options.degenerate_max_angle_deg;
-  const int threads = options.threads, min_agreeing = options.min_agreeing;
-  const double agree_cos = options.agree_cos;
-  if (!std::isfinite(radius) || radius <= 0.0)
-    throw InvalidInput("compute_tau: radius must be finite and > 0, got " +
-                       std::to_string(radius));
-  const double deg = std::numbers::pi / 180.0;
-  const double min_angle = degenerate_min_angle_deg * deg;
-  const double max_angle = degenerate_max_angle_deg * deg;
+namespace recognition_detail {
 
+RecognitionTauNormals tau_face_normals(const PatchComplex& complex, const TauOptions& options) {
+  const double deg = std::numbers::pi / 180.0;
+  const double min_angle = options.degenerate_min_angle_deg * deg;
+  const double max_angle = options.degenerate_max_angle_deg * deg;
+  const int threads = options.threads;
+  RecognitionTauNormals out;
   // Per face (patch offsets into flat arrays): unit normal, and whether it takes part.
-  std::vector<std::size_t> offset(static_cast<std::size_t>(complex.num_patches()) + 1, 0);
+  auto& offset = out.offset;
+  offset.assign(static_cast<std::size_t>(complex.num_patches()) + 1, 0);
   for (PatchId i = 0; i < complex.num_patches(); ++i)
     offset[static_cast<std::size_t>(i) + 1] =
         offset[static_cast<std::size_t>(i)] +
         static_cast<std::size_t>(complex.patch(i).faces_size());
-  std::vector<Vec3> normal(offset.back(), Vec3::Zero());
-  std::vector<char> usable(offset.back(), 0);
+  auto& normal = out.normal;
+  auto& usable = out.usable;
+  normal.assign(offset.back(), Vec3::Zero());
+  usable.assign(offset.back(), 0);
   std::size_t degenerate = 0;
   // Normals oriented consistently across seams where the builder cut an inverted piece
   // off (kernel/patch_orientation.h): such a seam is not a 180-degree fold.
@@ -145,7 +145,7 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
       usable[k] = 1;
     }
   }
-  if (degenerate_faces) *degenerate_faces = degenerate;
+  out.degenerate = degenerate;
 
   const double ns_radius = options.normal_smoothing_radius;
   if (!std::isfinite(ns_radius) || ns_radius < 0.0)
@@ -190,10 +190,18 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
     });
     for (std::size_t k : jobs) normal[k] = smoothed[k];
   }
+  return out;
+}
 
+std::vector<double> evaluate_tau(const PatchComplex& complex, const RecognitionTauNormals& normals,
+                                 double radius, const TauOptions& options,
+                                 std::vector<std::array<Vec3, 2>>* extreme_pairs) {
+  const int min_agreeing = options.min_agreeing;
+  const double agree_cos = options.agree_cos;
   const SpatialGrid grid(complex, radius);
   std::vector<double> tau(static_cast<std::size_t>(complex.points_size()), 1.0);
-  parallel_chunks(tau.size(), resolve_threads(threads), [&](std::size_t b, std::size_t e) {
+  if (extreme_pairs) extreme_pairs->assign(tau.size(), {Vec3::Zero(), Vec3::Zero()});
+  parallel_chunks(tau.size(), resolve_threads(options.threads), [&](std::size_t b, std::size_t e) {
     std::vector<FaceRef> faces;
     std::vector<Vec3> ns, kept;
     std::vector<double> dots;
@@ -205,9 +213,8 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
       support_faces(complex, grid, static_cast<PointId>(p), radius, faces);
       ns.clear();
       for (const FaceRef f : faces) {
-        const std::size_t k =
-            offset[static_cast<std::size_t>(f.patch)] + static_cast<std::size_t>(f.face);
-        if (usable[k]) ns.push_back(normal[k]);
+        const std::size_t k = normals.index(f);
+        if (normals.usable[k]) ns.push_back(normals.normal[k]);
       }
       if (min_agreeing > 0) {
         // Keep the normals that enough others agree with (robust variant).
@@ -225,12 +232,33 @@ std::vector<double> compute_tau(const PatchComplex& complex, double radius,
         ns.swap(kept);
       }
       double t = 1.0;
+      std::size_t bi = 0, bj = 0;
       for (std::size_t i = 0; i < ns.size(); ++i)
-        for (std::size_t j = i + 1; j < ns.size(); ++j) t = std::min(t, ns[i].dot(ns[j]));
+        for (std::size_t j = i + 1; j < ns.size(); ++j) {
+          const double d = ns[i].dot(ns[j]);
+          if (d < t) {
+            t = d;
+            bi = i;
+            bj = j;
+          }
+        }
       tau[p] = t;
+      if (extreme_pairs && t < 1.0) (*extreme_pairs)[p] = {ns[bi], ns[bj]};
     }
   });
   return tau;
+}
+
+}  // namespace recognition_detail
+
+std::vector<double> compute_tau(const PatchComplex& complex, double radius,
+                                const TauOptions& options, std::size_t* degenerate_faces) {
+  if (!std::isfinite(radius) || radius <= 0.0)
+    throw InvalidInput("compute_tau: radius must be finite and > 0, got " +
+                       std::to_string(radius));
+  const auto normals = recognition_detail::tau_face_normals(complex, options);
+  if (degenerate_faces) *degenerate_faces = normals.degenerate;
+  return recognition_detail::evaluate_tau(complex, normals, radius, options, nullptr);
 }
 
 SharpRegions recognize_sharp_features(const PatchComplex& complex,
@@ -270,6 +298,9 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   check_option(std::isfinite(options.plain_check_radius_rel) && options.plain_check_radius_rel >= 0.0,
                "plain_check_radius_rel must be >= 0, got " +
                    std::to_string(options.plain_check_radius_rel));
+  check_option(std::isfinite(options.feature_side_cos) && options.feature_side_cos > -1.0 &&
+                   options.feature_side_cos < 1.0,
+               "feature_side_cos must be in (-1, 1), got " + std::to_string(options.feature_side_cos));
   check_option(options.min_sharp_neighbours >= 0,
                "min_sharp_neighbours must be >= 0, got " +
                    std::to_string(options.min_sharp_neighbours));
@@ -307,7 +338,11 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   tau_options.agree_cos = options.agree_cos;
   tau_options.normal_smoothing_radius = options.normal_smoothing_rel * rep.mean_edge;
   tau_options.threads = options.threads;
-  out.tau = compute_tau(mollified, params.sigma_c, tau_options, &rep.degenerate_faces);
+  const auto tau_normals = recognition_detail::tau_face_normals(mollified, tau_options);
+  rep.degenerate_faces = tau_normals.degenerate;
+  std::vector<std::array<Vec3, 2>> extreme_pairs;
+  out.tau = recognition_detail::evaluate_tau(mollified, tau_normals, params.sigma_c, tau_options,
+                                             options.split_feature_sides ? &extreme_pairs : nullptr);
   out.sharp_point.assign(out.tau.size(), 0);
   for (std::size_t p = 0; p < out.tau.size(); ++p)
     if (out.tau[p] < options.cos_theta) out.sharp_point[p] = 1;
@@ -390,6 +425,17 @@ SharpRegions recognize_sharp_features(const PatchComplex& complex,
   }
   std::set_difference(pseudo.begin(), pseudo.end(), unmarked.begin(), unmarked.end(),
                       std::back_inserter(out.sharp_region_edges));
+  if (options.split_feature_sides) {
+    // Feature-side test: drop the edges whose two ends belong to different features.
+    const std::vector<char> joining = recognition_detail::edges_joining_features(
+        mollified, tau_normals, extreme_pairs, params.sigma_c, options.feature_side_cos,
+        out.sharp_region_edges, resolve_threads(options.threads));
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < joining.size(); ++i)
+      if (!joining[i]) out.sharp_region_edges[kept++] = out.sharp_region_edges[i];
+    rep.unmarked_by_sides = out.sharp_region_edges.size() - kept;
+    out.sharp_region_edges.resize(kept);
+  }
   rep.sharp_region_edges = out.sharp_region_edges.size();
 
   out.sharp_region_face.resize(static_cast<std::size_t>(complex.num_patches()));

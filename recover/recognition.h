@@ -40,6 +40,21 @@ struct RecognitionOptions {
   /// edge (the area test per edge: a sliver spanning two features can lose area while its
   /// long edge is pulled apart). Negative = off.
   double edge_stretch_tolerance = 0.2;
+  /// Feature-side test (ours, recover/recognition_sides.h): a pseudo-sharp edge is not a
+  /// sharp-region edge when it joins two different features, i.e. each end has a side
+  /// (a normal of the pair attaining its tau, Eq. 8) that no normal of the other end's
+  /// tau support comes within acos(feature_side_cos) of. It removes edges across the
+  /// strip between two close parallel features (one rim is where faces A and B meet,
+  /// the other where B and C meet) and keeps edges along a feature (both ends see both
+  /// sides) and at corners (the end nearer the corner sees every side of the other).
+  /// Vertices are not changed. false = off (the paper).
+  bool split_feature_sides = true;
+  /// Same side when the dot product is >= this: 0.8 (37 degrees), a little tighter than
+  /// theta (41.4), so that one blend face at a concave corner does not count as a side
+  /// the other end sees (two_grooves' end face), and loose enough for the tilt of the
+  /// extreme normals on noisy input (0.9 cuts 1% of a noisy cube's edges along single
+  /// features). Must be in (-1, 1).
+  double feature_side_cos = 0.8;
   /// Plain-mollification check (ours): when > 0, tau is also evaluated (same support,
   /// same normal mollification) on a copy smoothed by this many passes of the umbrella
   /// Laplacian (lambda 0.5, every point, recover/laplacian_relaxation.h), and a sharp
@@ -99,6 +114,7 @@ struct RecognitionReport {
   std::size_t pseudo_sharp_faces = 0;
   std::size_t unmarked_by_area = 0;  ///< pseudo-sharp faces whose area grew
   std::size_t unmarked_by_stretch = 0;  ///< pseudo-sharp edges (not unmarked by area) that stretched
+  std::size_t unmarked_by_sides = 0;    ///< edges left that joined two features (feature-side test)
   std::size_t sharp_region_edges = 0;
   std::size_t sharp_region_faces = 0;
   std::size_t degenerate_faces = 0;  ///< left out of Eq. 8
