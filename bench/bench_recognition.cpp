@@ -13,7 +13,8 @@
 //
 // Run from the repository root. Prints a Markdown table. "joins": for two_grooves, the
 // sharp-region edges whose ends lie on different sides of the mid-plane between the two
-// close rims (near the top face); for the slab, edges joining its two rims.
+// close rims (near the top face); for the slab, edges joining its two rims, except along
+// the four box edges that run from rim to rim (a real feature).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -88,13 +89,13 @@ struct Row {
 };
 
 /// Joins: sharp-region edges with ends on both sides (by more than a quarter edge) of the
-/// plane `side(x) = 0`, counted only when `near(x)` holds for both ends.
-template <class Side, class Near>
-long count_joins(const PatchComplex& c, const SharpRegions& r, double e, Side side, Near near) {
+/// plane `side(x) = 0`, counted only when `keep(a, b)` holds for the two ends.
+template <class Side, class Keep>
+long count_joins(const PatchComplex& c, const SharpRegions& r, double e, Side side, Keep keep) {
   long joins = 0;
   for (const auto& ed : r.sharp_region_edges) {
     const Vec3 a = c.position(ed[0]), b = c.position(ed[1]);
-    if (!near(a) || !near(b)) continue;
+    if (!keep(a, b)) continue;
     const double sa = side(a), sb = side(b);
     if ((sa > 0.25 * e && sb < -0.25 * e) || (sa < -0.25 * e && sb > 0.25 * e)) ++joins;
   }
@@ -186,8 +187,13 @@ int run(int argc, char** argv) {
         std::function<long(const PatchComplex&, const SharpRegions&, double)> joins;
         if (m.lo.z() > -1)
           joins = [&](const PatchComplex& c, const SharpRegions& r, double e) {
+            // Edges along the four box edges that run from rim to rim (midpoint within
+            // one edge of them) are on a real feature, not joins.
             return count_joins(c, r, e, [&](const Vec3& x) { return t.to_local(x).z(); },
-                               [](const Vec3&) { return true; });
+                               [&](const Vec3& a, const Vec3& b) {
+                                 const Vec3 mid = 0.5 * (t.to_local(a) + t.to_local(b));
+                                 return std::hypot(1.0 - std::abs(mid.x()), 1.0 - std::abs(mid.y())) >= e;
+                               });
           };
         print_row(measure(m.name, noisy ? "noisy" : "clean", soup, testmesh::box_edges(m.lo, m.hi, t), args, joins),
                   args.baselines);
@@ -220,7 +226,7 @@ int run(int argc, char** argv) {
       const Transform rot = Transform::rotation_deg(Vec3(0, 0, 1), 9.0);
       joins = [rot](const PatchComplex& c, const SharpRegions& r, double e) {
         return count_joins(c, r, e, [&](const Vec3& x) { return rot.to_local(x).x() - 1.01; },
-                           [&](const Vec3& x) { return rot.to_local(x).z() > 0.3; });
+                           [&](const Vec3& a, const Vec3& b) { return rot.to_local(a).z() > 0.3 && rot.to_local(b).z() > 0.3; });
       };
     }
     for (int noisy = 0; noisy < 2; ++noisy)

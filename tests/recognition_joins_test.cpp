@@ -6,6 +6,8 @@
 // of those joins; on this slab (3.3 mean edges thick, noise 0.2 ||e||) not all of them.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "kernel/measures.h"
 #include "kernel/noise.h"
 #include "recover/recognition.h"
@@ -15,11 +17,15 @@ namespace {
 using namespace whet;
 
 /// Sharp-region edges whose ends lie on opposite sides of the slab's mid-plane (local z),
-/// each by more than a quarter edge.
+/// each by more than a quarter edge, leaving out edges whose midpoint lies within one
+/// edge (the coverage radius) of the four box edges that run from rim to rim: those are
+/// on a real feature.
 std::size_t slab_joins(const PatchComplex& c, const SharpRegions& r, const Transform& t, double e) {
   std::size_t n = 0;
   for (const auto& ed : r.sharp_region_edges) {
     const Vec3 a = t.to_local(c.position(ed[0])), b = t.to_local(c.position(ed[1]));
+    const Vec3 mid = 0.5 * (a + b);
+    if (std::hypot(1.0 - std::abs(mid.x()), 1.0 - std::abs(mid.y())) < e) continue;
     if ((a.z() > 0.25 * e && b.z() < -0.25 * e) || (a.z() < -0.25 * e && b.z() > 0.25 * e)) ++n;
   }
   return n;
@@ -47,11 +53,11 @@ TEST_CASE("recognition: on a noisy thin slab the area reference and the stretch 
     CHECK(ours.sharp_point == theirs.sharp_point);  // the region rules leave the vertices alone
     const std::size_t jp = slab_joins(c, theirs, t, e), jo = slab_joins(c, ours, t, e);
     CHECK(jp > 0);   // the paper's test leaves joins on noisy input ...
-    CHECK(jo <= 2);  // ... ours at most two per slab
+    CHECK(jo <= 1);  // ... ours at most one per slab (measured 1, 0, 0)
     total_paper += jp;
     total_ours += jo;
   }
-  CHECK(4 * total_ours <= total_paper);  // measured 22 -> 3
+  CHECK(4 * total_ours <= total_paper);  // measured 11 -> 1
 }
 
 TEST_CASE("recognition: area_reference_passes 0 and no stretch test is the paper's area test") {
