@@ -2,8 +2,10 @@
 // paper's area test compares the mollified area with the input area; noise inflates every
 // input triangle and the mollification takes that away, so a triangle stretched between
 // the two rims still "shrinks" and its edges stay. RecognitionOptions::area_reference_passes
-// (compare with the area after the first passes) and edge_stretch_tolerance remove most
-// of those joins; on this slab (3.3 mean edges thick, noise 0.2 ||e||) not all of them.
+// (compare with the area after the first passes), edge_stretch_tolerance and the
+// feature-side test (split_feature_sides) remove most of those joins; on this slab (3.3
+// mean edges thick, noise 0.2 ||e||) not all of them: where the mollified strip is a
+// rounded arc both ends of an edge see the same two extreme normals.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -33,14 +35,15 @@ std::size_t slab_joins(const PatchComplex& c, const SharpRegions& r, const Trans
 
 }  // namespace
 
-TEST_CASE("recognition: on a noisy thin slab the area reference and the stretch test cut the joins") {
+TEST_CASE("recognition: on a noisy thin slab the area reference, the stretch and the side tests cut the joins") {
   const Vec3 lo(-1, -1, -0.1), hi(1, 1, 0.1);
   const Transform t = Transform::rotation_deg(Vec3(1, 2, 3), 27.0);
   const MeshSoup clean =
       testmesh::sample_solid(transformed(make_box(lo, hi), t), Vec3::Constant(-1.8), Vec3::Constant(1.8), 64);
-  RecognitionOptions paper;  // the paper's area test: input area, no stretch test
+  RecognitionOptions paper;  // the paper's area test: input area, no stretch or side test
   paper.area_reference_passes = 0;
   paper.edge_stretch_tolerance = -1.0;
+  paper.split_feature_sides = false;
   std::size_t total_paper = 0, total_ours = 0;
   for (const unsigned seed : {1u, 2u, 3u}) {
     CAPTURE(seed);
@@ -57,10 +60,10 @@ TEST_CASE("recognition: on a noisy thin slab the area reference and the stretch 
     total_paper += jp;
     total_ours += jo;
   }
-  CHECK(4 * total_ours <= total_paper);  // measured 11 -> 1
+  CHECK(4 * total_ours <= total_paper);  // measured 19 -> 1
 }
 
-TEST_CASE("recognition: area_reference_passes 0 and no stretch test is the paper's area test") {
+TEST_CASE("recognition: the paper's area test alone isolates the rims of a clean slab") {
   // On a clean slab the default region rules agree with the paper's on the rim isolation.
   const Vec3 lo(-1, -1, -0.1), hi(1, 1, 0.1);
   const Transform t = Transform::rotation_deg(Vec3(1, 2, 3), 27.0);
@@ -69,6 +72,7 @@ TEST_CASE("recognition: area_reference_passes 0 and no stretch test is the paper
   RecognitionOptions paper;
   paper.area_reference_passes = 0;
   paper.edge_stretch_tolerance = -1.0;
+  paper.split_feature_sides = false;
   const double e = mean_edge_length(c);
   CHECK(slab_joins(c, recognize_sharp_features(c, paper), t, e) == 0);
   CHECK(slab_joins(c, recognize_sharp_features(c), t, e) == 0);
