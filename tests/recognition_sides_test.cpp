@@ -87,7 +87,11 @@ TEST_CASE("recognition: the feature-side test isolates the two rims of the ridge
   {
     const PatchComplex c = PatchComplex::from_soup(g.soup);
     CHECK(g.joins(c, recognize_sharp_features(c, without_sides())) > 0);  // measured 1
-    CHECK(g.joins(c, recognize_sharp_features(c)) == 0);
+    const SharpRegions one = recognize_sharp_features(c);
+    CHECK(g.joins(c, one) == 0);
+    RecognitionOptions two_threads;
+    two_threads.threads = 2;
+    CHECK(recognize_sharp_features(c, two_threads).sharp_region_edges == one.sharp_region_edges);
   }
   // Noisy (0.2 mean edge): fewer joins, not none (the ridge top is a rounded roof after
   // the mollification: each end of a remaining join sees both rims, docs/recognition.md).
