@@ -3,8 +3,9 @@
 // edges degenerated into during feature-insensitive sampling. Steps: bilateral
 // mollification on a copy of the positions; tau(v) of Eq. 8 over the triangles within
 // sigma_c of v (patch-aware support, degenerate triangles excluded); sharp vertices where
-// tau(v) < cos(theta); pseudo-sharp triangles and edges; the area test; sharp-region
-// edges and triangles. The input's positions are never changed. See docs/recognition.md.
+// tau(v) < cos(theta); pseudo-sharp triangles and edges; the area test (and ours: the
+// stretch and feature-side tests); sharp-region edges and triangles. The input's
+// positions are never changed. See docs/recognition.md.
 #include <array>
 #include <cstddef>
 #include <vector>
