@@ -8,12 +8,13 @@
 //
 //   bench_recognition [--models-dir DIR] [--models a,b] [--cells N] [--no-baselines]
 //                     [--no-boxes] [--sigma-c X] [--sigma-s X] [--cos-theta X]
-//                     [--passes N] [--plain-check N] [--area-ref K] [--stretch T] [--agree K] [--agree-deg D] [--prune M] [--smooth-normals R]
+//                     [--passes N] [--plain-check N] [--area-ref K] [--stretch T] [--no-sides] [--side-cos X] [--agree K] [--agree-deg D] [--prune M] [--smooth-normals R]
 //                     [--threads T] [--degenerate-min DEG] [--degenerate-max DEG]
 //
 // Run from the repository root. Prints a Markdown table. "joins": for two_grooves, the
 // sharp-region edges whose ends lie on different sides of the mid-plane between the two
-// close rims (near the top face); for the slab, edges joining its two rims.
+// close rims (near the top face); for the slab, edges joining its two rims, except along
+// the four box edges that run from rim to rim (a real feature).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -88,13 +89,13 @@ struct Row {
 };
 
 /// Joins: sharp-region edges with ends on both sides (by more than a quarter edge) of the
-/// plane `side(x) = 0`, counted only when `near(x)` holds for both ends.
-template <class Side, class Near>
-long count_joins(const PatchComplex& c, const SharpRegions& r, double e, Side side, Near near) {
+/// plane `side(x) = 0`, counted only when `keep(a, b)` holds for the two ends.
+template <class Side, class Keep>
+long count_joins(const PatchComplex& c, const SharpRegions& r, double e, Side side, Keep keep) {
   long joins = 0;
   for (const auto& ed : r.sharp_region_edges) {
     const Vec3 a = c.position(ed[0]), b = c.position(ed[1]);
-    if (!near(a) || !near(b)) continue;
+    if (!keep(a, b)) continue;
     const double sa = side(a), sb = side(b);
     if ((sa > 0.25 * e && sb < -0.25 * e) || (sa < -0.25 * e && sb > 0.25 * e)) ++joins;
   }
@@ -132,10 +133,10 @@ std::string cell(const CoveragePurity& p) {
 
 void print_row(const Row& r, bool baselines) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %.3f | %s | %s | %s | %zu | %zu | %.2f / %.2f |\n", r.model.c_str(),
+  std::snprintf(buf, sizeof buf, "| %s | %s | %d | %s | %.3f | %s | %s | %s | %zu | %zu | %zu | %.2f / %.2f |\n", r.model.c_str(),
                 r.input.c_str(), r.tris, cell(r.ours).c_str(), r.max_coverage, baselines ? cell(r.dih).c_str() : "-",
                 baselines ? cell(r.filt).c_str() : "-", r.joins < 0 ? "-" : std::to_string(r.joins).c_str(),
-                r.rep.sharp_points, r.rep.sharp_region_edges, r.rep.seconds_mollify, r.rep.seconds_tau);
+                r.rep.sharp_points, r.rep.sharp_region_edges, r.rep.unmarked_by_sides, r.rep.seconds_mollify, r.rep.seconds_tau);
   std::cout << buf << std::flush;
 }
 
@@ -161,6 +162,8 @@ int run(int argc, char** argv) {
     else if (a == "--plain-check") args.options.plain_check_passes = std::stoi(value());
     else if (a == "--area-ref") args.options.area_reference_passes = std::stoi(value());
     else if (a == "--stretch") args.options.edge_stretch_tolerance = std::stod(value());
+    else if (a == "--no-sides") args.options.split_feature_sides = false;
+    else if (a == "--side-cos") args.options.feature_side_cos = std::stod(value());
     else if (a == "--plain-radius") args.options.plain_check_radius_rel = std::stod(value());
     else if (a == "--prune") args.options.min_sharp_neighbours = std::stoi(value());
     else if (a == "--smooth-normals") args.options.normal_smoothing_rel = std::stod(value());
@@ -170,7 +173,7 @@ int run(int argc, char** argv) {
     else throw InvalidInput("unknown option " + a);
   }
   std::cout << "| model | input | triangles | ours cov / pur | max cov | dihedral cov / pur | 30-pass cov / pur | "
-               "joins | sharp | region edges | s mollify / tau |\n|---|---|---:|---|---:|---|---|---:|---:|---:|---|\n";
+               "joins | sharp | region edges | side cuts | s mollify / tau |\n|---|---|---:|---|---:|---|---|---:|---:|---:|---:|---|\n";
   const Transform t = Transform::rotation_deg(Vec3(1, 2, 3), 27.0);
   if (args.boxes) {
     struct Box { const char* name; Vec3 lo, hi; };
@@ -184,8 +187,13 @@ int run(int argc, char** argv) {
         std::function<long(const PatchComplex&, const SharpRegions&, double)> joins;
         if (m.lo.z() > -1)
           joins = [&](const PatchComplex& c, const SharpRegions& r, double e) {
+            // Edges along the four box edges that run from rim to rim (midpoint within
+            // one edge of them) are on a real feature, not joins.
             return count_joins(c, r, e, [&](const Vec3& x) { return t.to_local(x).z(); },
-                               [](const Vec3&) { return true; });
+                               [&](const Vec3& a, const Vec3& b) {
+                                 const Vec3 mid = 0.5 * (t.to_local(a) + t.to_local(b));
+                                 return std::hypot(1.0 - std::abs(mid.x()), 1.0 - std::abs(mid.y())) >= e;
+                               });
           };
         print_row(measure(m.name, noisy ? "noisy" : "clean", soup, testmesh::box_edges(m.lo, m.hi, t), args, joins),
                   args.baselines);
@@ -218,7 +226,7 @@ int run(int argc, char** argv) {
       const Transform rot = Transform::rotation_deg(Vec3(0, 0, 1), 9.0);
       joins = [rot](const PatchComplex& c, const SharpRegions& r, double e) {
         return count_joins(c, r, e, [&](const Vec3& x) { return rot.to_local(x).x() - 1.01; },
-                           [&](const Vec3& x) { return rot.to_local(x).z() > 0.3; });
+                           [&](const Vec3& a, const Vec3& b) { return rot.to_local(a).z() > 0.3 && rot.to_local(b).z() > 0.3; });
       };
     }
     for (int noisy = 0; noisy < 2; ++noisy)
