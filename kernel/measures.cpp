@@ -163,6 +163,28 @@ double signed_volume(const MeshSoup& soup) {
   return v / 6.0;
 }
 
+double enclosed_volume(const MeshSoup& soup) {
+  if (!soup.labelled()) return signed_volume(soup);
+  // Per patch: +1 when the front is outside, -1 when the back is, 0 for an interface
+  // (or a patch with outside on both sides, which encloses nothing).
+  std::vector<double> sign(soup.patches.size(), 0.0);
+  bool any = false;
+  for (std::size_t i = 0; i < soup.patches.size(); ++i) {
+    const bool front = soup.patches[i].front_material == "outside", back = soup.patches[i].back_material == "outside";
+    sign[i] = front == back ? 0.0 : (front ? 1.0 : -1.0);
+    any = any || sign[i] != 0.0;
+  }
+  if (!any) return signed_volume(soup);
+  double v = 0.0;
+  for (std::size_t f = 0; f < soup.triangles.size(); ++f) {
+    const auto patch = static_cast<std::size_t>(soup.triangle_patch[f]);
+    if (patch >= sign.size() || sign[patch] == 0.0) continue;
+    const Tri& t = soup.triangles[f];
+    v += sign[patch] * soup.positions[t[0]].dot(soup.positions[t[1]].cross(soup.positions[t[2]]));
+  }
+  return v / 6.0;
+}
+
 double patch_area(const PatchComplex& complex, PatchId patch) {
   const PatchMesh& m = complex.patch(patch);
   double a = 0.0;

@@ -65,6 +65,13 @@ double mean_edge_length(const MeshSoup& soup);
 double signed_volume(const PatchComplex& complex, PatchId patch);
 /// Signed volume of a soup (sum over all triangles).
 double signed_volume(const MeshSoup& soup);
+/// The volume a soup encloses, independent of the origin for a closed model made of
+/// several materials: a labelled soup counts only the triangles of patches between a
+/// material and "outside" (+ where front is outside, - where back is), which close the
+/// union of the materials; an interface between two materials is held once, so its
+/// triangles' share of signed_volume() would depend on the origin. A soup without
+/// labels, or none of whose patches touches "outside", is signed_volume().
+double enclosed_volume(const MeshSoup& soup);
 /// Total area of a patch.
 double patch_area(const PatchComplex& complex, PatchId patch);
 

@@ -423,8 +423,8 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
       ++skinny;
   }
   r.skinny_frac = static_cast<double>(skinny) / static_cast<double>(result.triangles.size());
-  const double gt_volume = signed_volume(gt);
-  if (gt_volume != 0.0) r.volume_ratio = signed_volume(result) / gt_volume;
+  const double gt_volume = enclosed_volume(gt);
+  if (gt_volume != 0.0) r.volume_ratio = enclosed_volume(result) / gt_volume;
 
   // ---- topology ----
   r.patches = patch_summaries(result);

@@ -87,7 +87,7 @@ struct QualityReport {
   // mesh quality
   std::size_t self_intersections = 0;
   std::size_t degenerate_triangles = 0;  ///< exactly collinear RESULT triangles (not tested)
-  std::optional<double> volume_ratio;    ///< none when the GT signed volume is 0
+  std::optional<double> volume_ratio;    ///< enclosed_volume() of RESULT / of GT (origin-independent for multi-material models); none when the GT volume is 0
   double skinny_frac = 0.0;
   // topology of RESULT
   std::vector<PatchSummary> patches;

@@ -614,3 +614,50 @@ TEST_CASE("compare: `whet compare` prints the figures and `whet features` writes
   CHECK(run("features " + cube.string()).code == 2);  // -o is required
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+// Two unit cubes side by side, materials A (x in [0, 1]) and B (x in [1, 2]), as one
+// labelled soup: patches outside|A, outside|B and the interface A|B (held once), all
+// shifted by `offset`.
+MeshSoup two_material_blocks(const Vec3& offset) {
+  MeshSoup s;
+  s.patches = {{"outside|A", "outside", "A"}, {"outside|B", "outside", "B"}, {"A|B", "A", "B"}};
+  // A quad (a, b, c, d counter-clockwise seen from its front) as two triangles.
+  auto quad = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, int patch) {
+    const auto base = static_cast<std::int32_t>(s.positions.size());
+    for (const Vec3& p : {a, b, c, d}) s.positions.push_back(p + offset);
+    s.triangles.push_back({base, base + 1, base + 2});
+    s.triangles.push_back({base, base + 2, base + 3});
+    s.triangle_patch.insert(s.triangle_patch.end(), 2, patch);
+  };
+  for (int m = 0; m < 2; ++m) {
+    const double x0 = m, x1 = m + 1.0;
+    quad({x0, 0, 0}, {x0, 1, 0}, {x1, 1, 0}, {x1, 0, 0}, m);  // z = 0, outward -z
+    quad({x0, 0, 1}, {x1, 0, 1}, {x1, 1, 1}, {x0, 1, 1}, m);  // z = 1
+    quad({x0, 0, 0}, {x1, 0, 0}, {x1, 0, 1}, {x0, 0, 1}, m);  // y = 0
+    quad({x0, 1, 0}, {x0, 1, 1}, {x1, 1, 1}, {x1, 1, 0}, m);  // y = 1
+  }
+  quad({0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}, 0);  // x = 0, A's outer end
+  quad({2, 0, 0}, {2, 1, 0}, {2, 1, 1}, {2, 0, 1}, 1);  // x = 2, B's outer end
+  quad({1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0}, 2);  // x = 1, the interface, front = A
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("compare: the volume of a multi-material model is that of the union, wherever the origin is") {
+  const MeshSoup here = two_material_blocks(Vec3::Zero()), there = two_material_blocks(Vec3(5.0, -3.0, 2.0));
+  CHECK(enclosed_volume(here) == doctest::Approx(2.0));
+  CHECK(enclosed_volume(there) == doctest::Approx(2.0));
+  // Summing every triangle counts the interface once, so the sum moves with the origin.
+  CHECK(std::abs(signed_volume(there) - signed_volume(here)) > 1.0);
+  const whet::QualityReport r = whet::compare_quality(there, here, fast_options(2000));
+  REQUIRE(r.volume_ratio);
+  CHECK(*r.volume_ratio == doctest::Approx(1.0));
+  // Without labels the soup is one closed surface plus a wall: every triangle counts.
+  MeshSoup unlabelled = here;
+  unlabelled.triangle_patch.clear();
+  unlabelled.patches.clear();
+  CHECK(enclosed_volume(unlabelled) == doctest::Approx(signed_volume(unlabelled)));
+}
