@@ -17,17 +17,15 @@ namespace {
 struct Accumulator {
   Vec3 sum = Vec3::Zero();
   double k = 0.0;
-  double inv_2c2 = 0.0, inv_2s2 = 0.0;
+  BilateralWeight weight;
 
-  explicit Accumulator(const BilateralParams& p)
-      : inv_2c2(1.0 / (2.0 * p.sigma_c * p.sigma_c)),
-        inv_2s2(1.0 / (2.0 * p.sigma_s * p.sigma_s)) {}
+  explicit Accumulator(const BilateralParams& p) : weight(p) {}
 
   void add(const Vec3& v, const Vec3& c, const Vec3& n, double a) {
     if (!(a > 0.0)) return;
     const Vec3 d = c - v;
     const double h = d.dot(n);  // signed distance of v to the plane, Eq. 5
-    const double w = a * std::exp(-d.squaredNorm() * inv_2c2 - h * h * inv_2s2);
+    const double w = weight(d, h, a);
     if (!(w > 0.0)) return;
     sum += w * (v + h * n);  // p_f(v) = v + <c(f) - v, n(f)> n(f)
     k += w;

@@ -5,6 +5,7 @@
 // v' is the normalised weighted sum (Eq. 4, 6). Support (Sec. 2.1): triangles within
 // 2 sigma_c of v, of v's own patch for an inner vertex and of every patch around it for
 // a common vertex. See docs/bilateral-filter.md.
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -21,6 +22,21 @@ namespace whet {
 struct BilateralParams {
   double sigma_c = 0.0;  ///< spatial Gaussian W_c (Eq. 2); support radius is 2 sigma_c
   double sigma_s = 0.0;  ///< similarity Gaussian W_s (Eq. 3) on |p_f(v) - v|
+};
+
+/// The weight of one supporting plane in Eq. 4/6: a_f * W_c(|c(f) - v|) * W_s(|h|) with
+/// d = c(f) - v and h = <d, n(f)> the signed distance of v to the plane (Eq. 5).
+/// Shared by the filter and by geometry recovering's side lock, so both weigh alike.
+class BilateralWeight {
+ public:
+  explicit BilateralWeight(const BilateralParams& p)
+      : inv_2c2_(1.0 / (2.0 * p.sigma_c * p.sigma_c)), inv_2s2_(1.0 / (2.0 * p.sigma_s * p.sigma_s)) {}
+  double operator()(const Vec3& d, double h, double area) const {
+    return area * std::exp(-d.squaredNorm() * inv_2c2_ - h * h * inv_2s2_);
+  }
+
+ private:
+  double inv_2c2_, inv_2s2_;
 };
 
 /// Throws InvalidInput unless both sigmas are finite and > 0.

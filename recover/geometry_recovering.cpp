@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <string>
 
 #include "kernel/errors.h"
@@ -53,7 +54,7 @@ std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const ch
   if (!(options.side_lock_free > 0.0)) return out;
   const double k_full = options.side_lock_full / (2.0 * params.sigma_c);
   const double k_free = options.side_lock_free / (2.0 * params.sigma_c);
-  const double cone = std::cos(options.side_lock_cone_deg * 3.14159265358979323846 / 180.0);
+  const double cone = std::cos(options.side_lock_cone_deg * std::numbers::pi / 180.0);
   const HermiteCollection faces(encode_hermite_units(complex), params.sigma_c);
   const std::span<const HermiteUnit> units = faces.units();
   std::vector<std::int32_t> near;
@@ -120,9 +121,8 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
       // `weight` times the part of its step that the faces across the cone (another face
       // of the model) pushed along its normal, computed at the positions the pass read.
       const double radius = 2.0 * params.sigma_c;
-      const double inv_2c2 = 1.0 / (2.0 * params.sigma_c * params.sigma_c);
-      const double inv_2s2 = 1.0 / (2.0 * params.sigma_s * params.sigma_s);
-      const double cone = std::cos(options.side_lock_cone_deg * 3.14159265358979323846 / 180.0);
+      const BilateralWeight weight(params);
+      const double cone = std::cos(options.side_lock_cone_deg * std::numbers::pi / 180.0);
       std::vector<std::vector<PatchId>> patches(locks.size());
       for (std::size_t k = 0; k < locks.size(); ++k) patches[k] = support_patches(complex, locks[k].point);
       std::vector<double> give_back(locks.size(), 0.0);
@@ -146,7 +146,7 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
               const Vec3 n = cr / n2;
               const Vec3 d = triangle_centroid(a, bb, c) - v;
               const double h = d.dot(n);
-              const double w = 0.5 * n2 * std::exp(-d.squaredNorm() * inv_2c2 - h * h * inv_2s2);
+              const double w = weight(d, h, 0.5 * n2);
               if (!(w > 0.0)) continue;
               total += w;
               if (n.dot(locks[k].normal) < cone) across += w * h * n.dot(locks[k].normal);
