@@ -105,14 +105,8 @@ Vec3 bilateral_predict(const PatchComplex& complex, const Vec3& v,
                        std::span<const FaceRef> faces, const BilateralParams& params) {
   Accumulator acc(params);
   for (const FaceRef f : faces) {
-    const Tri t = complex.face_points(f);
-    const Vec3& a = complex.position(t[0]);
-    const Vec3& b = complex.position(t[1]);
-    const Vec3& c = complex.position(t[2]);
-    const Vec3 cr = triangle_cross(a, b, c);
-    const double n2 = cr.norm();
-    if (!(n2 > 0.0)) continue;
-    acc.add(v, triangle_centroid(a, b, c), cr / n2, 0.5 * n2);
+    const HermiteUnit u = make_hermite_unit(complex, f);
+    acc.add(v, u.center, u.normal, u.area);  // a degenerate face has area 0: no weight
   }
   return acc.result(v);
 }

@@ -136,17 +136,12 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
             grid.faces_within(complex, v, radius, faces, patches[k]);
             double total = 0.0, across = 0.0;
             for (const FaceRef f : faces) {
-              const Tri t = complex.face_points(f);
-              const Vec3& a = complex.position(t[0]);
-              const Vec3& bb = complex.position(t[1]);
-              const Vec3& c = complex.position(t[2]);
-              const Vec3 cr = triangle_cross(a, bb, c);
-              const double n2 = cr.norm();
-              if (!(n2 > 0.0)) continue;
-              const Vec3 n = cr / n2;
-              const Vec3 d = triangle_centroid(a, bb, c) - v;
+              const HermiteUnit u = make_hermite_unit(complex, f);
+              if (!(u.area > 0.0)) continue;
+              const Vec3& n = u.normal;
+              const Vec3 d = u.center - v;
               const double h = d.dot(n);
-              const double w = weight(d, h, 0.5 * n2);
+              const double w = weight(d, h, u.area);
               if (!(w > 0.0)) continue;
               total += w;
               if (n.dot(locks[k].normal) < cone) across += w * h * n.dot(locks[k].normal);
