@@ -77,7 +77,9 @@ const std::map<std::string, Section>& option_table() {
                         {"degenerate_min_angle_deg", number(0.0, 60.0)},
                         {"degenerate_max_angle_deg", number(60.0, 180.0)},
                         {"area_growth_tolerance", number(0.0)},
-                        {"plain_check_passes", integer(0)}};
+                        {"plain_check_passes", integer(0)},
+                        {"split_feature_sides", boolean()},
+                        {"feature_side_cos", number(-1.0, 1.0, true, true)}};
     t["compare"] = {{"samples", integer(1, 1e8)},
                     {"seed", integer(0, 9.007199254740992e15)},
                     {"self_intersections", boolean()},

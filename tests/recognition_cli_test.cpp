@@ -117,6 +117,11 @@ TEST_CASE("recognition: whet detect writes sharp flags, colours and the sharp ve
   const auto* sharp2 = find_prop(info2.ply_extras.vertex_int, "sharp");
   REQUIRE(sharp2 != nullptr);
   for (int v : *sharp2) CHECK(v == 0);
+
+  // The feature-side test can be turned off (the paper's regions) or set.
+  REQUIRE(run("detect " + in.string() + " --no-feature-sides --feature-side-cos 0.5 -o " + (s.dir / "paper.ply").string(),
+              s.dir / "log3") == 0);
+  CHECK(slurp(s.dir / "log3").find("sharp-region edges") != std::string::npos);
 }
 
 TEST_CASE("recognition: whet detect fails clearly on bad input and writes nothing") {
@@ -140,6 +145,7 @@ TEST_CASE("recognition: whet detect fails clearly on bad input and writes nothin
   CHECK(run("detect " + (s.dir / "bad.obj").string() + " -o " + (s.dir / "out.obj").string(), s.dir / "log") == 1);
   CHECK(slurp(s.dir / "log").find(".ply") != std::string::npos);
   CHECK(run("detect " + (s.dir / "bad.obj").string() + " --cos-theta 1.5 -o " + out.string(), s.dir / "log") == 2);
+  CHECK(run("detect " + (s.dir / "bad.obj").string() + " --feature-side-cos 1 -o " + out.string(), s.dir / "log") == 2);
   CHECK(!fs::exists(out));
   CHECK(!fs::exists(xyz));
   CHECK(!fs::exists(s.dir / "out.obj"));

@@ -66,6 +66,8 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
     take(g, "degenerate_max_angle_deg", r.recognition.degenerate_max_angle_deg);
     take(g, "area_growth_tolerance", r.recognition.area_growth_tolerance);
     take(g, "plain_check_passes", r.recognition.plain_check_passes);
+    take(g, "split_feature_sides", r.recognition.split_feature_sides);
+    take(g, "feature_side_cos", r.recognition.feature_side_cos);
   }
   r.recognition.threads = threads;
   return r;

@@ -98,6 +98,12 @@ const bool registered = whet::app::register_command("detect", [](CLI::App& root)
   sub->add_option("--stretch", args->options.edge_stretch_tolerance,
                   "A pseudo-sharp edge stretched by more than this fraction is not a sharp-region edge "
                   "(negative = off)");
+  sub->add_option("--feature-side-cos", args->options.feature_side_cos,
+                  "Feature-side test: a sharp-region edge is dropped when each end has a side no "
+                  "normal of the other end's support comes within acos(this) of (default 0.8)")
+      ->check(CLI::Range(-0.999, 0.999));
+  sub->add_flag("!--no-feature-sides", args->options.split_feature_sides,
+                "Keep the edges the feature-side test would drop (the paper's regions)");
   sub->add_option("--threads", args->options.threads, "Worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--sharp-vertices", args->sharp_vertices, "Also write the sharp vertices, one `x y z` line each");
