@@ -25,18 +25,18 @@ std::vector<char> movable_sharp_points(const PatchComplex& complex,
   return move;
 }
 
-namespace {
-
-void check_side_lock(const GeometryRecoveringOptions& o) {
+void check_side_lock(const GeometryRecoveringOptions& o, const std::string& owner) {
   if (!(o.side_lock_free == 0.0 ||
         (std::isfinite(o.side_lock_free) && o.side_lock_full >= 0.0 && o.side_lock_free > o.side_lock_full)))
-    throw InvalidInput("recover_geometry: side lock needs 0 <= side_lock_full < side_lock_free (or side_lock_free = 0 "
-                       "for none), got " + std::to_string(o.side_lock_full) + " and " +
+    throw InvalidInput(owner + ": side_lock_full and side_lock_free must satisfy 0 <= full < free (free = 0: no "
+                       "side lock), got " + std::to_string(o.side_lock_full) + " and " +
                        std::to_string(o.side_lock_free));
   if (o.side_lock_free > 0.0 && !(o.side_lock_cone_deg > 0.0 && o.side_lock_cone_deg <= 90.0))
-    throw InvalidInput("recover_geometry: side_lock_cone_deg must be in (0, 90], got " +
+    throw InvalidInput(owner + ": side_lock_cone_deg must be in (0, 90], got " +
                        std::to_string(o.side_lock_cone_deg));
 }
+
+namespace {
 
 struct SideLock {
   PointId point = kInvalid;
@@ -103,7 +103,7 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
   if (options.passes < 0)
     throw InvalidInput("recover_geometry: passes must be >= 0, got " +
                        std::to_string(options.passes));
-  check_side_lock(options);
+  check_side_lock(options, "recover_geometry");
   const std::vector<Vec3> saved = complex.positions();
   const std::vector<char> move = movable_sharp_points(complex, sharp_point);
   GeometryRecoveringReport rep;

@@ -5,6 +5,7 @@
 // (centre, area, unit normal; Sec. 4.2) and the sharp vertices are restored, so the
 // complex comes back unchanged and the units describe the sharpened shape.
 #include <span>
+#include <string>
 
 #include "kernel/patch_complex.h"
 #include "recover/bilateral_filter.h"
@@ -41,6 +42,11 @@ struct GeometryRecoveringReport {
   double mean_displacement = 0.0;   ///< over the filtered points (model units)
   std::size_t locked_points = 0;    ///< filtered points with a side lock (any weight > 0)
 };
+
+/// Throws InvalidInput (the message starts with `owner`) unless the side lock's limits
+/// satisfy 0 <= side_lock_full < side_lock_free (or side_lock_free = 0, no lock) and, with
+/// a lock, 0 < side_lock_cone_deg <= 90.
+void check_side_lock(const GeometryRecoveringOptions& options, const std::string& owner);
 
 /// Sec. 4.1: filters the sharp points (`sharp_point[p] != 0`, except points on an open
 /// patch boundary, which never move) `options.passes` times, encodes every triangle as a

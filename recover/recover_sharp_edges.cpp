@@ -63,14 +63,11 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.min_area_rel must be finite and >= 0");
   if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
     throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
-  if (!(o.side_lock_free == 0.0 || (std::isfinite(o.side_lock_free) && o.side_lock_full >= 0.0 &&
-                                     o.side_lock_free > o.side_lock_full)))
-    throw InvalidInput("RecoverOptions.side_lock_full and side_lock_free must satisfy 0 <= full < free "
-                       "(free = 0: no side lock), got " + std::to_string(o.side_lock_full) + " and " +
-                       std::to_string(o.side_lock_free));
-  if (o.side_lock_free > 0.0 && !(o.side_lock_cone_deg > 0.0 && o.side_lock_cone_deg <= 90.0))
-    throw InvalidInput("RecoverOptions.side_lock_cone_deg must be in (0, 90], got " +
-                       std::to_string(o.side_lock_cone_deg));
+  GeometryRecoveringOptions lock;
+  lock.side_lock_full = o.side_lock_full;
+  lock.side_lock_free = o.side_lock_free;
+  lock.side_lock_cone_deg = o.side_lock_cone_deg;
+  check_side_lock(lock, "RecoverOptions");
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
