@@ -11,28 +11,18 @@
 #include <cmath>
 #include <numbers>
 
-#include "kernel/grid.h"
-#include "kernel/implicit.h"
 #include "kernel/measures.h"
-#include "kernel/multi_material.h"
 #include "kernel/patch_complex.h"
 #include "recover/recognition.h"
+#include "tests/recognition_sampled.h"
 
 namespace {
 using namespace whet;
 
-constexpr double kRadius = 0.4, kHalfHeight = 0.8;
+constexpr double kRadius = testmesh::kCylinderRadius, kHalfHeight = testmesh::kCylinderHalfHeight;
 
 PatchComplex cylinder_on_grid(double shift_cells) {
-  ImplicitScene scene;
-  scene.materials.push_back({"steel", make_revolution({Vec2(0.0, -kHalfHeight), Vec2(kRadius, -kHalfHeight),
-                                                       Vec2(kRadius, kHalfHeight), Vec2(0.0, kHalfHeight)})});
-  const Bounds b = scene_bounds(scene);
-  GridSpec spec = grid_for_bounds(b.min, b.max, 64, 2);
-  spec.origin += Vec3::Constant(shift_cells * spec.spacing);
-  MultiMaterialOptions opt;
-  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
-  return PatchComplex::from_soup(extract_multi_material(sample_scene_labels(scene, spec), opt));
+  return PatchComplex::from_soup(testmesh::sample_bundled_cylinder(64, shift_cells));
 }
 
 struct RimCoverage {

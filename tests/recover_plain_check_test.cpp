@@ -11,26 +11,14 @@
 #include "kernel/quality_metrics.h"
 #include "io/mesh_io.h"
 #include "recover/recover_sharp_edges.h"
-#include "kernel/grid.h"
-#include "kernel/implicit.h"
-#include "kernel/multi_material.h"
+#include "tests/recognition_sampled.h"
 
 namespace {
 using namespace whet;
 
-constexpr double kRadius = 0.4, kHalfHeight = 0.8;
-
-/// The bundled cylinder model (r = 0.4, h = 1.6 along z) sampled as `whet sample` and the
-/// quality harness do: labels on the grid, multi-material marching cubes with the exact
-/// label function.
+/// The bundled cylinder at `cells`, with Gaussian noise of noise_rel ||e|| when > 0.
 PatchComplex sampled_cylinder(int cells, double noise_rel) {
-  ImplicitScene scene;
-  scene.materials.push_back({"steel", make_revolution({Vec2(0.0, -kHalfHeight), Vec2(kRadius, -kHalfHeight),
-                                                       Vec2(kRadius, kHalfHeight), Vec2(0.0, kHalfHeight)})});
-  const Bounds b = scene_bounds(scene);
-  MultiMaterialOptions opt;
-  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
-  MeshSoup soup = extract_multi_material(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, cells, 2)), opt);
+  MeshSoup soup = testmesh::sample_bundled_cylinder(cells);
   if (noise_rel > 0.0) add_gaussian_noise(soup, NoiseOptions{noise_rel, 5, false});
   return PatchComplex::from_soup(soup);
 }
