@@ -19,7 +19,8 @@ int constraint_rank(const PatchComplex& complex, const MeshRecoveringState& stat
   return r;
 }
 
-// True when every triangle that survives the collapse keeps its orientation and area.
+}  // namespace
+
 bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoveringState& state,
                                 PointId from, PointId to, const Vec3& pos, double min_area) {
   const auto& x = complex.positions();
@@ -57,8 +58,6 @@ bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoverin
   }
   return true;
 }
-
-}  // namespace
 
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
                    PointId b, double min_area, CollapsePlan& plan, bool* topology_refused) {

@@ -68,11 +68,17 @@ void check_options(const RecoverOptions& o) {
   lock.side_lock_free = o.side_lock_free;
   lock.side_lock_cone_deg = o.side_lock_cone_deg;
   check_side_lock(lock, "RecoverOptions");
+  if (!std::isfinite(o.keel_collapse_rel))
+    throw InvalidInput("RecoverOptions.keel_collapse_rel must be finite (negative = automatic, 0 = off)");
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
 
 }  // namespace
+
+double keel_collapse_rel(const RecoverOptions& o) {
+  return o.keel_collapse_rel < 0.0 ? o.alpha * o.sigma_c_rel : o.keel_collapse_rel;
+}
 
 int boundary_hold_rings(const RecoverOptions& o) {
   if (o.boundary_hold_rings != RecoverOptions::kAutomaticBoundaryHold) return o.boundary_hold_rings;
@@ -184,6 +190,7 @@ class Recoverer {
       report_.seconds.sharpen += seconds_since(t0);
       checkpoint("final VertexSharpen");
     }
+    keel_collapse();
     if (options_.final_cleanup) cleanup();
     final_slivers();
     untangle();
@@ -379,6 +386,23 @@ class Recoverer {
     report_.seconds.compaction += seconds_since(t0);
     checkpoint("EdgeCollapse (round " + std::to_string(r + 1) + ")");
     report_.rounds.push_back(rr);
+  }
+
+  // The short edges between the recovered edges and the points beside them go (the
+  // caps this can leave along an edge are for the final cleanup that follows).
+  void keel_collapse() {
+    const double keel_rel = keel_collapse_rel(options_);
+    if (!(keel_rel > 0.0 && report_.mean_edge > 0.0)) return;
+    const auto t0 = Clock::now();
+    KeelCollapseOptions k;
+    k.max_length = keel_rel * report_.mean_edge;
+    k.min_area = min_area_;
+    k.cell = report_.mean_edge;
+    k.cos_theta = options_.recognition.cos_theta;
+    report_.keel_collapse = collapse_keel_slivers(complex_, state_, k);
+    compact();
+    report_.seconds.collapse += seconds_since(t0);
+    checkpoint("keel-sliver collapse");
   }
 
   // MeshSlicing and EdgeCollapse once more after the last VertexSharpen, so that the

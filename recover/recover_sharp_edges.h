@@ -13,6 +13,7 @@
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
 #include "recover/edge_collapse.h"
+#include "recover/edge_collapse_keel.h"
 #include "recover/geometry_recovering.h"
 #include "recover/laplacian_relaxation.h"
 #include "recover/mesh_slicing.h"
@@ -109,6 +110,13 @@ struct RecoverOptions {
   /// Sliver clean-up edge limit for noisy input (x ||e||; replaces slivers.max_edge_rel):
   /// edges shorter than a few noise amplitudes carry no shape, only random normals.
   double noisy_sliver_edge_rel = 0.6;
+  /// Keel-sliver collapse after the final VertexSharpen, before the final MeshSlicing +
+  /// EdgeCollapse (ours, issue 7; recover/edge_collapse_keel.h): edges from a point of a
+  /// recovered sharp edge to an inner point beside it that are no longer than this x
+  /// ||e|| are collapsed into the edge's point. Negative (the default) = EdgeCollapse's
+  /// limit alpha * sigma_c_rel (0.6 ||e||): the strip beside an edge keeps no edge that
+  /// EdgeCollapse would have removed inside the sharp region; 0 = off.
+  double keel_collapse_rel = -1.0;
   /// Keep recognition's plain-mollification check (RecognitionOptions::plain_check_passes)
   /// on noisy input. Off by default: measured at 64^3 on the bundled models, the check
   /// lifts clean recovery (mean f1 0.976 -> 0.983; the cylinder 0.949 -> 1.000, its
@@ -156,6 +164,7 @@ struct RecoverReport {
   BilateralParams params;  ///< absolute sigma_c, sigma_s of Sec. 4
   SliverCleanupReport slivers;        ///< before recognition
   SliverCleanupReport final_slivers;  ///< after the last operator
+  KeelCollapseReport keel_collapse;   ///< after the final VertexSharpen
   UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;
@@ -202,6 +211,10 @@ RecoverReport recover_sharp_edges(PatchComplex& complex, const RecoverOptions& o
 /// kAutomaticBoundaryHold ceil(2 * sigma_c_rel), the rings that VertexSharpen's support
 /// of 2 sigma_c spans.
 int boundary_hold_rings(const RecoverOptions& options);
+
+/// The keel-sliver collapse limit x ||e|| that recover_sharp_edges() uses:
+/// options.keel_collapse_rel, or alpha * sigma_c_rel when that is negative (automatic).
+double keel_collapse_rel(const RecoverOptions& options);
 
 /// True when two patch topologies have the same invariants (Euler characteristic,
 /// boundary loops, components, genus); element counts may differ.

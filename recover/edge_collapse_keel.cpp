@@ -1,0 +1,108 @@
+#include "recover/edge_collapse_keel.h"
+
+#include <cmath>
+#include <queue>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "kernel/errors.h"
+#include "kernel/faces_around.h"
+#include "kernel/measures.h"
+#include "recover/collapse_intersection_guard.h"
+
+namespace whet {
+
+bool is_recovered_sharp_edge(const PatchComplex& complex, PointId a, PointId b, double cos_theta) {
+  const std::vector<HalfedgeRef> copies = complex.edge_copies(a, b);
+  if (copies.size() > 1) return true;
+  if (copies.empty()) return false;
+  const PatchMesh& m = complex.patch(copies[0].patch);
+  const HalfedgeId h = copies[0].halfedge;
+  if (m.is_boundary(h) || m.is_boundary(PatchMesh::opposite(h))) return false;
+  auto normal = [&](FaceId f) {
+    const Tri t = m.face_points(f);
+    return triangle_normal(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+  };
+  return normal(m.face(h)).dot(normal(m.face(PatchMesh::opposite(h)))) < cos_theta;
+}
+
+KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
+                                         const KeelCollapseOptions& options) {
+  if (!(options.cell > 0.0) || !std::isfinite(options.cell) || !(options.max_length >= 0.0) ||
+      !std::isfinite(options.max_length) || !(options.min_area >= 0.0) || !std::isfinite(options.min_area))
+    throw InvalidInput("collapse_keel_slivers: cell must be > 0 and max_length, min_area >= 0 (got " +
+                       std::to_string(options.cell) + ", " + std::to_string(options.max_length) + ", " +
+                       std::to_string(options.min_area) + ")");
+  KeelCollapseReport rep;
+  auto on_edge = [&](PointId p) {
+    for (const PointId r : complex.point_neighbours(p))
+      if (is_recovered_sharp_edge(complex, p, r, options.cos_theta)) return true;
+    return false;
+  };
+  // p may go into q: an inner point (one patch, not on an open boundary) off every
+  // recovered edge, next to a point q on one.
+  auto removable = [&](PointId p) { return complex.kind(p) == PointKind::Inner && !on_edge(p); };
+  auto length = [&](PointId a, PointId b) { return (complex.position(a) - complex.position(b)).norm(); };
+  // Every surviving triangle around p keeps an area above min_area and does not turn over
+  // (the recorded normals belong to the sharpening; the last strip beside an edge has
+  // long left them, so this step judges a triangle against itself, as the sliver
+  // clean-up does).
+  auto keeps_orientation = [&](PointId p, PointId q) {
+    bool ok = true;
+    const Vec3& to = complex.position(q);
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      if (!ok || t[0] == q || t[1] == q || t[2] == q) return;
+      const Vec3& a = complex.position(t[0]);
+      const Vec3& b = complex.position(t[1]);
+      const Vec3& c = complex.position(t[2]);
+      const Vec3 before = triangle_cross(a, b, c);
+      const Vec3 after = triangle_cross(t[0] == p ? to : a, t[1] == p ? to : b, t[2] == p ? to : c);
+      if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0)) ok = false;
+    });
+    return ok;
+  };
+  using Item = std::tuple<double, PointId, PointId>;  // length, removed point, kept edge point
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  for (PointId q = 0; q < complex.points_size(); ++q) {
+    if (complex.kind(q) == PointKind::Unused || !on_edge(q)) continue;
+    for (const PointId p : complex.point_neighbours(q))
+      if (length(p, q) <= options.max_length && removable(p)) heap.emplace(length(p, q), p, q);
+  }
+  rep.candidates = heap.size();
+  if (heap.empty()) return rep;
+  CollapseIntersectionGuard guard(complex, options.cell);
+  while (!heap.empty()) {
+    const auto [l, p, q] = heap.top();
+    heap.pop();
+    // No position changes here, so a queued length stays valid while both points live;
+    // a collapse can change which points are on an edge, so that is checked again.
+    if (complex.kind(p) == PointKind::Unused || complex.kind(q) == PointKind::Unused) continue;
+    if (complex.edge_copies(p, q).empty() || !removable(p) || !on_edge(q)) continue;
+    if (!complex.is_collapse_ok(p, q)) {
+      ++rep.refused_topology;
+      continue;
+    }
+    if (!keeps_orientation(p, q)) {
+      ++rep.refused_flip;
+      continue;
+    }
+    if (guard.creates_intersection(complex, p, q)) {
+      ++rep.refused_intersection;
+      continue;
+    }
+    for (const PointId r : complex.point_neighbours(p)) {
+      if (!state.is_sharp_edge(p, r)) continue;
+      state.remove_sharp_edge(p, r);
+      if (r != q) state.add_sharp_edge(q, r);
+    }
+    complex.collapse(p, q, complex.position(q));
+    guard.after_collapse(complex, q);
+    ++rep.collapsed;
+    for (const PointId r : complex.point_neighbours(q))
+      if (length(r, q) <= options.max_length && removable(r)) heap.emplace(length(r, q), r, q);
+  }
+  return rep;
+}
+
+}  // namespace whet

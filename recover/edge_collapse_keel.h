@@ -1,0 +1,55 @@
+#pragma once
+// Keel-sliver collapse (ours, after the final sliver clean-up; issue 7): removes the short
+// edges that join a point of a recovered sharp edge to a point beside it, by collapsing
+// the point beside the edge into the edge's point, which keeps its position. Slicing and
+// EdgeCollapse work on the sharp region only, so the last strip between a recovered edge
+// and the keel keeps the small triangles they made there (edges of 0.2-0.5 ||e||, areas
+// of 0.05 ||e||^2 on rounded input); such a triangle's centroid lies within a tenth of
+// an edge of the recovered edge, i.e. of the other side's face, and a tilt of a fraction
+// of a degree turns it past 90 degrees from that face (docs/recover.md, "Known limits").
+#include <cstddef>
+#include <span>
+
+#include "kernel/patch_complex.h"
+#include "recover/vertex_sharpen.h"
+
+namespace whet {
+
+/// Options of collapse_keel_slivers(). Lengths in model units.
+struct KeelCollapseOptions {
+  double max_length = 0.0;  ///< edges no longer than this are collapsed (the recovery: alpha sigma_c)
+  double min_area = 0.0;    ///< smallest area a remaining triangle may keep (model units^2)
+  double cell = 0.0;        ///< intersection guard's grid cell (> 0; the mean edge)
+  double cos_theta = 0.75;  ///< a recovered sharp edge: dihedral cosine below this
+};
+
+/// What collapse_keel_slivers() did.
+struct KeelCollapseReport {
+  std::size_t candidates = 0;            ///< edges edge-point -> point beside, short enough
+  std::size_t collapsed = 0;
+  std::size_t refused_topology = 0;      ///< link condition / patch rule
+  std::size_t refused_flip = 0;          ///< a surviving triangle would flip or squash
+  std::size_t refused_intersection = 0;  ///< a surviving triangle would pass through another
+};
+
+/// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge
+/// (is_recovered_sharp_edge with options.cos_theta, judged live) and p an inner point (one
+/// patch, not on an open boundary) on none, |p - q| <= options.max_length: p is removed
+/// into q, which keeps its position, when PatchComplex::is_collapse_ok(p, q) holds, no
+/// surviving triangle turns over (against its own normal before the collapse: the
+/// recorded normals of `state` belong to the sharpening and the last strip beside an
+/// edge has long left them) or keeps an area below min_area, and no surviving triangle
+/// passes through one it did not pass through (CollapseIntersectionGuard). p's
+/// sharp-region edges in `state` move to q. It may leave caps along an edge (a point
+/// beside several edge points collapsed into a middle one): the final MeshSlicing +
+/// EdgeCollapse of recover_sharp_edges() remove them. Leaves deleted elements:
+/// garbage_collection() and state.compact() afterwards. Throws InvalidInput when
+/// options.cell is not > 0 or max_length / min_area are negative or not finite.
+KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
+                                         const KeelCollapseOptions& options);
+
+/// True when {a, b} is a recovered sharp edge: held by several patches (a junction), or
+/// its two triangles' unit normals have a dot product below cos_theta.
+bool is_recovered_sharp_edge(const PatchComplex& complex, PointId a, PointId b, double cos_theta);
+
+}  // namespace whet

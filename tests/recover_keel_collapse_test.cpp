@@ -1,0 +1,124 @@
+// Keel-sliver collapse (recover/edge_collapse_keel.h, issue 7): the short edges between a
+// recovered sharp edge and the point beside it go, so that no small triangle hugs the
+// edge. On rounded input such triangles (edges of 0.2-0.5 ||e||, areas near 0.05 ||e||^2,
+// two corners on the edge) have their centroid within a tenth of an edge of the other
+// side's face, and a tilt of a fraction of a degree counts as a flip against it: 89 new
+// flipped triangles on mm_l_bracket at rounded 64^3 before (docs/recover.md).
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include "io/mesh_io.h"
+#include "kernel/errors.h"
+#include "kernel/grid.h"
+#include "kernel/implicit.h"
+#include "kernel/measures.h"
+#include "kernel/multi_material.h"
+#include "kernel/quality_metrics.h"
+#include "kernel/shape_generators.h"
+#include "recover/edge_collapse_keel.h"
+#include "recover/recover_sharp_edges.h"
+
+namespace {
+using namespace whet;
+
+/// A strip folded by 90 degrees along x = 3 (points (i, j), i = 0..6, j = 0..4, unit
+/// spacing; i > 3 goes down the vertical face), with the point (4, 2) moved to `depth`
+/// below the fold line, i.e. that close to the edge point (3, 2).
+MeshSoup folded_strip(double depth) {
+  MeshSoup s;
+  auto at = [](int i, int j) { return i * 5 + j; };
+  for (int i = 0; i <= 6; ++i)
+    for (int j = 0; j <= 4; ++j)
+      s.positions.push_back(i <= 3 ? Vec3(i, j, 0.0) : Vec3(3.0, j, -(i - 3.0)));
+  s.positions[static_cast<std::size_t>(at(4, 2))] = Vec3(3.0, 2.0, -depth);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 4; ++j) {
+      s.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      s.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return s;
+}
+
+std::vector<Vec3> face_normals(const PatchComplex& c) {
+  std::vector<Vec3> n;
+  const MeshSoup s = c.to_soup();
+  for (const Tri& t : s.triangles)
+    n.push_back(triangle_normal(s.positions[static_cast<std::size_t>(t[0])], s.positions[static_cast<std::size_t>(t[1])],
+                                s.positions[static_cast<std::size_t>(t[2])]));
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("recover: the keel-sliver collapse removes a point hugging a recovered edge") {
+  PatchComplex c = PatchComplex::from_soup(folded_strip(0.2));
+  const Vec3 edge_point = c.position(3 * 5 + 2);
+  MeshRecoveringState state;
+  KeelCollapseOptions o;
+  o.max_length = 0.6;
+  o.cell = 1.0;
+  CHECK(is_recovered_sharp_edge(c, 3 * 5 + 1, 3 * 5 + 2, o.cos_theta));
+  CHECK_FALSE(is_recovered_sharp_edge(c, 1 * 5 + 1, 1 * 5 + 2, o.cos_theta));
+  const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+  CHECK(r.candidates == 1);
+  CHECK(r.collapsed == 1);
+  CHECK(c.kind(4 * 5 + 2) == PointKind::Unused);
+  CHECK(c.position(3 * 5 + 2) == edge_point);  // the edge point keeps its position
+  c.garbage_collection();
+  c.validate();
+  CHECK(c.num_faces() == 48 - 2);
+  // Every remaining triangle lies on one of the two faces, the right way round.
+  for (const Vec3& n : face_normals(c)) CHECK((n.dot(Vec3(0, 0, 1)) > 0.999 || n.dot(Vec3(1, 0, 0)) > 0.999));
+}
+
+TEST_CASE("recover: the keel-sliver collapse leaves points farther than its limit alone") {
+  PatchComplex c = PatchComplex::from_soup(folded_strip(0.8));
+  MeshRecoveringState state;
+  KeelCollapseOptions o;
+  o.max_length = 0.6;
+  o.cell = 1.0;
+  const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+  CHECK(r.candidates == 0);
+  CHECK(r.collapsed == 0);
+  CHECK(c.num_faces() == 48);
+  o.cell = 0.0;
+  CHECK_THROWS_AS(collapse_keel_slivers(c, state, o), InvalidInput);
+}
+
+TEST_CASE("recover: no new flipped triangle on mm_l_bracket at rounded 64^3 (keel-sliver collapse)") {
+  const std::vector<BundledModel> models = bundled_models();
+  const BundledModel* model = nullptr;
+  for (const BundledModel& m : models)
+    if (m.name == "mm_l_bracket") model = &m;
+  REQUIRE(model != nullptr);
+  const Bounds b = scene_bounds(model->scene);
+  MultiMaterialOptions opt;
+  opt.rounded = true;
+  opt.label_function = [&](const Vec3& p) { return model->scene.label_at(p); };
+  const MeshSoup input =
+      extract_multi_material(sample_scene_labels(model->scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/mm_l_bracket.obj");
+  QualityOptions q;
+  q.samples = 20000;
+  auto recover = [&](double keel_rel, RecoverReport& rep) {
+    PatchComplex c = PatchComplex::from_soup(input);
+    RecoverOptions o;
+    o.keel_collapse_rel = keel_rel;
+    rep = recover_sharp_edges(c, o);
+    return compare_quality(c.to_soup(), truth, q, &input);
+  };
+  RecoverReport with_rep, without_rep;
+  const QualityReport with = recover(-1.0, with_rep);
+  const QualityReport without = recover(0.0, without_rep);
+  REQUIRE(with.input.has_value());
+  REQUIRE(without.input.has_value());
+  CHECK(with_rep.keel_collapse.collapsed > 0);
+  CHECK(without_rep.keel_collapse.candidates == 0);
+  CHECK(without.input->new_flipped > 20);  // the miss of issue 7 (89 measured)
+  CHECK(with.input->new_flipped == 0);
+  CHECK(with.input->new_self_intersections == 0);
+  CHECK(with_rep.topology_unchanged);
+  CHECK(with.f1 >= without.f1 - 0.005);
+}
