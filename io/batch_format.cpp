@@ -69,7 +69,8 @@ const std::map<std::string, Section>& option_table() {
                     {"plain_check_on_noisy_input", boolean()},
                     {"side_lock_full", number(0.0)},
                     {"side_lock_free", number(0.0)},
-                    {"side_lock_cone_deg", number(0.0, 90.0, true)}};
+                    {"side_lock_cone_deg", number(0.0, 90.0, true)},
+                    {"keel_collapse_rel", number()}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

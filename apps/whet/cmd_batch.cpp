@@ -53,6 +53,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "side_lock_full", r.side_lock_full);
   take(o, "side_lock_free", r.side_lock_free);
   take(o, "side_lock_cone_deg", r.side_lock_cone_deg);
+  take(o, "keel_collapse_rel", r.keel_collapse_rel);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

@@ -62,6 +62,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
+      {"keel_collapse_rel", whet::keel_collapse_rel(o)},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
@@ -76,6 +77,11 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                              {"refused_topology", r.final_slivers.refused_topology},
                              {"refused_flip", r.final_slivers.refused_flip},
                              {"refused_intersection", r.final_slivers.refused_intersection}}}};
+  j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
+                        {"collapsed", r.keel_collapse.collapsed},
+                        {"refused_topology", r.keel_collapse.refused_topology},
+                        {"refused_flip", r.keel_collapse.refused_flip},
+                        {"refused_intersection", r.keel_collapse.refused_intersection}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
@@ -183,6 +189,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--noisy-sliver-edge", o.noisy_sliver_edge_rel,
                   "Sliver clean-up edge limit x mean edge when the input is noisy (default 0.6)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--keel-collapse", o.keel_collapse_rel,
+                  "After the final VertexSharpen, collapse edges no longer than this x mean edge "
+                  "from a recovered sharp edge to an inner point beside it into the edge point "
+                  "(default: alpha x sigma_c = 0.6; 0 = off)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
