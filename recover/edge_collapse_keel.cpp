@@ -35,9 +35,12 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
                        std::to_string(options.cell) + ", " + std::to_string(options.max_length) + ", " +
                        std::to_string(options.min_area) + ")");
   KeelCollapseReport rep;
+  // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
+  // held parts of the model, e.g. next to an open boundary, keep their input edges).
   auto on_edge = [&](PointId p) {
+    if (!state.is_sharp_point(p)) return false;
     for (const PointId r : complex.point_neighbours(p))
-      if (is_recovered_sharp_edge(complex, p, r, options.cos_theta)) return true;
+      if (state.is_sharp_point(r) && is_recovered_sharp_edge(complex, p, r, options.cos_theta)) return true;
     return false;
   };
   // p may go into q: an inner point (one patch, not on an open boundary) off every

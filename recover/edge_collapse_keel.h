@@ -32,9 +32,10 @@ struct KeelCollapseReport {
   std::size_t refused_intersection = 0;  ///< a surviving triangle would pass through another
 };
 
-/// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge
-/// (is_recovered_sharp_edge with options.cos_theta, judged live) and p an inner point (one
-/// patch, not on an open boundary) on none, |p - q| <= options.max_length: p is removed
+/// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
+/// between two sharp points of `state` that is_recovered_sharp_edge with
+/// options.cos_theta, judged live; the parts the recovery held keep their input edges)
+/// and p an inner point (one patch, not on an open boundary) on none, |p - q| <= options.max_length: p is removed
 /// into q, which keeps its position, when PatchComplex::is_collapse_ok(p, q) holds, no
 /// surviving triangle turns over (against its own normal before the collapse: the
 /// recorded normals of `state` belong to the sharpening and the last strip beside an

@@ -41,6 +41,15 @@ MeshSoup folded_strip(double depth) {
   return s;
 }
 
+/// The recovery's state for the strip: the points of columns 2-4 (around the fold) sharp.
+MeshRecoveringState strip_state() {
+  MeshRecoveringState state;
+  state.sharp_point.assign(35, 0);
+  for (int i = 2; i <= 4; ++i)
+    for (int j = 0; j <= 4; ++j) state.sharp_point[static_cast<std::size_t>(i * 5 + j)] = 1;
+  return state;
+}
+
 std::vector<Vec3> face_normals(const PatchComplex& c) {
   std::vector<Vec3> n;
   const MeshSoup s = c.to_soup();
@@ -55,7 +64,7 @@ std::vector<Vec3> face_normals(const PatchComplex& c) {
 TEST_CASE("recover: the keel-sliver collapse removes a point hugging a recovered edge") {
   PatchComplex c = PatchComplex::from_soup(folded_strip(0.2));
   const Vec3 edge_point = c.position(3 * 5 + 2);
-  MeshRecoveringState state;
+  MeshRecoveringState state = strip_state();
   KeelCollapseOptions o;
   o.max_length = 0.6;
   o.cell = 1.0;
@@ -73,9 +82,23 @@ TEST_CASE("recover: the keel-sliver collapse removes a point hugging a recovered
   for (const Vec3& n : face_normals(c)) CHECK((n.dot(Vec3(0, 0, 1)) > 0.999 || n.dot(Vec3(1, 0, 0)) > 0.999));
 }
 
+TEST_CASE("recover: the keel-sliver collapse leaves edges the recovery did not make alone") {
+  // The same fold with no sharp points (a part the recovery held, e.g. next to an open
+  // boundary): its edge is the input's, and the point beside it stays.
+  PatchComplex c = PatchComplex::from_soup(folded_strip(0.2));
+  MeshRecoveringState state;
+  state.sharp_point.assign(35, 0);
+  KeelCollapseOptions o;
+  o.max_length = 0.6;
+  o.cell = 1.0;
+  const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+  CHECK(r.candidates == 0);
+  CHECK(c.num_faces() == 48);
+}
+
 TEST_CASE("recover: the keel-sliver collapse leaves points farther than its limit alone") {
   PatchComplex c = PatchComplex::from_soup(folded_strip(0.8));
-  MeshRecoveringState state;
+  MeshRecoveringState state = strip_state();
   KeelCollapseOptions o;
   o.max_length = 0.6;
   o.cell = 1.0;
