@@ -1,6 +1,8 @@
 #include "recover/edge_collapse_keel.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <queue>
 #include <string>
 #include <tuple>
@@ -51,6 +53,19 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   // (the recorded normals belong to the sharpening; the last strip beside an edge has
   // long left them, so this step judges a triangle against itself, as the sliver
   // clean-up does).
+  const double cap_cos = std::cos(options.cap_min_angle_deg * std::numbers::pi / 180.0);
+  // The cosine of the largest angle of abc (-1 when degenerate).
+  auto largest_cos = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 x[3] = {a, b, c};
+    double worst = 1.0;
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 u = x[(i + 1) % 3] - x[i];
+      const Vec3 v = x[(i + 2) % 3] - x[i];
+      const double l = u.norm() * v.norm();
+      worst = std::min(worst, l > 0.0 ? u.dot(v) / l : -1.0);
+    }
+    return worst;
+  };
   auto keeps_orientation = [&](PointId p, PointId q) {
     bool ok = true;
     const Vec3& to = complex.position(q);
@@ -61,7 +76,15 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       const Vec3& c = complex.position(t[2]);
       const Vec3 before = triangle_cross(a, b, c);
       const Vec3 after = triangle_cross(t[0] == p ? to : a, t[1] == p ? to : b, t[2] == p ? to : c);
-      if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0)) ok = false;
+      if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0)) {
+        ok = false;
+        return;
+      }
+      // A cap is left only where MeshSlicing will split it: all three corners sharp.
+      bool all_sharp = true;
+      for (const PointId r : t) all_sharp = all_sharp && state.is_sharp_point(r == p ? q : r);
+      if (!all_sharp && largest_cos(t[0] == p ? to : a, t[1] == p ? to : b, t[2] == p ? to : c) < cap_cos)
+        ok = false;
     });
     return ok;
   };

@@ -21,6 +21,9 @@ struct KeelCollapseOptions {
   double min_area = 0.0;    ///< smallest area a remaining triangle may keep (model units^2)
   double cell = 0.0;        ///< intersection guard's grid cell (> 0; the mean edge)
   double cos_theta = 0.75;  ///< a recovered sharp edge: dihedral cosine below this
+  /// A collapse may not make a triangle with an angle above this (degrees) unless its
+  /// three corners are sharp points, which the final MeshSlicing splits (its cap limit).
+  double cap_min_angle_deg = 150.0;
 };
 
 /// What collapse_keel_slivers() did.
@@ -41,9 +44,10 @@ struct KeelCollapseReport {
 /// recorded normals of `state` belong to the sharpening and the last strip beside an
 /// edge has long left them) or keeps an area below min_area, and no surviving triangle
 /// passes through one it did not pass through (CollapseIntersectionGuard). p's
-/// sharp-region edges in `state` move to q. It may leave caps along an edge (a point
-/// beside several edge points collapsed into a middle one): the final MeshSlicing +
-/// EdgeCollapse of recover_sharp_edges() remove them. Leaves deleted elements:
+/// sharp-region edges in `state` move to q. It may leave caps (an angle above
+/// cap_min_angle_deg) only among sharp points, e.g. along an edge (a point beside several
+/// edge points collapsed into a middle one): the final MeshSlicing + EdgeCollapse of
+/// recover_sharp_edges() remove those; other caps are refused. Leaves deleted elements:
 /// garbage_collection() and state.compact() afterwards. Throws InvalidInput when
 /// options.cell is not > 0 or max_length / min_area are negative or not finite.
 KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,

@@ -399,6 +399,7 @@ class Recoverer {
     k.min_area = min_area_;
     k.cell = report_.mean_edge;
     k.cos_theta = options_.recognition.cos_theta;
+    k.cap_min_angle_deg = options_.cap_min_angle_deg;
     report_.keel_collapse = collapse_keel_slivers(complex_, state_, k);
     compact();
     report_.seconds.collapse += seconds_since(t0);

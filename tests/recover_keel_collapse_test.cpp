@@ -110,31 +110,42 @@ TEST_CASE("recover: the keel-sliver collapse leaves points farther than its limi
   CHECK_THROWS_AS(collapse_keel_slivers(c, state, o), InvalidInput);
 }
 
-TEST_CASE("recover: no new flipped triangle on mm_l_bracket at rounded 64^3 (keel-sliver collapse)") {
+namespace {
+
+/// A bundled model sampled as the quality harness's rounded64 variant does.
+MeshSoup rounded_bundled(const std::string& name) {
   const std::vector<BundledModel> models = bundled_models();
-  const BundledModel* model = nullptr;
-  for (const BundledModel& m : models)
-    if (m.name == "mm_l_bracket") model = &m;
-  REQUIRE(model != nullptr);
-  const Bounds b = scene_bounds(model->scene);
-  MultiMaterialOptions opt;
-  opt.rounded = true;
-  opt.label_function = [&](const Vec3& p) { return model->scene.label_at(p); };
-  const MeshSoup input =
-      extract_multi_material(sample_scene_labels(model->scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
-  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/mm_l_bracket.obj");
+  for (const BundledModel& m : models) {
+    if (m.name != name) continue;
+    const Bounds b = scene_bounds(m.scene);
+    MultiMaterialOptions opt;
+    opt.rounded = true;
+    opt.label_function = [&](const Vec3& p) { return m.scene.label_at(p); };
+    return extract_multi_material(sample_scene_labels(m.scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+  }
+  FAIL("no bundled model " << name);
+  return {};
+}
+
+QualityReport recovered_against_truth(const MeshSoup& input, const std::string& name, double keel_rel,
+                                      RecoverReport& rep) {
+  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/" + name + ".obj");
   QualityOptions q;
   q.samples = 20000;
-  auto recover = [&](double keel_rel, RecoverReport& rep) {
-    PatchComplex c = PatchComplex::from_soup(input);
-    RecoverOptions o;
-    o.keel_collapse_rel = keel_rel;
-    rep = recover_sharp_edges(c, o);
-    return compare_quality(c.to_soup(), truth, q, &input);
-  };
+  PatchComplex c = PatchComplex::from_soup(input);
+  RecoverOptions o;
+  o.keel_collapse_rel = keel_rel;
+  rep = recover_sharp_edges(c, o);
+  return compare_quality(c.to_soup(), truth, q, &input);
+}
+
+}  // namespace
+
+TEST_CASE("recover: no new flipped triangle on mm_l_bracket at rounded 64^3 (keel-sliver collapse)") {
+  const MeshSoup input = rounded_bundled("mm_l_bracket");
   RecoverReport with_rep, without_rep;
-  const QualityReport with = recover(-1.0, with_rep);
-  const QualityReport without = recover(0.0, without_rep);
+  const QualityReport with = recovered_against_truth(input, "mm_l_bracket", -1.0, with_rep);
+  const QualityReport without = recovered_against_truth(input, "mm_l_bracket", 0.0, without_rep);
   REQUIRE(with.input.has_value());
   REQUIRE(without.input.has_value());
   CHECK(with_rep.keel_collapse.collapsed > 0);
@@ -144,4 +155,16 @@ TEST_CASE("recover: no new flipped triangle on mm_l_bracket at rounded 64^3 (kee
   CHECK(with.input->new_self_intersections == 0);
   CHECK(with_rep.topology_unchanged);
   CHECK(with.f1 >= without.f1 - 0.005);
+}
+
+TEST_CASE("recover: the keel-sliver collapse makes no cap it cannot slice (freeform, rounded 64^3)") {
+  // Collapsing a point beside freeform's crease into it once made a 153-degree cap with a
+  // corner off the sharp region, which MeshSlicing does not split: 2 new flipped triangles.
+  const MeshSoup input = rounded_bundled("freeform");
+  RecoverReport rep;
+  const QualityReport r = recovered_against_truth(input, "freeform", -1.0, rep);
+  REQUIRE(r.input.has_value());
+  CHECK(rep.keel_collapse.collapsed > 0);
+  CHECK(r.input->new_flipped == 0);
+  CHECK(r.input->new_self_intersections == 0);
 }
