@@ -1,0 +1,170 @@
+// Keel-sliver collapse (recover/edge_collapse_keel.h, issue 7): the short edges between a
+// recovered sharp edge and the point beside it go, so that no small triangle hugs the
+// edge. On rounded input such triangles (edges of 0.2-0.5 ||e||, areas near 0.05 ||e||^2,
+// two corners on the edge) have their centroid within a tenth of an edge of the other
+// side's face, and a tilt of a fraction of a degree counts as a flip against it: 89 new
+// flipped triangles on mm_l_bracket at rounded 64^3 before (docs/recover.md).
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include "io/mesh_io.h"
+#include "kernel/errors.h"
+#include "kernel/grid.h"
+#include "kernel/implicit.h"
+#include "kernel/measures.h"
+#include "kernel/multi_material.h"
+#include "kernel/quality_metrics.h"
+#include "kernel/shape_generators.h"
+#include "recover/edge_collapse_keel.h"
+#include "recover/recover_sharp_edges.h"
+
+namespace {
+using namespace whet;
+
+/// A strip folded by 90 degrees along x = 3 (points (i, j), i = 0..6, j = 0..4, unit
+/// spacing; i > 3 goes down the vertical face), with the point (4, 2) moved to `depth`
+/// below the fold line, i.e. that close to the edge point (3, 2).
+MeshSoup folded_strip(double depth) {
+  MeshSoup s;
+  auto at = [](int i, int j) { return i * 5 + j; };
+  for (int i = 0; i <= 6; ++i)
+    for (int j = 0; j <= 4; ++j)
+      s.positions.push_back(i <= 3 ? Vec3(i, j, 0.0) : Vec3(3.0, j, -(i - 3.0)));
+  s.positions[static_cast<std::size_t>(at(4, 2))] = Vec3(3.0, 2.0, -depth);
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 4; ++j) {
+      s.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      s.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return s;
+}
+
+/// The recovery's state for the strip: the points of columns 2-4 (around the fold) sharp.
+MeshRecoveringState strip_state() {
+  MeshRecoveringState state;
+  state.sharp_point.assign(35, 0);
+  for (int i = 2; i <= 4; ++i)
+    for (int j = 0; j <= 4; ++j) state.sharp_point[static_cast<std::size_t>(i * 5 + j)] = 1;
+  return state;
+}
+
+std::vector<Vec3> face_normals(const PatchComplex& c) {
+  std::vector<Vec3> n;
+  const MeshSoup s = c.to_soup();
+  for (const Tri& t : s.triangles)
+    n.push_back(triangle_normal(s.positions[static_cast<std::size_t>(t[0])], s.positions[static_cast<std::size_t>(t[1])],
+                                s.positions[static_cast<std::size_t>(t[2])]));
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("recover: the keel-sliver collapse removes a point hugging a recovered edge") {
+  PatchComplex c = PatchComplex::from_soup(folded_strip(0.2));
+  const Vec3 edge_point = c.position(3 * 5 + 2);
+  MeshRecoveringState state = strip_state();
+  KeelCollapseOptions o;
+  o.max_length = 0.6;
+  o.cell = 1.0;
+  CHECK(is_recovered_sharp_edge(c, 3 * 5 + 1, 3 * 5 + 2, o.cos_theta));
+  CHECK_FALSE(is_recovered_sharp_edge(c, 1 * 5 + 1, 1 * 5 + 2, o.cos_theta));
+  const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+  CHECK(r.candidates == 1);
+  CHECK(r.collapsed == 1);
+  CHECK(c.kind(4 * 5 + 2) == PointKind::Unused);
+  CHECK(c.position(3 * 5 + 2) == edge_point);  // the edge point keeps its position
+  c.garbage_collection();
+  c.validate();
+  CHECK(c.num_faces() == 48 - 2);
+  // Every remaining triangle lies on one of the two faces, the right way round.
+  for (const Vec3& n : face_normals(c)) CHECK((n.dot(Vec3(0, 0, 1)) > 0.999 || n.dot(Vec3(1, 0, 0)) > 0.999));
+}
+
+TEST_CASE("recover: the keel-sliver collapse leaves edges the recovery did not make alone") {
+  // The same fold with no sharp points (a part the recovery held, e.g. next to an open
+  // boundary): its edge is the input's, and the point beside it stays.
+  PatchComplex c = PatchComplex::from_soup(folded_strip(0.2));
+  MeshRecoveringState state;
+  state.sharp_point.assign(35, 0);
+  KeelCollapseOptions o;
+  o.max_length = 0.6;
+  o.cell = 1.0;
+  const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+  CHECK(r.candidates == 0);
+  CHECK(c.num_faces() == 48);
+}
+
+TEST_CASE("recover: the keel-sliver collapse leaves points farther than its limit alone") {
+  PatchComplex c = PatchComplex::from_soup(folded_strip(0.8));
+  MeshRecoveringState state = strip_state();
+  KeelCollapseOptions o;
+  o.max_length = 0.6;
+  o.cell = 1.0;
+  const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+  CHECK(r.candidates == 0);
+  CHECK(r.collapsed == 0);
+  CHECK(c.num_faces() == 48);
+  o.cell = 0.0;
+  CHECK_THROWS_AS(collapse_keel_slivers(c, state, o), InvalidInput);
+}
+
+namespace {
+
+/// A bundled model sampled as the quality harness's rounded64 variant does.
+MeshSoup rounded_bundled(const std::string& name) {
+  const std::vector<BundledModel> models = bundled_models();
+  for (const BundledModel& m : models) {
+    if (m.name != name) continue;
+    const Bounds b = scene_bounds(m.scene);
+    MultiMaterialOptions opt;
+    opt.rounded = true;
+    opt.label_function = [&](const Vec3& p) { return m.scene.label_at(p); };
+    return extract_multi_material(sample_scene_labels(m.scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+  }
+  FAIL("no bundled model " << name);
+  return {};
+}
+
+QualityReport recovered_against_truth(const MeshSoup& input, const std::string& name, double keel_rel,
+                                      RecoverReport& rep) {
+  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/" + name + ".obj");
+  QualityOptions q;
+  q.samples = 20000;
+  PatchComplex c = PatchComplex::from_soup(input);
+  RecoverOptions o;
+  o.keel_collapse_rel = keel_rel;
+  rep = recover_sharp_edges(c, o);
+  return compare_quality(c.to_soup(), truth, q, &input);
+}
+
+}  // namespace
+
+TEST_CASE("recover: no new flipped triangle on mm_l_bracket at rounded 64^3 (keel-sliver collapse)") {
+  const MeshSoup input = rounded_bundled("mm_l_bracket");
+  RecoverReport with_rep, without_rep;
+  const QualityReport with = recovered_against_truth(input, "mm_l_bracket", -1.0, with_rep);
+  const QualityReport without = recovered_against_truth(input, "mm_l_bracket", 0.0, without_rep);
+  REQUIRE(with.input.has_value());
+  REQUIRE(without.input.has_value());
+  CHECK(with_rep.keel_collapse.collapsed > 0);
+  CHECK(without_rep.keel_collapse.candidates == 0);
+  CHECK(without.input->new_flipped > 20);  // the miss of issue 7 (89 measured)
+  CHECK(with.input->new_flipped == 0);
+  CHECK(with.input->new_self_intersections == 0);
+  CHECK(with_rep.topology_unchanged);
+  CHECK(with.f1 >= without.f1 - 0.005);
+}
+
+TEST_CASE("recover: the keel-sliver collapse makes no cap it cannot slice (freeform, rounded 64^3)") {
+  // Collapsing a point beside freeform's crease into it once made a 153-degree cap with a
+  // corner off the sharp region, which MeshSlicing does not split: 2 new flipped triangles.
+  const MeshSoup input = rounded_bundled("freeform");
+  RecoverReport rep;
+  const QualityReport r = recovered_against_truth(input, "freeform", -1.0, rep);
+  REQUIRE(r.input.has_value());
+  CHECK(rep.keel_collapse.collapsed > 0);
+  CHECK(r.input->new_flipped == 0);
+  CHECK(r.input->new_self_intersections == 0);
+}
