@@ -19,8 +19,7 @@ int constraint_rank(const PatchComplex& complex, const MeshRecoveringState& stat
   return r;
 }
 
-}  // namespace
-
+// True when every triangle that survives the collapse keeps its orientation and area.
 bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoveringState& state,
                                 PointId from, PointId to, const Vec3& pos, double min_area) {
   const auto& x = complex.positions();
@@ -58,6 +57,8 @@ bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoverin
   }
   return true;
 }
+
+}  // namespace
 
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
                    PointId b, double min_area, CollapsePlan& plan, bool* topology_refused) {

@@ -40,13 +40,6 @@ struct CollapsePlan {
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
                    PointId b, double min_area, CollapsePlan& plan, bool* topology_refused = nullptr);
 
-/// True when, with `from` and `to` merged at `pos`, every triangle around them that
-/// survives (the ones holding both ends vanish) keeps an area above min_area and its
-/// orientation against the recorded normals of `state`
-/// (MeshRecoveringState::keeps_orientation).
-bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoveringState& state,
-                                PointId from, PointId to, const Vec3& pos, double min_area);
-
 /// Runs EdgeCollapse on the sharp-region edges of `state` (updated: the removed point's
 /// sharp-region edges move to the survivor, which keeps its own sharp/non-sharp mark). Leaves deleted elements in the complex: call garbage_collection() and
 /// state.compact() afterwards.
