@@ -10,7 +10,11 @@
 #include <span>
 #include <cstddef>
 
+#include <vector>
+
 #include "kernel/patch_complex.h"
+#include "recover/mesh_slicing.h"
+#include "recover/vertex_sharpen.h"
 
 namespace whet {
 
@@ -34,6 +38,11 @@ struct SliverCleanupReport {
   std::size_t refused_flip = 0;      ///< the collapse would flip or squash a triangle
   /// the collapse would push a triangle through another (CollapseIntersectionGuard)
   std::size_t refused_intersection = 0;
+  /// Every cap split in the order made (as MeshSlicingReport::splits: the new point on
+  /// the old edge (a, b) at parameter t), so that a caller can carry per-point data, such
+  /// as the untangling's reference positions, to the new points. The new point's
+  /// position after the collapses is where it was made or that of a point it absorbed.
+  std::vector<MeshSlicingSplit> splits;
 };
 
 /// Splits the flat caps (see SliverCleanupOptions::cap_min_angle_deg; not isolated
@@ -51,8 +60,14 @@ struct SliverCleanupReport {
 /// PointId; may be empty or shorter) marks points that are never removed into an
 /// unprotected one, e.g. the points of recovered sharp edges. Leaves deleted elements:
 /// call garbage_collection() afterwards. `mean_edge` in model units, > 0.
+/// With `state` (the mesh-recovering state of a later clean-up), every triangle a cap
+/// split makes gets the recorded and input normals of the triangle it was cut from, as
+/// MeshSlicing does: the flip guard of the later steps (the untangling) then holds the
+/// halves to the orientation of their origin instead of only "not over from where it
+/// is", which small moves could add up past. Split points are not marked sharp.
 SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
                                      const SliverCleanupOptions& options = {},
-                                     std::span<const char> protected_points = {});
+                                     std::span<const char> protected_points = {},
+                                     MeshRecoveringState* state = nullptr);
 
 }  // namespace whet

@@ -226,3 +226,50 @@ TEST_CASE("recover: a face with no recorded normal may still not turn over") {
   CHECK_FALSE(move_keeps_orientation(c, none, p, far, 0.0));
   CHECK(move_keeps_orientation(c, none, p, c.position(p) + Vec3(0.1, 0.1, 0.0), 0.0));
 }
+
+TEST_CASE("recover: the sliver clean-up's cap splits are recorded and inherit the normals of their cap") {
+  // Regression: the final sliver clean-up's cap splits left the new triangles without
+  // recorded or input normals (the untangling's flip guard then only kept them from
+  // turning over in one move) and the new points without a reference position.
+  PatchComplex c = PatchComplex::from_soup(flat_grid(6));
+  const PointId v = 17;  // interior: moved to 0.02 off the middle of an opposite edge (a cap)
+  REQUIRE(c.kind(v) == PointKind::Inner);
+  FaceId cap = kInvalid;
+  for (FaceId f = 0; f < c.patch(0).faces_size() && cap == kInvalid; ++f) {
+    const Tri t = c.patch(0).face_points(f);
+    if (t[0] == v || t[1] == v || t[2] == v) cap = f;
+  }
+  REQUIRE(cap != kInvalid);
+  {
+    const Tri t = c.patch(0).face_points(cap);
+    std::vector<PointId> other;
+    for (const PointId q : t)
+      if (q != v) other.push_back(q);
+    const Vec3 mid = 0.5 * (c.position(other[0]) + c.position(other[1]));
+    c.set_position(v, mid + 0.02 * (c.position(v) - mid).normalized());
+  }
+  const PointId points_before = c.points_size();
+  MeshRecoveringState state;
+  state.record_normals(c);
+  state.record_input_normals(c);
+  SliverCleanupOptions o;
+  o.max_edge_rel = 0.05;
+  const SliverCleanupReport r = collapse_slivers(c, mean_edge_length(c), o, {}, &state);
+  REQUIRE(r.caps_split > 0);
+  CHECK(r.splits.size() == r.caps_split);
+  for (const MeshSlicingSplit& s : r.splits) {
+    CHECK(s.point >= points_before);
+    CHECK(s.a != s.b);
+    CHECK((s.t >= 0.0 && s.t <= 1.0));
+  }
+  std::size_t faces = 0;
+  for (FaceId f = 0; f < c.patch(0).faces_size(); ++f) {
+    if (c.patch(0).is_deleted_face(f)) continue;
+    ++faces;
+    const FaceRef fr{0, f};
+    // Every face lies in the plane z = 0, as did the cap it was cut from.
+    CHECK(state.normal(fr).isApprox(Vec3::UnitZ()));
+    CHECK(state.input_normal_of(fr).isApprox(Vec3::UnitZ()));
+  }
+  CHECK(faces > 0);
+}
