@@ -225,6 +225,7 @@ class Recoverer {
     sliver_options_ = options_.slivers;
     if (report_.noisy) sliver_options_.max_edge_rel = options_.noisy_sliver_edge_rel;
     report_.slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_);
+    report_.slivers.splits.clear();  // before the references are taken: nothing to carry
     if (complex_.has_garbage()) complex_.garbage_collection();
     reference_ = complex_.positions();  // where every point starts, for the untangling
     report_.mean_edge = mean_edge_length(complex_);
@@ -241,7 +242,8 @@ class Recoverer {
     // The points of the recovered sharp edges stay: a sliver next to an edge collapses
     // into the edge, never the edge into the sliver's other end.
     const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
-    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge);
+    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge, &state_);
+    carry_references(report_.final_slivers.splits);  // its cap splits, as MeshSlicing's
     compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("final sliver clean-up");
@@ -263,16 +265,16 @@ class Recoverer {
   // parameter between the ends' reference positions (NaN when an end has none), so the
   // untangling can move it back too. Splits in order: a later split may use an earlier
   // split's point. Reports keep only the counts (the records are dropped here).
-  void carry_references(MeshSlicingReport& slicing) {
+  void carry_references(std::vector<MeshSlicingSplit>& splits) {
     const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     reference_.resize(static_cast<std::size_t>(complex_.points_size()), none);
-    for (const MeshSlicingSplit& s : slicing.splits) {
+    for (const MeshSlicingSplit& s : splits) {
       const Vec3& ra = reference_[static_cast<std::size_t>(s.a)];
       const Vec3& rb = reference_[static_cast<std::size_t>(s.b)];
       reference_[static_cast<std::size_t>(s.point)] = (1.0 - s.t) * ra + s.t * rb;
     }
-    slicing.splits.clear();
-    slicing.splits.shrink_to_fit();
+    splits.clear();
+    splits.shrink_to_fit();
   }
 
   // Folds and self-intersections the operators let through go back towards the input.
@@ -364,7 +366,7 @@ class Recoverer {
     MeshSlicingOptions s;
     s.cap_min_angle_deg = options_.cap_min_angle_deg;
     rr.slicing = slice_caps(complex_, state_, s);
-    carry_references(rr.slicing);
+    carry_references(rr.slicing.splits);
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("MeshSlicing (round " + std::to_string(r + 1) + ")");
 
@@ -388,7 +390,7 @@ class Recoverer {
     MeshSlicingOptions s;
     s.cap_min_angle_deg = options_.cap_min_angle_deg;
     report_.cleanup.slicing = slice_caps(complex_, state_, s);
-    carry_references(report_.cleanup.slicing);
+    carry_references(report_.cleanup.slicing.splits);
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("final MeshSlicing");
     t0 = Clock::now();
