@@ -1,5 +1,6 @@
 #include "recover/recover_sharp_edges.h"
 #include "recover/recover_warnings.h"
+#include "recover/isolated_face_hold.h"
 #include "recover/scale_groups.h"
 
 #include <algorithm>
@@ -309,6 +310,7 @@ class Recoverer {
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const auto& e : regions.sharp_region_edges) state_.add_sharp_edge(e[0], e[1]);
     report_.held_near_boundary = hold_near_boundary(complex_, boundary_hold_rings(options_), state_.sharp_point);
+    hold_isolated_face_corners(complex_, state_.sharp_point);  // recover/isolated_face_hold.h
     report_.sharp_points = regions.num_sharp_points();
     report_.sharp_region_edges = regions.sharp_region_edges.size();
     for (const auto& faces : regions.sharp_region_face)

@@ -25,6 +25,7 @@
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
+#include "kernel/patch_orientation.h"
 #include "kernel/quality_metrics.h"
 #include "recover/recover_sharp_edges.h"
 #include "tests/hostile_mesh_generators.h"
@@ -170,6 +171,64 @@ TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or 
   const HostileResult h = run_hostile(s, hostile::exact_box());
   CHECK(h.build.dropped_duplicate > 0);
   CHECK(h.build.orientation_cuts > 0);
+}
+
+namespace {
+
+// The faces whose orientation disagrees with the surface around them across the seams
+// where the builder cut them off (kernel/patch_orientation.h: sign -1), as a soup on the
+// complex's points.
+MeshSoup inverted_faces(const PatchComplex& c) {
+  const auto sign = seam_consistent_face_signs(c);
+  MeshSoup s;
+  s.positions = c.positions();
+  for (PatchId i = 0; i < c.num_patches(); ++i)
+    for (FaceId f = 0; f < c.patch(i).faces_size(); ++f)
+      if (!c.patch(i).is_deleted_face(f) && sign[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)] < 0) {
+        const Tri t = c.patch(i).face_points(f);
+        s.triangles.push_back({t[0], t[1], t[2]});
+      }
+  return s;
+}
+
+double shortest_edge(const MeshSoup& s) {
+  double shortest = 1e300;
+  for (const auto& tri : s.triangles)
+    for (std::size_t k = 0; k < 3; ++k)
+      shortest = std::min(shortest, (s.positions[static_cast<std::size_t>(tri[k])] -
+                                     s.positions[static_cast<std::size_t>(tri[(k + 1) % 3])]).norm());
+  return shortest;
+}
+
+}  // namespace
+
+TEST_CASE("hostile: the inverted triangles the builder cut off keep their shape and stay inverted") {
+  // Regression: their corners are seam points that VertexSharpen moved like any sharp
+  // point; at a box corner all three went to the corner, the triangle (which no collapse
+  // may remove) shrank to 0.0004 across, some turned over to agree with the box (hiding
+  // as many new flips in the count of the case above) and the surface around them ended
+  // in needles. Their corners are now held (recover/isolated_face_hold.h).
+  const MeshSoup truth = hostile::exact_box();
+  for (const auto& [cells, period] : {std::pair{12, 23}, std::pair{10, 17}, std::pair{14, 29}}) {
+    CAPTURE(cells);
+    CAPTURE(period);
+    PatchComplex c = PatchComplex::from_soup(
+        hostile::duplicated_and_flipped(hostile::sampled_box(cells), 9, static_cast<std::size_t>(period)));
+    const MeshSoup in = inverted_faces(c);
+    RecoverOptions o;
+    o.rounds = 2;
+    recover_sharp_edges(c, o);
+    const MeshSoup out = inverted_faces(c);
+    const auto fi = flipped_triangles(in, truth, 1), fo = flipped_triangles(out, truth, 1);
+    const auto flipped_in = std::count(fi.begin(), fi.end(), 1), flipped_out = std::count(fo.begin(), fo.end(), 1);
+    MESSAGE("inverted " << in.triangles.size() << " -> " << out.triangles.size() << ", against the box "
+                        << flipped_in << " -> " << flipped_out << ", shortest edge " << shortest_edge(in)
+                        << " -> " << shortest_edge(out));
+    REQUIRE(!in.triangles.empty());
+    CHECK(flipped_in == static_cast<std::ptrdiff_t>(in.triangles.size()));
+    CHECK(flipped_out == static_cast<std::ptrdiff_t>(out.triangles.size()));  // none turned to agree
+    CHECK(shortest_edge(out) >= 0.5 * shortest_edge(in));
+  }
 }
 
 TEST_CASE("hostile: coincident points") {
