@@ -22,6 +22,9 @@ namespace {
 // Sweeps of the collapse heap at most (each after the first only when the one before
 // collapsed something and refused something).
 constexpr int kMaxSliverSweeps = 4;
+// Rounds of cap splits + sweeps at most (each after the first only when the one before
+// collapsed something and the new round split a cap).
+constexpr int kMaxCapRounds = 3;
 
 int constraint_rank(const PatchComplex& complex, std::span<const char> protected_points, PointId p) {
   const PointKind k = complex.kind(p);
@@ -274,28 +277,38 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
   // (a small shell next to a big one would otherwise be collapsed whole).
   std::vector<double> scale = component_mean_edge(complex);
   for (double& f : scale) f = f > 0.0 ? std::min(1.0, f / mean_edge) : 1.0;
-  split_flat_caps(complex, limit, options.cap_min_angle_deg, scale, state, rep);
-  const auto before_splits = static_cast<PointId>(scale.size());
-  scale.resize(static_cast<std::size_t>(complex.points_size()), 1.0);
-  for (PointId p = before_splits; p < complex.points_size(); ++p)  // a split point: its cap's
-    for (const PointId q : complex.point_neighbours(p)) {
-      scale[static_cast<std::size_t>(p)] = scale[static_cast<std::size_t>(q)];
-      break;
-    }
+  // A collapse can make a new flat cap (its apex pulled next to the opposite edge), which
+  // no collapse of its own edges removes: the caps are split and swept again, up to
+  // kMaxCapRounds times, while a round splits a cap and the sweep collapses something.
+  for (int round = 0; round < kMaxCapRounds; ++round) {
+    const std::size_t caps_before = rep.caps_split;
+    split_flat_caps(complex, limit, options.cap_min_angle_deg, scale, state, rep);
+    if (round > 0 && rep.caps_split == caps_before) break;
+    const auto before_splits = static_cast<PointId>(scale.size());
+    scale.resize(static_cast<std::size_t>(complex.points_size()), 1.0);
+    for (PointId p = before_splits; p < complex.points_size(); ++p)  // a split point: its cap's
+      for (const PointId q : complex.point_neighbours(p)) {
+        scale[static_cast<std::size_t>(p)] = scale[static_cast<std::size_t>(q)];
+        break;
+      }
 
-  // A refused collapse can become possible once a neighbouring sliver has gone (the
-  // heap sees each edge in one configuration only), so the sweep repeats while it
-  // collapses something; the refusals reported are those of the last sweep.
-  CollapseIntersectionGuard guard(complex, mean_edge);
-  for (int sweep = 0; sweep < kMaxSliverSweeps; ++sweep) {
-    SliverCleanupReport r;
-    collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, guard, r);
-    if (sweep == 0) rep.candidates = r.candidates;
-    rep.collapsed += r.collapsed;
-    rep.refused_flip = r.refused_flip;
-    rep.refused_topology = r.refused_topology;
-    rep.refused_intersection = r.refused_intersection;
-    if (r.collapsed == 0 || r.refused_flip + r.refused_topology + r.refused_intersection == 0) break;
+    // A refused collapse can become possible once a neighbouring sliver has gone (the
+    // heap sees each edge in one configuration only), so the sweep repeats while it
+    // collapses something; the refusals reported are those of the last sweep.
+    CollapseIntersectionGuard guard(complex, mean_edge);
+    std::size_t collapsed = 0;
+    for (int sweep = 0; sweep < kMaxSliverSweeps; ++sweep) {
+      SliverCleanupReport r;
+      collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, guard, r);
+      if (round == 0 && sweep == 0) rep.candidates = r.candidates;
+      rep.collapsed += r.collapsed;
+      collapsed += r.collapsed;
+      rep.refused_flip = r.refused_flip;
+      rep.refused_topology = r.refused_topology;
+      rep.refused_intersection = r.refused_intersection;
+      if (r.collapsed == 0 || r.refused_flip + r.refused_topology + r.refused_intersection == 0) break;
+    }
+    if (collapsed == 0) break;
   }
   return rep;
 }

@@ -56,7 +56,10 @@ struct SliverCleanupReport {
 /// pass through before (recover/collapse_intersection_guard.h). The mean edge is that of the connected component where it is
 /// shorter than `mean_edge` (a small shell beside a big one is not collapsed whole).
 /// Collapses the heap refused are tried again (up to 4 sweeps) once their neighbours
-/// have changed. Surviving points keep their positions. `protected_points` (indexed by
+/// have changed. A collapse can make a new flat cap (a surviving point next to the
+/// opposite edge of a triangle around it), which no collapse of its own edges removes:
+/// the caps are split and swept again, up to 3 rounds, while a round splits a cap and
+/// its sweeps collapse something. Surviving points keep their positions. `protected_points` (indexed by
 /// PointId; may be empty or shorter) marks points that are never removed into an
 /// unprotected one, e.g. the points of recovered sharp edges. Leaves deleted elements:
 /// call garbage_collection() afterwards. `mean_edge` in model units, > 0.

@@ -5,14 +5,15 @@
 // trusted. The generators are in tests/hostile_mesh_generators.h.
 //
 // Flips are counted against the exact surface the hostile soup samples (see run_hostile).
-// Cases marked may_fail are OPEN FINDINGS (docs/hardening.md, "hostile meshes"): they run
-// and report every failed check, but do not fail the suite: two flipped triangles more
-// than the input's 36 next to the single inverted triangles that from_soup cuts into
-// patches of their own (it was 44: splits cut the inverted triangles in two, and Eq. 8
-// saw their seams as folds; both fixed). The two left are triangles 0.004 ||e|| across at
-// corners where seams of those patches meet, whose points the final sliver clean-up may
-// not merge (the patch rule refuses). Remove the decorator when it passes. (The open box
-// had one marginal flip, 90.7 degrees, until the boundary hold followed the support.) (The 1e-9 crack had one intersecting pair more than its
+// A case marked may_fail would be an OPEN FINDING (docs/hardening.md, "hostile meshes"):
+// it runs and reports every failed check without failing the suite. None is open. The
+// last one, the duplicated + inverted box, had two triangles flipped more than its input
+// (44 before the split and Eq. 8 fixes, then 38): the corners of the inverted triangles
+// that from_soup cuts into patches of their own converged at box corners, and needles
+// stayed along the edges next to them; fixed by holding those corners
+// (recover/isolated_face_hold.h) and by splitting the caps the final sliver clean-up's
+// collapses make. (The open box had one marginal flip, 90.7 degrees, until the boundary
+// hold followed the support.) (The 1e-9 crack had one intersecting pair more than its
 // input's 38: a sliver collapse on a hole's rim pushed the surface through the
 // near-coincident copy floating in the hole; recover/collapse_intersection_guard.h.)
 #include <doctest/doctest.h>
@@ -166,7 +167,12 @@ TEST_CASE("hostile: the sharp points held next to a boundary are those whose sup
   CHECK_THROWS_WITH_AS(recover_sharp_edges(c, o), doctest::Contains("boundary_hold_rings"), InvalidInput);
 }
 
-TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped" * doctest::may_fail()) {
+TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped") {
+  // Was OPEN (38 flipped against the input's 36 with the paper's filter, 36 -> 35 with the
+  // side lock only because 2 inverted triangles had turned over): the corners of the
+  // inverted triangles converged at box corners (held now, next test case), and a needle
+  // that the final sliver clean-up's collapses made along an edge stayed (caps are now
+  // split again after the collapses).
   const MeshSoup s = hostile::duplicated_and_flipped(hostile::sampled_box(), 9, 23);
   const HostileResult h = run_hostile(s, hostile::exact_box());
   CHECK(h.build.dropped_duplicate > 0);
