@@ -78,13 +78,17 @@ std::pair<std::size_t, std::size_t> flips_and_degenerates(const MeshSoup& mesh, 
 // are counted against it, for the input and for the output, since the chamfered input
 // itself is no reference for a recovered edge (an output triangle on one face of an
 // edge is nearest to input triangles of the other face).
-HostileResult run_hostile(const MeshSoup& soup, const MeshSoup& truth) {
+RecoverOptions hostile_options() {
+  RecoverOptions options;
+  options.rounds = 2;
+  return options;
+}
+
+HostileResult run_hostile(const MeshSoup& soup, const MeshSoup& truth, const RecoverOptions& options = hostile_options()) {
   HostileResult h;
   PatchComplex complex = PatchComplex::from_soup(soup, &h.build);
   complex.validate();
   h.input = complex.to_soup();
-  RecoverOptions options;
-  options.rounds = 2;
   h.report = recover_sharp_edges(complex, options);
   complex.validate();
   CHECK(h.report.valid);
@@ -174,9 +178,17 @@ TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or 
   // that the final sliver clean-up's collapses made along an edge stayed (caps are now
   // split again after the collapses).
   const MeshSoup s = hostile::duplicated_and_flipped(hostile::sampled_box(), 9, 23);
-  const HostileResult h = run_hostile(s, hostile::exact_box());
-  CHECK(h.build.dropped_duplicate > 0);
-  CHECK(h.build.orientation_cuts > 0);
+  SUBCASE("defaults") {
+    const HostileResult h = run_hostile(s, hostile::exact_box());
+    CHECK(h.build.dropped_duplicate > 0);
+    CHECK(h.build.orientation_cuts > 0);
+  }
+  SUBCASE("the paper's filter (no side lock), where the finding was made") {
+    RecoverOptions o = hostile_options();
+    o.side_lock_free = 0.0;
+    const HostileResult h = run_hostile(s, hostile::exact_box(), o);
+    CHECK(h.build.orientation_cuts > 0);
+  }
 }
 
 namespace {
