@@ -5,14 +5,15 @@
 // trusted. The generators are in tests/hostile_mesh_generators.h.
 //
 // Flips are counted against the exact surface the hostile soup samples (see run_hostile).
-// Cases marked may_fail are OPEN FINDINGS (docs/hardening.md, "hostile meshes"): they run
-// and report every failed check, but do not fail the suite: two flipped triangles more
-// than the input's 36 next to the single inverted triangles that from_soup cuts into
-// patches of their own (it was 44: splits cut the inverted triangles in two, and Eq. 8
-// saw their seams as folds; both fixed). The two left are triangles 0.004 ||e|| across at
-// corners where seams of those patches meet, whose points the final sliver clean-up may
-// not merge (the patch rule refuses). Remove the decorator when it passes. (The open box
-// had one marginal flip, 90.7 degrees, until the boundary hold followed the support.) (The 1e-9 crack had one intersecting pair more than its
+// A case marked may_fail would be an OPEN FINDING (docs/hardening.md, "hostile meshes"):
+// it runs and reports every failed check without failing the suite. None is open. The
+// last one, the duplicated + inverted box, had two triangles flipped more than its input
+// (44 before the split and Eq. 8 fixes, then 38): the corners of the inverted triangles
+// that from_soup cuts into patches of their own converged at box corners, and needles
+// stayed along the edges next to them; fixed by holding those corners
+// (recover/isolated_face_hold.h) and by splitting the caps the final sliver clean-up's
+// collapses make. (The open box had one marginal flip, 90.7 degrees, until the boundary
+// hold followed the support.) (The 1e-9 crack had one intersecting pair more than its
 // input's 38: a sliver collapse on a hole's rim pushed the surface through the
 // near-coincident copy floating in the hole; recover/collapse_intersection_guard.h.)
 #include <doctest/doctest.h>
@@ -25,6 +26,7 @@
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
+#include "kernel/patch_orientation.h"
 #include "kernel/quality_metrics.h"
 #include "recover/recover_sharp_edges.h"
 #include "tests/hostile_mesh_generators.h"
@@ -76,13 +78,17 @@ std::pair<std::size_t, std::size_t> flips_and_degenerates(const MeshSoup& mesh, 
 // are counted against it, for the input and for the output, since the chamfered input
 // itself is no reference for a recovered edge (an output triangle on one face of an
 // edge is nearest to input triangles of the other face).
-HostileResult run_hostile(const MeshSoup& soup, const MeshSoup& truth) {
+RecoverOptions hostile_options() {
+  RecoverOptions options;
+  options.rounds = 2;
+  return options;
+}
+
+HostileResult run_hostile(const MeshSoup& soup, const MeshSoup& truth, const RecoverOptions& options = hostile_options()) {
   HostileResult h;
   PatchComplex complex = PatchComplex::from_soup(soup, &h.build);
   complex.validate();
   h.input = complex.to_soup();
-  RecoverOptions options;
-  options.rounds = 2;
   h.report = recover_sharp_edges(complex, options);
   complex.validate();
   CHECK(h.report.valid);
@@ -165,11 +171,82 @@ TEST_CASE("hostile: the sharp points held next to a boundary are those whose sup
   CHECK_THROWS_WITH_AS(recover_sharp_edges(c, o), doctest::Contains("boundary_hold_rings"), InvalidInput);
 }
 
-TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped" * doctest::may_fail()) {
+TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or cut, not flipped") {
+  // Was OPEN (38 flipped against the input's 36 with the paper's filter, 36 -> 35 with the
+  // side lock only because 2 inverted triangles had turned over): the corners of the
+  // inverted triangles converged at box corners (held now, next test case), and a needle
+  // that the final sliver clean-up's collapses made along an edge stayed (caps are now
+  // split again after the collapses).
   const MeshSoup s = hostile::duplicated_and_flipped(hostile::sampled_box(), 9, 23);
-  const HostileResult h = run_hostile(s, hostile::exact_box());
-  CHECK(h.build.dropped_duplicate > 0);
-  CHECK(h.build.orientation_cuts > 0);
+  SUBCASE("defaults") {
+    const HostileResult h = run_hostile(s, hostile::exact_box());
+    CHECK(h.build.dropped_duplicate > 0);
+    CHECK(h.build.orientation_cuts > 0);
+  }
+  SUBCASE("the paper's filter (no side lock), where the finding was made") {
+    RecoverOptions o = hostile_options();
+    o.side_lock_free = 0.0;
+    const HostileResult h = run_hostile(s, hostile::exact_box(), o);
+    CHECK(h.build.orientation_cuts > 0);
+  }
+}
+
+namespace {
+
+// The faces whose orientation disagrees with the surface around them across the seams
+// where the builder cut them off (kernel/patch_orientation.h: sign -1), as a soup on the
+// complex's points.
+MeshSoup inverted_faces(const PatchComplex& c) {
+  const auto sign = seam_consistent_face_signs(c);
+  MeshSoup s;
+  s.positions = c.positions();
+  for (PatchId i = 0; i < c.num_patches(); ++i)
+    for (FaceId f = 0; f < c.patch(i).faces_size(); ++f)
+      if (!c.patch(i).is_deleted_face(f) && sign[static_cast<std::size_t>(i)][static_cast<std::size_t>(f)] < 0) {
+        const Tri t = c.patch(i).face_points(f);
+        s.triangles.push_back({t[0], t[1], t[2]});
+      }
+  return s;
+}
+
+double shortest_edge(const MeshSoup& s) {
+  double shortest = 1e300;
+  for (const auto& tri : s.triangles)
+    for (std::size_t k = 0; k < 3; ++k)
+      shortest = std::min(shortest, (s.positions[static_cast<std::size_t>(tri[k])] -
+                                     s.positions[static_cast<std::size_t>(tri[(k + 1) % 3])]).norm());
+  return shortest;
+}
+
+}  // namespace
+
+TEST_CASE("hostile: the inverted triangles the builder cut off keep their shape and stay inverted") {
+  // Regression: their corners are seam points that VertexSharpen moved like any sharp
+  // point; at a box corner all three went to the corner, the triangle (which no collapse
+  // may remove) shrank to 0.0004 across, some turned over to agree with the box (hiding
+  // as many new flips in the count of the case above) and the surface around them ended
+  // in needles. Their corners are now held (recover/isolated_face_hold.h).
+  const MeshSoup truth = hostile::exact_box();
+  for (const auto& [cells, period] : {std::pair{12, 23}, std::pair{10, 17}, std::pair{14, 29}}) {
+    CAPTURE(cells);
+    CAPTURE(period);
+    PatchComplex c = PatchComplex::from_soup(
+        hostile::duplicated_and_flipped(hostile::sampled_box(cells), 9, static_cast<std::size_t>(period)));
+    const MeshSoup in = inverted_faces(c);
+    RecoverOptions o;
+    o.rounds = 2;
+    recover_sharp_edges(c, o);
+    const MeshSoup out = inverted_faces(c);
+    const auto fi = flipped_triangles(in, truth, 1), fo = flipped_triangles(out, truth, 1);
+    const auto flipped_in = std::count(fi.begin(), fi.end(), 1), flipped_out = std::count(fo.begin(), fo.end(), 1);
+    MESSAGE("inverted " << in.triangles.size() << " -> " << out.triangles.size() << ", against the box "
+                        << flipped_in << " -> " << flipped_out << ", shortest edge " << shortest_edge(in)
+                        << " -> " << shortest_edge(out));
+    REQUIRE(!in.triangles.empty());
+    CHECK(flipped_in == static_cast<std::ptrdiff_t>(in.triangles.size()));
+    CHECK(flipped_out == static_cast<std::ptrdiff_t>(out.triangles.size()));  // none turned to agree
+    CHECK(shortest_edge(out) >= 0.5 * shortest_edge(in));
+  }
 }
 
 TEST_CASE("hostile: coincident points") {
