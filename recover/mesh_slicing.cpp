@@ -1,44 +1,14 @@
 #include "recover/mesh_slicing.h"
 
-#include <algorithm>
-
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
+#include "recover/split_origins.h"
 
 namespace whet {
-
-namespace {
-
-// A triangle next to one of the edges of a cap, remembered before the split.
-struct Origin {
-  PatchId patch;
-  PointId a, b, apex;  // the edge {a, b} and the third point
-  Vec3 normal, input_normal;  // recorded and input normals of the triangle
-  bool sharp_face;
-};
-
-void remember_edge(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
-                   PointId b, std::vector<Origin>& out) {
-  for (const HalfedgeRef& h : complex.edge_copies(a, b)) {
-    const PatchMesh& m = complex.patch(h.patch);
-    for (const HalfedgeId g : {h.halfedge, PatchMesh::opposite(h.halfedge)}) {
-      const FaceId f = m.face(g);
-      if (f == kInvalid) continue;
-      const Tri t = m.face_points(f);
-      PointId apex = kInvalid;
-      for (const PointId q : t)
-        if (q != a && q != b) apex = q;
-      const FaceRef fr{h.patch, f};
-      out.push_back({h.patch, a, b, apex, state.normal(fr), state.input_normal_of(fr),
-                     state.is_pseudo_sharp_face(complex, fr)});
-    }
-  }
-}
-
-}  // namespace
 
 MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
                              const MeshSlicingOptions& options) {
@@ -64,7 +34,7 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
     }
   }
   rep.caps = candidates.size();
-  std::vector<Origin> origins;
+  std::vector<SplitFaceOrigin> origins;
   for (const FaceRef& f : candidates) {
     if (complex.patch(f.patch).is_deleted_face(f.face)) continue;
     if (!state.is_pseudo_sharp_face(complex, f) || !is_cap(f) || !complex.is_triangle_split_ok(f) ||
@@ -72,23 +42,13 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
       continue;
     const Tri t = complex.face_points(f);
     origins.clear();
-    for (int k = 0; k < 3; ++k) remember_edge(complex, state, t[k], t[(k + 1) % 3], origins);
+    remember_split_origins(complex, state, t, origins);
     const PointId m = complex.split_triangle(f);
     ++rep.sliced;
     // Which edge of the cap was split: the one that no longer exists.
-    PointId a = kInvalid, b = kInvalid;
-    for (int k = 0; k < 3; ++k)
-      if (complex.edge_copies(t[k], t[(k + 1) % 3]).empty()) {
-        a = t[k];
-        b = t[(k + 1) % 3];
-      }
-    if (a != kInvalid) {
-      const Vec3 d = complex.position(b) - complex.position(a);
-      const double len2 = d.squaredNorm();
-      const double t_split =
-          len2 > 0.0 ? std::clamp((complex.position(m) - complex.position(a)).dot(d) / len2, 0.0, 1.0) : 0.5;
-      rep.splits.push_back({m, a, b, t_split});
-    }
+    const std::optional<MeshSlicingSplit> split = find_split_edge(complex, t, m);
+    const PointId a = split ? split->a : kInvalid, b = split ? split->b : kInvalid;
+    if (split) rep.splits.push_back(*split);
     if (state.sharp_point.size() < static_cast<std::size_t>(complex.points_size()))
       state.sharp_point.resize(static_cast<std::size_t>(complex.points_size()), 0);
     state.sharp_point[static_cast<std::size_t>(m)] =
@@ -98,36 +58,12 @@ MeshSlicingReport slice_caps(PatchComplex& complex, MeshRecoveringState& state,
       state.add_sharp_edge(a, m);
       state.add_sharp_edge(m, b);
     }
-    for (const Origin& o : origins) {
+    for (const SplitFaceOrigin& o : origins) {
       if (a == kInvalid || !((o.a == a && o.b == b) || (o.a == b && o.b == a))) continue;
       if (o.sharp_face) state.add_sharp_edge(m, o.apex);
     }
     // Copy the recorded and input normals to every triangle around the new point.
-    const auto patches = static_cast<std::size_t>(complex.num_patches());
-    if (state.recorded_normal.size() < patches) state.recorded_normal.resize(patches);
-    if (state.input_normal.size() < patches) state.input_normal.resize(patches);
-    for (const VertexRef& r : complex.users(m)) {
-      const PatchMesh& pm = complex.patch(r.patch);
-      auto& normals = state.recorded_normal[static_cast<std::size_t>(r.patch)];
-      auto& inputs = state.input_normal[static_cast<std::size_t>(r.patch)];
-      const auto faces = static_cast<std::size_t>(pm.faces_size());
-      if (normals.size() < faces) normals.resize(faces, Vec3::Zero());
-      if (inputs.size() < faces) inputs.resize(faces, Vec3::Zero());
-      pm.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
-        const FaceId nf = pm.face(h);
-        if (nf == kInvalid) return;
-        const Tri nt = pm.face_points(nf);
-        for (const Origin& o : origins) {
-          if (o.patch != r.patch) continue;
-          if (!((o.a == a && o.b == b) || (o.a == b && o.b == a))) continue;
-          if (nt[0] == o.apex || nt[1] == o.apex || nt[2] == o.apex) {
-            normals[static_cast<std::size_t>(nf)] = o.normal;
-            inputs[static_cast<std::size_t>(nf)] = o.input_normal;
-            break;
-          }
-        }
-      });
-    }
+    inherit_split_normals(complex, state, m, a, b, origins);
   }
   return rep;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <span>
 #include <string>
@@ -15,6 +16,7 @@
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
 #include "recover/collapse_intersection_guard.h"
+#include "recover/split_origins.h"
 
 namespace whet {
 namespace {
@@ -84,63 +86,6 @@ bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, do
   return ok;
 }
 
-// A triangle on a side of an edge of a cap, remembered before the cap is split.
-struct SliverCapOrigin {
-  PatchId patch;
-  PointId a, b, apex;
-  Vec3 normal, input_normal;
-};
-
-void remember_cap_edges(const PatchComplex& complex, const MeshRecoveringState& state, const Tri& t,
-                        std::vector<SliverCapOrigin>& out) {
-  out.clear();
-  for (int k = 0; k < 3; ++k) {
-    const PointId a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
-    for (const HalfedgeRef& h : complex.edge_copies(a, b)) {
-      const PatchMesh& m = complex.patch(h.patch);
-      for (const HalfedgeId g : {h.halfedge, PatchMesh::opposite(h.halfedge)}) {
-        const FaceId f = m.face(g);
-        if (f == kInvalid) continue;
-        PointId apex = kInvalid;
-        for (const PointId q : m.face_points(f))
-          if (q != a && q != b) apex = q;
-        out.push_back({h.patch, a, b, apex, state.normal(FaceRef{h.patch, f}),
-                       state.input_normal_of(FaceRef{h.patch, f})});
-      }
-    }
-  }
-}
-
-// Gives every face around the split point m the normals of the triangle on the split
-// edge {a, b} with the same patch and apex (the one it was cut from).
-void inherit_cap_normals(const PatchComplex& complex, MeshRecoveringState& state, PointId m, PointId a,
-                         PointId b, const std::vector<SliverCapOrigin>& origins) {
-  const auto patches = static_cast<std::size_t>(complex.num_patches());
-  if (state.recorded_normal.size() < patches) state.recorded_normal.resize(patches);
-  if (state.input_normal.size() < patches) state.input_normal.resize(patches);
-  for (const VertexRef& r : complex.users(m)) {
-    const PatchMesh& pm = complex.patch(r.patch);
-    auto& normals = state.recorded_normal[static_cast<std::size_t>(r.patch)];
-    auto& inputs = state.input_normal[static_cast<std::size_t>(r.patch)];
-    const auto faces = static_cast<std::size_t>(pm.faces_size());
-    if (normals.size() < faces) normals.resize(faces, Vec3::Zero());
-    if (inputs.size() < faces) inputs.resize(faces, Vec3::Zero());
-    pm.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
-      const FaceId nf = pm.face(h);
-      if (nf == kInvalid) return;
-      const Tri nt = pm.face_points(nf);
-      for (const SliverCapOrigin& o : origins) {
-        if (o.patch != r.patch || !((o.a == a && o.b == b) || (o.a == b && o.b == a))) continue;
-        if (nt[0] == o.apex || nt[1] == o.apex || nt[2] == o.apex) {
-          normals[static_cast<std::size_t>(nf)] = o.normal;
-          inputs[static_cast<std::size_t>(nf)] = o.input_normal;
-          break;
-        }
-      }
-    });
-  }
-}
-
 // Splits every cap whose largest angle exceeds cap_min_angle_deg and whose apex is closer
 // than `limit` to its longest edge, at the apex's foot on that edge.
 void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_deg,
@@ -180,21 +125,14 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
     if (complex.patch(f.patch).is_deleted_face(f.face) || !is_flat_cap(f)) continue;
     if (!complex.is_triangle_split_ok(f) || split_cuts_isolated_face(complex, f)) continue;
     const Tri t = complex.face_points(f);
-    std::vector<SliverCapOrigin> origins;
-    if (state) remember_cap_edges(complex, *state, t, origins);
+    std::vector<SplitFaceOrigin> origins;
+    if (state) remember_split_origins(complex, *state, t, origins);
     const PointId m = complex.split_triangle(f);
     ++rep.caps_split;
     // The split edge is the one of the cap that no longer exists.
-    for (int k = 0; k < 3; ++k) {
-      const PointId a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
-      if (!complex.edge_copies(a, b).empty()) continue;
-      const Vec3 d = complex.position(b) - complex.position(a);
-      const double len2 = d.squaredNorm();
-      const double s =
-          len2 > 0.0 ? std::clamp((complex.position(m) - complex.position(a)).dot(d) / len2, 0.0, 1.0) : 0.5;
-      rep.splits.push_back({m, a, b, s});
-      if (state) inherit_cap_normals(complex, *state, m, a, b, origins);
-      break;
+    if (const std::optional<MeshSlicingSplit> split = find_split_edge(complex, t, m)) {
+      rep.splits.push_back(*split);
+      if (state) inherit_split_normals(complex, *state, m, split->a, split->b, origins);
     }
   }
 }
