@@ -18,76 +18,53 @@
 #include "tests/test_shapes.h"
 #include "tests/fuzz/fuzz_support.h"
 
-// ---- obj ----
-// libFuzzer target: the OBJ reader (io/mesh_io.h parse_obj) on arbitrary bytes, then
-// welding, PatchComplex::from_soup and validate() on whatever it accepted.
+namespace {
+
+// The common body of the mesh-reader targets: parse, then (when the reader accepted the
+// bytes) check the soup's contract, weld, build the complex and validate() it. A rejection
+// by IoError is the documented outcome for bad bytes, not a finding.
+template <class Parse>
+int run_mesh_reader(const std::uint8_t* data, std::size_t size, Parse&& parse) {
+  const std::string_view text = whet::fuzz::as_text(data, size);
+  whet::MeshSoup soup;
+  try {
+    soup = parse(text);
+  } catch (const whet::IoError&) {
+    return 0;
+  }
+  whet::fuzz::check_soup_contract(soup);
+  whet::fuzz::build_and_validate(soup);
+  return 0;
+}
+
+}  // namespace
+
+// ---- mesh readers ----
+// libFuzzer targets: the OBJ, OFF, PLY and STL readers (io/mesh_io.h parse_*) on arbitrary
+// bytes, then welding, PatchComplex::from_soup and validate() on whatever they accepted.
 int whet::fuzz::run_obj(const std::uint8_t* data, std::size_t size) {
-  const std::string_view text = whet::fuzz::as_text(data, size);
-  whet::ReadInfo info;
-  whet::MeshSoup soup;
-  try {
-    soup = whet::parse_obj(text, "fuzz.obj", {}, &info);
-  } catch (const whet::IoError&) {
-    return 0;  // a clear, documented rejection
-  }
-  (void)info;
-  whet::fuzz::check_soup_contract(soup);
-  whet::fuzz::build_and_validate(soup);
-  return 0;
+  return run_mesh_reader(data, size, [](std::string_view text) {
+    whet::ReadInfo info;
+    return whet::parse_obj(text, "fuzz.obj", {}, &info);
+  });
 }
 
-// ---- off ----
-// libFuzzer target: the OFF reader (io/mesh_io.h parse_off) on arbitrary bytes, then
-// welding, PatchComplex::from_soup and validate() on whatever it accepted.
 int whet::fuzz::run_off(const std::uint8_t* data, std::size_t size) {
-  const std::string_view text = whet::fuzz::as_text(data, size);
-  whet::ReadInfo info;
-  whet::MeshSoup soup;
-  try {
-    soup = whet::parse_off(text, "fuzz.off");
-  } catch (const whet::IoError&) {
-    return 0;  // a clear, documented rejection
-  }
-  (void)info;
-  whet::fuzz::check_soup_contract(soup);
-  whet::fuzz::build_and_validate(soup);
-  return 0;
+  return run_mesh_reader(data, size, [](std::string_view text) { return whet::parse_off(text, "fuzz.off"); });
 }
 
-// ---- ply ----
-// libFuzzer target: the PLY reader (io/mesh_io.h parse_ply) on arbitrary bytes, then
-// welding, PatchComplex::from_soup and validate() on whatever it accepted.
 int whet::fuzz::run_ply(const std::uint8_t* data, std::size_t size) {
-  const std::string_view text = whet::fuzz::as_text(data, size);
-  whet::ReadInfo info;
-  whet::MeshSoup soup;
-  try {
-    soup = whet::parse_ply(text, "fuzz.ply", &info);
-  } catch (const whet::IoError&) {
-    return 0;  // a clear, documented rejection
-  }
-  (void)info;
-  whet::fuzz::check_soup_contract(soup);
-  whet::fuzz::build_and_validate(soup);
-  return 0;
+  return run_mesh_reader(data, size, [](std::string_view text) {
+    whet::ReadInfo info;
+    return whet::parse_ply(text, "fuzz.ply", &info);
+  });
 }
 
-// ---- stl ----
-// libFuzzer target: the STL reader (io/mesh_io.h parse_stl) on arbitrary bytes, then
-// welding, PatchComplex::from_soup and validate() on whatever it accepted.
 int whet::fuzz::run_stl(const std::uint8_t* data, std::size_t size) {
-  const std::string_view text = whet::fuzz::as_text(data, size);
-  whet::ReadInfo info;
-  whet::MeshSoup soup;
-  try {
-    soup = whet::parse_stl(text, "fuzz.stl", &info);
-  } catch (const whet::IoError&) {
-    return 0;  // a clear, documented rejection
-  }
-  (void)info;
-  whet::fuzz::check_soup_contract(soup);
-  whet::fuzz::build_and_validate(soup);
-  return 0;
+  return run_mesh_reader(data, size, [](std::string_view text) {
+    whet::ReadInfo info;
+    return whet::parse_stl(text, "fuzz.stl", &info);
+  });
 }
 
 // ---- scene ----
