@@ -125,6 +125,19 @@ RegionMesh load_regions(const std::string& path, const std::optional<double>& we
   return out;
 }
 
+// Renders the panels and writes the PNG to `out` (shown to the user as `shown`), with the
+// progress line; `report` receives the renderer's counts.
+whet::RgbImage render_to_png(const std::vector<whet::RenderModel>& panels, const whet::RenderOptions& opts,
+                             const std::filesystem::path& out, const std::string& shown,
+                             whet::app::Progress& progress, whet::RenderReport& report) {
+  progress.status("rendering");
+  whet::RgbImage image = whet::render(panels, opts, &report);
+  progress.status("writing " + shown);
+  whet::write_png(out, image);
+  progress.clear();
+  return image;
+}
+
 const bool registered = whet::app::register_command("render", [](CLI::App& root) {
   auto args = std::make_shared<RenderArgs>();
   auto* sub = root.add_subcommand("render", "Render a mesh or scene to a PNG picture (headless, docs/render.md)");
@@ -217,12 +230,8 @@ const bool registered = whet::app::register_command("render", [](CLI::App& root)
         for (int f : m.flags) flagged += f >= 2 ? 1 : 0;
         panels.push_back(std::move(p));
       }
-      progress.status("rendering");
       whet::RenderReport report;
-      const whet::RgbImage image = whet::render(panels, opts, &report);
-      progress.status("writing " + args->output);
-      whet::write_png(out, image);
-      progress.clear();
+      const whet::RgbImage image = render_to_png(panels, opts, out, args->output, progress, report);
       std::cout << "wrote " << args->output << " (" << image.width << "x" << image.height << ", "
                 << report.triangles << " triangles, " << flagged << " sharp-region faces, " << report.sharp_edges
                 << " sharp edges)\n";
@@ -259,12 +268,8 @@ const bool registered = whet::app::register_command("render", [](CLI::App& root)
       }
       panels.push_back(std::move(p));
     }
-    progress.status("rendering");
     whet::RenderReport report;
-    const whet::RgbImage image = whet::render(panels, opts, &report);
-    progress.status("writing " + args->output);
-    whet::write_png(out, image);
-    progress.clear();
+    const whet::RgbImage image = render_to_png(panels, opts, out, args->output, progress, report);
     std::cout << "wrote " << args->output << " (" << image.width << "x" << image.height << ", "
               << report.triangles << " triangles, " << report.sharp_edges << " sharp edges";
     if (gt)
