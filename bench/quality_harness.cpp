@@ -3,7 +3,7 @@
 // registered method (bench/quality_methods.h), measure its result against the ground truth
 // with compare_quality(), and write one table (Markdown) and JSON lines.
 //
-//   quality_harness [--models-dir DIR] [--models a,b] [--variants mc64,mc128,rounded64,noise64]
+//   quality_harness [--models-dir DIR] [--models a,b] [--variants mc64,mc128,rounded64,noise64,sn64]
 //                   [--methods input,...] [--samples N] [--seed K] [--threads T]
 //                   [--out PREFIX] [--no-self-intersections] [--list]
 //
@@ -28,6 +28,7 @@
 #include "kernel/noise.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
+#include "kernel/surface_nets.h"
 
 namespace fs = std::filesystem;
 
@@ -39,13 +40,15 @@ struct Variant {
   int resolution = 64;
   bool rounded = false;
   double noise_sigma_rel = 0.0;  ///< relative to the mean edge length
+  bool surface_nets = false;     ///< multi-label surface nets instead of marching cubes
 };
 
 const std::vector<Variant>& all_variants() {
   static const std::vector<Variant> v{{"mc64", 64, false, 0.0},
                                       {"mc128", 128, false, 0.0},
                                       {"rounded64", 64, true, 0.0},
-                                      {"noise64", 64, false, 0.2}};
+                                      {"noise64", 64, false, 0.2},
+                                      {"sn64", 64, false, 0.0, true}};
   return v;
 }
 
@@ -98,7 +101,8 @@ bool load_model(const fs::path& file, Model& m, std::string& why) {
 }
 
 /// The `whet sample` logic for an implicit scene: labels on the grid, multi-material
-/// marching cubes with the exact label function, optional rounding and noise.
+/// marching cubes (or multi-label surface nets, variant sn64) with the exact label
+/// function, optional rounding and noise.
 whet::MeshSoup sample(const Model& m, const Variant& v) {
   const whet::Bounds b = whet::scene_bounds(m.implicit);
   if (b.empty()) throw whet::InvalidInput(m.file.string() + ": the implicit scene is unbounded");
@@ -107,7 +111,8 @@ whet::MeshSoup sample(const Model& m, const Variant& v) {
   whet::MultiMaterialOptions opt;
   opt.rounded = v.rounded;
   opt.label_function = [&](const whet::Vec3& p) { return m.implicit.label_at(p); };
-  whet::MeshSoup soup = whet::extract_multi_material(labels, opt);
+  whet::MeshSoup soup =
+      v.surface_nets ? whet::surface_nets_multi_label(labels, opt) : whet::extract_multi_material(labels, opt);
   if (v.noise_sigma_rel > 0.0) {
     whet::NoiseOptions n;
     n.sigma_rel = v.noise_sigma_rel;
@@ -190,7 +195,7 @@ int run(int argc, char** argv) {
     else if (a == "--no-self-intersections") qopt.count_self_intersections = false;
     else if (a == "--list") list = true;
     else if (a == "-h" || a == "--help") {
-      std::cout << "quality_harness [--models-dir DIR] [--models a,b] [--variants mc64,mc128,rounded64,noise64]\n"
+      std::cout << "quality_harness [--models-dir DIR] [--models a,b] [--variants mc64,mc128,rounded64,noise64,sn64]\n"
                    "                [--methods input,...] [--samples N] [--seed K] [--threads T] [--out PREFIX]\n"
                    "                [--no-self-intersections] [--list]\n";
       return 0;
@@ -216,7 +221,7 @@ int run(int argc, char** argv) {
       variants.push_back(v);
   for (const auto& w : wanted_variants)
     if (std::none_of(all_variants().begin(), all_variants().end(), [&](const Variant& v) { return v.name == w; }))
-      throw whet::InvalidInput("unknown variant '" + w + "' (mc64, mc128, rounded64, noise64)");
+      throw whet::InvalidInput("unknown variant '" + w + "' (mc64, mc128, rounded64, noise64, sn64)");
   // methods
   std::vector<whet::bench::QualityMethod> methods;
   const auto all_methods = whet::bench::quality_methods();
