@@ -46,11 +46,13 @@ const std::map<std::string, Section>& option_table() {
     t["load"] = {{"weld_tolerance_rel", number(0.0, 1.0)}};
     t["isosurface"] = {{"iso", number()},
                        {"inside", choice({"below", "above"})},
-                       {"close_at_border", boolean()}};
+                       {"close_at_border", boolean()},
+                       {"method", choice({"mc", "surface-nets"})}};
     t["sample"] = {{"cells", integer(4, 2048)},
                    {"margin_cells", integer(0, 64)},
                    {"band_cells", number(1.0, 64.0)},
-                   {"iso", number()}};
+                   {"iso", number()},
+                   {"method", choice({"mc", "surface-nets"})}};
     t["recover"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                     {"sigma_s_rel", number(0.0, kInf, true)},
                     {"geometry_passes", integer(0)},

@@ -18,6 +18,7 @@
 #include "kernel/measures.h"
 #include "kernel/quality_metrics.h"
 #include "kernel/signed_distance.h"
+#include "kernel/surface_nets.h"
 
 namespace whet {
 namespace {
@@ -65,12 +66,30 @@ void load_input(JobState& s) {
   s.warnings.insert(s.warnings.end(), model.warnings.begin(), model.warnings.end());
 }
 
-// Marching cubes of a grid and the new current mesh; returns the MC report as JSON.
-json extract(JobState& s, const ScalarGrid& grid, double iso, const MarchingCubesOptions& mo) {
+// Marching cubes (or surface nets, `method` "surface-nets") of a grid and the new current
+// mesh; returns the extractor's report as JSON.
+json extract(JobState& s, const ScalarGrid& grid, double iso, bool close_at_border, const std::string& method) {
   // Edge-id maps and the output soup: a few words per node at most.
-  s.guard_memory(24.0 * static_cast<double>(grid.spec.num_nodes()), "marching cubes");
-  MarchingCubesReport r;
-  MeshSoup soup = marching_cubes(grid, iso, mo, &r);
+  s.guard_memory(24.0 * static_cast<double>(grid.spec.num_nodes()), method == "surface-nets" ? "surface nets" : "marching cubes");
+  json figures;
+  MeshSoup soup;
+  if (method == "surface-nets") {
+    SurfaceNetsOptions so;
+    so.close_at_border = close_at_border;
+    SurfaceNetsReport r;
+    soup = surface_nets(grid, iso, so, &r);
+    figures = json{{"crossed_edges", r.crossed_edges},
+                   {"ambiguous_faces", r.ambiguous_faces},
+                   {"split_cells", r.split_cells},
+                   {"doubled_links", r.doubled_links},
+                   {"triangles", r.triangles}};
+  } else {
+    MarchingCubesOptions mo;
+    mo.close_at_border = close_at_border;
+    MarchingCubesReport r;
+    soup = marching_cubes(grid, iso, mo, &r);
+    figures = json{{"crossed_edges", r.crossed_edges}, {"ambiguous_faces", r.ambiguous_faces}, {"triangles", r.triangles}};
+  }
   if (soup.triangles.empty())
     throw InvalidInput("no surface at iso-value " + json(iso).dump() + ": every node is on the same side");
   s.guard_triangles(soup.triangles.size(), "the iso-surface");
@@ -78,11 +97,10 @@ json extract(JobState& s, const ScalarGrid& grid, double iso, const MarchingCube
   PatchComplex c = PatchComplex::from_soup(soup);
   if (s.job->output_intermediate) s.intermediate = c;
   s.complex = std::move(c);
-  return json{{"grid_dims", grid.spec.dims},
-              {"spacing", grid.spec.spacing},
-              {"crossed_edges", r.crossed_edges},
-              {"ambiguous_faces", r.ambiguous_faces},
-              {"triangles", r.triangles}};
+  figures["grid_dims"] = grid.spec.dims;
+  figures["spacing"] = grid.spec.spacing;
+  figures["method"] = method;
+  return figures;
 }
 
 json isosurface_step(JobState& s, const json& o) {
@@ -95,9 +113,7 @@ json isosurface_step(JobState& s, const json& o) {
     for (double& v : grid.values) v = -v;
     iso = -iso;
   }
-  MarchingCubesOptions mo;
-  mo.close_at_border = o.value("close_at_border", true);
-  json out = extract(s, grid, iso, mo);
+  json out = extract(s, grid, iso, o.value("close_at_border", true), o.value("method", std::string("mc")));
   out["iso"] = o.value("iso", 0.0);
   return out;
 }
@@ -119,7 +135,7 @@ json sample_step(JobState& s, const json& o) {
   s.check_cancelled();
   s.input_soup = std::move(soup);
   const double iso = o.value("iso", 0.0);
-  json out = extract(s, grid, iso, MarchingCubesOptions{});
+  json out = extract(s, grid, iso, true, o.value("method", std::string("mc")));
   out["iso"] = iso;
   out["sdf_seconds"] = sr.seconds;
   return out;

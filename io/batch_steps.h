@@ -85,10 +85,10 @@ using StepFunction = std::function<nlohmann::json(JobState& state, const nlohman
 using StepTable = std::map<std::string, StepFunction>;
 
 /// The steps of this library: "isosurface" (marching cubes of a volume input; options
-/// iso, inside below|above, close_at_border), "sample" (signed distance of the mesh on a
-/// grid of `cells` cells along the longest side, then marching cubes: the
-/// feature-insensitive sampling of the paper; options cells, margin_cells, band_cells,
-/// iso) and "compare" (kernel/quality_metrics.h against the ground truth: the job's
+/// iso, inside below|above, close_at_border, method mc|surface-nets), "sample" (signed
+/// distance of the mesh on a grid of `cells` cells along the longest side, then marching
+/// cubes or surface nets: the feature-insensitive sampling of the paper; options cells,
+/// margin_cells, band_cells, iso, method mc|surface-nets) and "compare" (kernel/quality_metrics.h against the ground truth: the job's
 /// `ground_truth`, else the scene's ground-truth mesh, else the mesh that `sample`
 /// sampled; options samples, seed, self_intersections, feature_angle_deg, sharp_cos).
 StepTable standard_steps();

@@ -1,7 +1,8 @@
 // `whet isosurface VOLUME --iso V -o OUT` and `whet isosurface VOLUME --material LO:HI:NAME
-// ... -o OUT`: a CAE density field or distance volume (.vtk, .npy, .raw/.json) to a mesh
-// by marching cubes, or to a multi-material surface (one band of values per material) by
-// multi-material extraction. docs/sampling.md.
+// ... -o OUT` [--method mc|surface-nets]: a CAE density field or distance volume (.vtk, .npy,
+// .raw/.json) to a mesh by marching cubes (or surface nets), or to a multi-material surface
+// (one band of values per material) by multi-material extraction (or multi-label surface
+// nets). docs/sampling.md.
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -18,11 +19,13 @@
 #include "kernel/errors.h"
 #include "kernel/marching_cubes.h"
 #include "kernel/multi_material.h"
+#include "kernel/surface_nets.h"
 
 namespace {
 
 struct IsoArgs {
   std::string input, output, encoding = "binary", inside = "above";
+  std::string method = "mc";  ///< "mc" or "surface-nets"
   std::optional<double> iso;
   std::vector<std::string> materials;
   bool rounded = false;
@@ -66,7 +69,7 @@ Band parse_band(const std::string& text) {
 // label, negative inside it, for vertex placement: a band's field is max(lo - v, v - hi),
 // the outside's is minus the smallest band field.
 whet::MeshSoup extract_bands(const whet::ScalarGrid& volume, const std::vector<Band>& bands, bool rounded,
-                             int iterations, whet::MultiMaterialReport* report) {
+                             int iterations, bool surface_nets, std::size_t* patches) {
   whet::LabelGrid labels;
   labels.spec = volume.spec;
   labels.material_names = {"outside"};
@@ -96,7 +99,10 @@ whet::MeshSoup extract_bands(const whet::ScalarGrid& volume, const std::vector<B
   whet::MultiMaterialOptions opt;
   opt.rounded = rounded;
   opt.relax_iterations = iterations;
-  return whet::extract_multi_material(labels, fields, opt, report);
+  whet::MeshSoup soup =
+      surface_nets ? whet::surface_nets_multi_label(labels, fields, opt) : whet::extract_multi_material(labels, fields, opt);
+  *patches = soup.patches.size();
+  return soup;
 }
 
 const bool registered = whet::app::register_command("isosurface", [](CLI::App& root) {
@@ -113,6 +119,9 @@ const bool registered = whet::app::register_command("isosurface", [](CLI::App& r
                   "LO:HI:NAME: values in [LO, HI) are material NAME (repeatable; LO/HI may be inf, -inf); "
                   "gives one patch per pair of touching materials")
       ->type_name("LO:HI:NAME");
+  sub->add_option("--method", args->method,
+                  "Extractor: mc (marching cubes, default) or surface-nets (dual: one vertex per cell patch)")
+      ->check(CLI::IsMember({"mc", "surface-nets"}));
   sub->add_flag("--rounded", args->rounded, "Relax vertices inside their cells (rounded edges, Fig. 1a)");
   sub->add_option("--relax-iterations", args->relax_iterations, "Relaxation steps with --rounded")
       ->check(CLI::Range(0, 1000));
@@ -137,6 +146,7 @@ const bool registered = whet::app::register_command("isosurface", [](CLI::App& r
     const whet::ScalarGrid volume = whet::read_volume(args->input);
     whet::MeshSoup soup;
     std::string method;
+    const bool nets = args->method == "surface-nets";
     if (args->iso) {
       whet::ScalarGrid field = volume;
       double iso = *args->iso;
@@ -144,14 +154,15 @@ const bool registered = whet::app::register_command("isosurface", [](CLI::App& r
         for (double& v : field.values) v = -v;
         iso = -iso;
       }
-      soup = whet::marching_cubes(field, iso);
+      soup = nets ? whet::surface_nets(field, iso) : whet::marching_cubes(field, iso);
       if (args->rounded) whet::relax_in_cells(soup, volume.spec, args->relax_iterations);
-      method = "marching cubes at " + std::to_string(*args->iso) + " (inside " + args->inside + ")";
+      method = std::string(nets ? "surface nets" : "marching cubes") + " at " + std::to_string(*args->iso) +
+               " (inside " + args->inside + ")";
     } else {
-      whet::MultiMaterialReport rep;
-      soup = extract_bands(volume, bands, args->rounded, args->relax_iterations, &rep);
-      method = "multi-material extraction of " + std::to_string(bands.size()) + " bands, " +
-               std::to_string(rep.patches) + " patches";
+      std::size_t patches = 0;
+      soup = extract_bands(volume, bands, args->rounded, args->relax_iterations, nets, &patches);
+      method = std::string(nets ? "multi-label surface nets" : "multi-material extraction") + " of " +
+               std::to_string(bands.size()) + " bands, " + std::to_string(patches) + " patches";
     }
     if (soup.triangles.empty())
       throw whet::InvalidInput(args->input + ": the surface is empty (no value crosses the iso-value or bands)");

@@ -1,9 +1,10 @@
-// `whet sample MESH|SCENE --res N [--rounded] [--noise S --seed K] -o OUT`: feature-
-// insensitive sampling of a model on a regular grid (the inputs of the paper's
-// experiments). A scene with an implicit description is sampled into material labels and
-// extracted by multi-material marching cubes; a mesh (or a scene of mesh patches) is
-// turned into one signed distance field per material and extracted the same way, or by
-// plain marching cubes when it has a single material. docs/multi-material.md.
+// `whet sample MESH|SCENE --res N [--method mc|surface-nets] [--rounded] [--noise S --seed K]
+// -o OUT`: feature-insensitive sampling of a model on a regular grid (the inputs of the
+// paper's experiments). A scene with an implicit description is sampled into material
+// labels and extracted by multi-material marching cubes (or multi-label surface nets); a
+// mesh (or a scene of mesh patches) is turned into one signed distance field per material
+// and extracted the same way, or by plain marching cubes / surface nets when it has a
+// single material. docs/multi-material.md, docs/sampling.md.
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -20,11 +21,13 @@
 #include "kernel/multi_material.h"
 #include "kernel/noise.h"
 #include "kernel/signed_distance.h"
+#include "kernel/surface_nets.h"
 
 namespace {
 
 struct SampleArgs {
   std::string input, output, encoding = "binary";
+  std::string method = "mc";  ///< "mc" or "surface-nets"
   int res = 64;
   int margin = 2;
   bool rounded = false;
@@ -46,7 +49,7 @@ std::vector<std::string> soup_materials(const whet::MeshSoup& soup) {
 // Per-material signed distance fields of a labelled mesh, then multi-material extraction.
 // Material priority = order of `materials`.
 whet::MeshSoup sample_mesh_materials(const whet::MeshSoup& soup, const std::vector<std::string>& materials,
-                                     const whet::GridSpec& spec, bool rounded) {
+                                     const whet::GridSpec& spec, bool rounded, bool surface_nets) {
   whet::LabelGrid labels;
   labels.spec = spec;
   labels.material_names = {"outside"};
@@ -79,18 +82,22 @@ whet::MeshSoup sample_mesh_materials(const whet::MeshSoup& soup, const std::vect
   for (std::size_t i = 0; i < spec.num_nodes(); ++i) fields[0].values[i] = -earlier[i];
   whet::MultiMaterialOptions opt;
   opt.rounded = rounded;
-  return whet::extract_multi_material(labels, fields, opt);
+  return surface_nets ? whet::surface_nets_multi_label(labels, fields, opt)
+                      : whet::extract_multi_material(labels, fields, opt);
 }
 
 const bool registered = whet::app::register_command("sample", [](CLI::App& root) {
   auto args = std::make_shared<SampleArgs>();
   auto* sub = root.add_subcommand(
-      "sample", "Sample a mesh or a scene on a regular grid and extract it again (marching cubes)");
+      "sample", "Sample a mesh or a scene on a regular grid and extract it again (marching cubes or surface nets)");
   sub->add_option("input", args->input, "Mesh (.obj .off .ply .stl) or scene (.json, implicit or mesh patches)")
       ->required();
   sub->add_option("--res", args->res, "Cells along the longest side of the bounding box (paper: 64..256)")
       ->check(CLI::Range(4, 2048));
   sub->add_option("--margin", args->margin, "Empty cells around the model on every side")->check(CLI::Range(1, 64));
+  sub->add_option("--method", args->method,
+                  "Extractor: mc (marching cubes, default) or surface-nets (dual: one vertex per cell patch)")
+      ->check(CLI::IsMember({"mc", "surface-nets"}));
   sub->add_flag("--rounded", args->rounded, "Relax vertices inside their cells (rounded edges, Fig. 1a)");
   sub->add_option("--noise", args->noise, "Gaussian noise sigma relative to the mean edge length (paper: 0.2)")
       ->check(CLI::Range(0.0, 10.0));
@@ -111,6 +118,7 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
     std::string method;
     whet::GridSpec spec;
     std::optional<whet::ImplicitScene> implicit;
+    const bool nets = args->method == "surface-nets";
     if (whet::is_scene_path(args->input)) {
       const whet::Scene scene = whet::load_scene(args->input);
       materials = scene.materials;
@@ -135,8 +143,8 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
       opt.rounded = args->rounded;
       opt.label_function = [&](const whet::Vec3& p) { return implicit->label_at(p); };
       progress.status("extracting");
-      soup = whet::extract_multi_material(labels, opt);
-      method = "implicit labels + multi-material marching cubes";
+      soup = nets ? whet::surface_nets_multi_label(labels, opt) : whet::extract_multi_material(labels, opt);
+      method = nets ? "implicit labels + multi-label surface nets" : "implicit labels + multi-material marching cubes";
     } else {
       const whet::LoadedModel model = whet::load_model(args->input);
       if (model.empty()) throw whet::InvalidInput(args->input + ": nothing to sample");
@@ -156,14 +164,24 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
         for (std::size_t t = 0; t < in.triangles.size() && in.labelled(); ++t)
           if (in.patches[std::size_t(in.triangle_patch[t])].front_material != "outside")
             std::swap(all.triangles[t][1], all.triangles[t][2]);
-        whet::MarchingCubesOptions mc;
-        if (!mats.empty()) mc.patch = whet::PatchInfo{"outside|" + mats[0], "outside", mats[0]};
-        soup = whet::marching_cubes(whet::signed_distance_grid(all, spec), 0.0, mc);
+        const whet::PatchInfo patch = mats.empty() ? whet::PatchInfo{"isosurface", "outside", "solid"}
+                                                   : whet::PatchInfo{"outside|" + mats[0], "outside", mats[0]};
+        const whet::ScalarGrid field = whet::signed_distance_grid(all, spec);
+        if (nets) {
+          whet::SurfaceNetsOptions sn;
+          sn.patch = patch;
+          soup = whet::surface_nets(field, 0.0, sn);
+        } else {
+          whet::MarchingCubesOptions mc;
+          mc.patch = patch;
+          soup = whet::marching_cubes(field, 0.0, mc);
+        }
         if (args->rounded) whet::relax_in_cells(soup, spec, 10);
-        method = "signed distance + marching cubes";
+        method = nets ? "signed distance + surface nets" : "signed distance + marching cubes";
       } else {
-        soup = sample_mesh_materials(in, mats, spec, args->rounded);
-        method = "per-material signed distance + multi-material marching cubes";
+        soup = sample_mesh_materials(in, mats, spec, args->rounded, nets);
+        method = nets ? "per-material signed distance + multi-label surface nets"
+                      : "per-material signed distance + multi-material marching cubes";
       }
     }
     if (args->noise > 0.0) {
