@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -146,7 +147,7 @@ class DualExtractor {
       }
       for (int m = 0; m < 4; ++m) {
         const int a = kFaceCorners[f][m], b = kFaceCorners[f][(m + 1) % 4];
-        const int lo = std::min(a, b), axis = __builtin_ctz(unsigned(a ^ b));
+        const int lo = std::min(a, b), axis = std::countr_zero(unsigned(a ^ b));
         fe[std::size_t(m)] = local_edge(lo, axis);
         bi[std::size_t(m)] = l[std::size_t(m)] != l[std::size_t((m + 1) % 4)];
         nb += bi[std::size_t(m)] ? 1 : 0;
