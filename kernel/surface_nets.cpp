@@ -14,8 +14,9 @@
 //      cell), oriented with its normal from the higher label into the lower one, split
 //      along the shorter diagonal.
 // The output is the dual of the marching-cubes / multi-material marching-cubes complex
-// (same face decisions), hence closed per label and two-manifold per patch wherever two
-// cells are not joined twice through one face (report.doubled_links).
+// (same face decisions), hence closed per label; where two cells would be joined twice
+// through one face (a tube thinner than a cell) each face segment gets its own vertex, so
+// two-label output is always two-manifold (resolve_doubled_links).
 #include "kernel/surface_nets.h"
 
 #include <algorithm>
@@ -78,8 +79,7 @@ class DualExtractor {
     for (int K = 0; K + 1 < pd_[2]; ++K)
       for (int J = 0; J + 1 < pd_[1]; ++J)
         for (int I = 0; I + 1 < pd_[0]; ++I) cell(I, J, K);
-    for (const auto& [key, same] : two_segment_faces_)
-      if (same >= 2) ++rep_.doubled_links;
+    resolve_doubled_links();
     for (std::size_t r = 0; r < cells_.size(); ++r) quads_of(r, patch_of);
     rep_.vertices = out_.positions.size();
     rep_.active_cells = cells_.size();
@@ -130,7 +130,7 @@ class DualExtractor {
     // Faces whose two segments must be checked for a doubled link once the groups are known.
     struct TwoSegments {
       std::uint64_t face_key;
-      int a, b;  // one local edge of each segment
+      std::array<std::array<int, 2>, 2> seg;  // the local edges each segment joins
     };
     std::array<TwoSegments, 6> two_seg;
     int n_two_seg = 0;
@@ -171,14 +171,13 @@ class DualExtractor {
         } else {
           even_connected = l[0] == l[2];
         }
-        if (even_connected) {  // corner 1 between face edges 0, 1; corner 3 between 2, 3
-          unite(fe[0], fe[1]);
-          unite(fe[2], fe[3]);
-        } else {  // corner 0 between face edges 3, 0; corner 2 between 1, 2
-          unite(fe[3], fe[0]);
-          unite(fe[1], fe[2]);
-        }
-        two_seg[std::size_t(n_two_seg++)] = {face_key(node, kFaceAxis[f]), fe[0], fe[2]};
+        TwoSegments ts{face_key(node, kFaceAxis[f]), {}};
+        if (even_connected)  // corner 1 between face edges 0, 1; corner 3 between 2, 3
+          ts.seg = {{{fe[0], fe[1]}, {fe[2], fe[3]}}};
+        else  // corner 0 between face edges 3, 0; corner 2 between 1, 2
+          ts.seg = {{{fe[3], fe[0]}, {fe[1], fe[2]}}};
+        for (const auto& g : ts.seg) unite(g[0], g[1]);
+        two_seg[std::size_t(n_two_seg++)] = ts;
         continue;
       }
       // Three or four labels on the face: all its crossings meet at a junction.
@@ -189,11 +188,14 @@ class DualExtractor {
           else unite(first, fe[std::size_t(m)]);
         }
     }
-    for (int s = 0; s < n_two_seg; ++s)
-      if (find(two_seg[std::size_t(s)].a) == find(two_seg[std::size_t(s)].b))
-        ++two_segment_faces_[two_seg[std::size_t(s)].face_key];
-      else
-        two_segment_faces_.emplace(two_seg[std::size_t(s)].face_key, 0);
+    for (int s = 0; s < n_two_seg; ++s) {
+      const TwoSegments& ts = two_seg[std::size_t(s)];
+      auto [it, inserted] = two_segment_faces_.emplace(ts.face_key, FaceSegments{});
+      if (inserted)
+        for (int g = 0; g < 2; ++g)
+          for (int x = 0; x < 2; ++x) it->second.seg[std::size_t(g)][std::size_t(x)] = global_edge(I, J, K, ts.seg[std::size_t(g)][std::size_t(x)]);
+      if (find(ts.seg[0][0]) == find(ts.seg[1][0])) ++it->second.same;
+    }
 
     // One vertex per group, at the mean of its crossing points.
     CellRecord rec{pindex(I, J, K), {}};
@@ -229,6 +231,31 @@ class DualExtractor {
     cells_.push_back(rec);
   }
 
+  // Global key (start node * 3 + axis, as crossings_) of local edge e of cell (I, J, K).
+  std::uint64_t global_edge(int I, int J, int K, int e) const {
+    const int c0 = edge_lower_corner(e);
+    return pindex(I + (c0 & 1), J + ((c0 >> 1) & 1), K + ((c0 >> 2) & 1)) * 3 + std::uint64_t(e / 4);
+  }
+
+  // A face whose two segments are in one group in both its cells joins the same two
+  // vertices twice (a tube thinner than a cell): each segment gets a vertex of its own at
+  // the mean of its two crossings, inserted between the two cell vertices in the quads of
+  // both crossings, so the dual edge splits in two and every edge keeps two faces.
+  void resolve_doubled_links() {
+    std::vector<std::uint64_t> keys;
+    for (const auto& [key, info] : two_segment_faces_)
+      if (info.same >= 2) keys.push_back(key);
+    std::sort(keys.begin(), keys.end());  // deterministic vertex order
+    for (std::uint64_t key : keys) {
+      ++rep_.doubled_links;
+      for (const auto& g : two_segment_faces_.at(key).seg) {
+        const auto id = static_cast<std::int32_t>(out_.positions.size());
+        out_.positions.push_back(0.5 * (crossings_.at(g[0]) + crossings_.at(g[1])));
+        for (std::uint64_t e : g) split_vertex_.emplace(std::pair{key, e}, id);
+      }
+    }
+  }
+
   std::uint64_t face_key(const std::array<Node, 4>& node, int axis) const {
     Node lo = node[0];
     for (const Node& n : node)
@@ -252,6 +279,7 @@ class DualExtractor {
       // Cells around the edge, counter-clockwise about +axis.
       static constexpr int kAround[4][2] = {{-1, -1}, {0, -1}, {0, 0}, {-1, 0}};
       std::array<std::int32_t, 4> q{};
+      std::array<Node, 4> cell{};
       bool complete = true;
       for (int m = 0; m < 4; ++m) {
         Node c{I, J, K};
@@ -268,14 +296,43 @@ class DualExtractor {
         }
         const int corner = ((-kAround[m][0]) << u) | ((-kAround[m][1]) << w);
         q[std::size_t(m)] = cells_[it->second].vertex[std::size_t(local_edge(corner, axis))];
+        cell[std::size_t(m)] = c;
       }
       if (!complete) continue;  // the grid's border without close_at_border: open there
       Node far{I, J, K};
       far[std::size_t(axis)] += 1;
       const std::int32_t la = src_.label(I, J, K), lb = src_.label(far[0], far[1], far[2]);
+      const std::int32_t patch = patch_of(std::min(la, lb), std::max(la, lb));
+      if (!split_vertex_.empty()) {
+        // Sides through a doubled face get that segment's vertex (resolve_doubled_links).
+        std::vector<std::int32_t> poly;
+        std::size_t fan = 0;
+        const std::uint64_t edge = pindex(I, J, K) * 3 + std::uint64_t(axis);
+        for (int m = 0; m < 4; ++m) {
+          poly.push_back(q[std::size_t(m)]);
+          const Node& a = cell[std::size_t(m)];
+          const Node& b = cell[std::size_t((m + 1) % 4)];
+          int d = 0;
+          while (a[std::size_t(d)] == b[std::size_t(d)]) ++d;
+          Node lo = a;
+          lo[std::size_t(d)] = std::max(a[std::size_t(d)], b[std::size_t(d)]);
+          auto it = split_vertex_.find(std::pair{pindex(lo[0], lo[1], lo[2]) * 3 + std::uint64_t(d), edge});
+          if (it != split_vertex_.end()) {
+            fan = poly.size();
+            poly.push_back(it->second);
+          }
+        }
+        if (poly.size() > 4) {
+          if (la < lb) std::reverse(poly.begin(), poly.end()), fan = poly.size() - 1 - fan;
+          // Fan from the inserted vertex (its two dual edges then have two faces each).
+          const std::size_t n = poly.size();
+          for (std::size_t k = 1; k + 1 < n; ++k)
+            add(Tri{poly[fan], poly[(fan + k) % n], poly[(fan + k + 1) % n]}, patch);
+          continue;
+        }
+      }
       // CCW about +axis has normal +axis: right when la (behind) is the higher label.
       if (la < lb) std::swap(q[1], q[3]);
-      const std::int32_t patch = patch_of(std::min(la, lb), std::max(la, lb));
       const auto P = [&](int m) -> const Vec3& { return out_.positions[std::size_t(q[std::size_t(m)])]; };
       if ((P(0) - P(2)).squaredNorm() <= (P(1) - P(3)).squaredNorm()) {
         add(Tri{q[0], q[1], q[2]}, patch);
@@ -299,7 +356,18 @@ class DualExtractor {
   std::vector<CellRecord> cells_;
   std::unordered_map<std::uint64_t, std::size_t> cell_index_;
   std::unordered_map<std::uint64_t, Vec3> crossings_;
-  std::unordered_map<std::uint64_t, int> two_segment_faces_;
+  struct FaceSegments {
+    std::array<std::array<std::uint64_t, 2>, 2> seg;  // global edge keys joined by each segment
+    int same = 0;  // cells in which both segments are in one group
+  };
+  struct PairHash {
+    std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& p) const {
+      return std::hash<std::uint64_t>()(p.first * 0x9E3779B97F4A7C15ull ^ p.second);
+    }
+  };
+  std::unordered_map<std::uint64_t, FaceSegments> two_segment_faces_;
+  // (doubled face key, crossing edge key) -> the vertex inserted on that face's segment
+  std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, std::int32_t, PairHash> split_vertex_;
   std::unordered_set<std::uint64_t> ambiguous_faces_;
 };
 

@@ -37,13 +37,15 @@ struct SurfaceNetsOptions {
 struct SurfaceNetsReport {
   std::size_t crossed_edges = 0;    ///< grid edges with a sign / label change (= quads)
   std::size_t active_cells = 0;     ///< cells with at least one crossed edge
-  std::size_t vertices = 0;         ///< cell components (one vertex each)
+  std::size_t vertices = 0;         ///< output vertices: one per cell component, + 2 per doubled link
   std::size_t split_cells = 0;      ///< cells with two or more components (more than one vertex)
   std::size_t ambiguous_faces = 0;  ///< cell faces with the same label on each diagonal (counted once)
   std::size_t junction_cells = 0;   ///< components touching three or more labels
-  /// Cell faces through which the same two vertices are joined twice (a tube thinner
-  /// than a cell along an ambiguous face): the dual edge then has four quads. 0 on every
-  /// bundled model; counted so a caller can tell.
+  /// Cell faces through which the same two vertices would be joined twice (a tube thinner
+  /// than a cell along an ambiguous face, connected by the decider). Each of the face's two
+  /// segments then gets a vertex of its own (at the mean of its two crossings, on the
+  /// face), inserted into the quads of both crossings, which are fanned from it: 2
+  /// vertices and a few more triangles per doubled link. 0 on every bundled model.
   std::size_t doubled_links = 0;
   std::size_t triangles = 0;
   std::size_t patches = 0;
@@ -52,8 +54,9 @@ struct SurfaceNetsReport {
 /// Iso-surface {f = iso} of `field` by surface nets, inside where f < iso (values equal to
 /// iso count as outside), triangles counter-clockwise seen from the outside (the
 /// marching_cubes convention). Every vertex lies inside its cell (the mean of crossing
-/// points on the cell's edges). Watertight with close_at_border and two-manifold where
-/// report.doubled_links == 0. Output: one labelled patch (options.patch). Throws
+/// points on the cell's edges; the 2 vertices of a doubled link on a cell face). Closed
+/// with close_at_border and two-manifold, with the topology of marching_cubes on the same
+/// field (the same face decisions). Output: one labelled patch (options.patch). Throws
 /// InvalidInput for a bad grid, a non-finite value or iso, or bad options.
 MeshSoup surface_nets(const ScalarGrid& field, double iso, const SurfaceNetsOptions& options = {},
                       SurfaceNetsReport* report = nullptr);

@@ -252,27 +252,30 @@ TEST_CASE("sampling: surface nets puts two sheets in one cell on two vertices") 
   CHECK(r2.split_cells > 0);
   CHECK(r2.ambiguous_faces > 0);
   // Connected by the decider (inside product larger): a tube thinner than a cell, whose
-  // two cells are joined twice through the shared face (a doubled link, counted).
+  // two cells are joined twice through the shared face (a doubled link): each face
+  // segment gets a vertex of its own, and the tube stays a closed two-manifold.
   d.at(1, 1, 1) = -0.9;
   d.at(2, 2, 1) = -0.9;
   d.at(2, 1, 1) = 0.1;
   d.at(1, 2, 1) = 0.1;
   const MeshSoup m3 = surface_nets(d, 0.0, {}, &r2);
   const SnSurfaceCheck c3 = sn_check_surface(m3);
-  CHECK(c3.balanced);
-  CHECK(c3.components == 1);
   CHECK(r2.doubled_links == 1);
-  CHECK(!c3.closed_manifold);
+  CHECK_MESSAGE(c3.closed_manifold, c3.problem);
+  CHECK(c3.components == 1);
+  CHECK(c3.euler == 2);
+  CHECK(m3.positions.size() == r2.vertices);
 }
 
-TEST_CASE("sampling: surface nets on random fields stay closed, and two-manifold without doubled links") {
+TEST_CASE("sampling: surface nets on random fields are closed two-manifolds, doubled links included") {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::size_t with_doubled = 0, manifold = 0;
-  for (int trial = 0; trial < 40; ++trial) {
+  std::size_t with_doubled = 0, without = 0;
+  for (int trial = 0; trial < 60; ++trial) {
     CAPTURE(trial);
     GridSpec spec;
     spec.dims = {4 + trial % 4, 5, 3 + trial % 3};
+    if (trial >= 40) spec.dims = {12, 11, 10};  // many tubes and sheets meeting
     spec.spacing = 0.5;
     ScalarGrid g;
     g.spec = spec;
@@ -282,18 +285,13 @@ TEST_CASE("sampling: surface nets on random fields stay closed, and two-manifold
     const MeshSoup m = surface_nets(g, 0.0, {}, &rep);
     const SnSurfaceCheck chk = sn_check_surface(m);
     CHECK(chk.balanced);
-    if (rep.doubled_links == 0) {
-      CHECK_MESSAGE(chk.closed_manifold, chk.problem);
-      ++manifold;
-    } else {
-      ++with_doubled;
-    }
+    CHECK_MESSAGE(chk.closed_manifold, chk.problem);
+    ++(rep.doubled_links == 0 ? without : with_doubled);
     const PatchComplex pc = PatchComplex::from_soup(m);
     CHECK_NOTHROW(pc.validate());
   }
-  CHECK(manifold > 0);
   CHECK(with_doubled > 0);  // random fields have tubes thinner than a cell
-  MESSAGE("random fields with doubled links: " << with_doubled);
+  MESSAGE("random fields with doubled links: " << with_doubled << ", without: " << without);
 }
 
 TEST_CASE("sampling: surface nets with an exact inside function puts crossings on the surface") {
@@ -376,9 +374,9 @@ TEST_CASE("sampling: surface nets multi-label keeps the three-material junction 
   }
 }
 
-TEST_CASE("sampling: surface nets multi-label on random label grids closes every material without doubled links") {
+TEST_CASE("sampling: surface nets multi-label on random label grids closes every material") {
   std::mt19937 rng(11);
-  int without_doubled = 0;
+  int with_doubled = 0;
   for (int trial = 0; trial < 30; ++trial) {
     CAPTURE(trial);
     LabelGrid g;
@@ -393,17 +391,15 @@ TEST_CASE("sampling: surface nets multi-label on random label grids closes every
     SurfaceNetsReport rep;
     const MeshSoup m = surface_nets_multi_label(g, {}, &rep);
     const MaterialClosure c = material_closure(m);
-    if (rep.doubled_links == 0) {
-      ++without_doubled;
-      for (std::size_t i = 0; i < c.materials.size(); ++i) {
-        INFO("material " << c.materials[i]);
-        CHECK(c.bad_edges[i] == 0);
-      }
+    with_doubled += rep.doubled_links > 0 ? 1 : 0;
+    for (std::size_t i = 0; i < c.materials.size(); ++i) {
+      INFO("material " << c.materials[i]);
+      CHECK(c.bad_edges[i] == 0);
     }
     const PatchComplex pc = PatchComplex::from_soup(m);
     CHECK_NOTHROW(pc.validate());
   }
-  CHECK(without_doubled > 0);
+  CHECK(with_doubled > 0);
 }
 
 TEST_CASE("sampling: surface nets rejects bad input with a clear message") {
