@@ -310,7 +310,7 @@ TEST_CASE("sampling: surface nets with an exact inside function puts crossings o
   CHECK(std::abs(signed_volume(m) - exact) < 0.03 * exact);
 }
 
-TEST_CASE("sampling: surface nets multi-label keeps the three-material junction and MC's patch names") {
+TEST_CASE("sampling: surface nets multi-label keeps the three-material junction and the marching-cubes patch names") {
   const double r = 0.31;
   const ImplicitScene s = pin_block(r);
   const Bounds b = scene_bounds(s);
