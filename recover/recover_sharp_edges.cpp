@@ -317,7 +317,8 @@ class Recoverer {
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const auto& e : regions.sharp_region_edges) state_.add_sharp_edge(e[0], e[1]);
     report_.held_near_boundary = hold_near_boundary(complex_, boundary_hold_rings(options_), state_.sharp_point);
-    hold_isolated_face_corners(complex_, state_.sharp_point);  // recover/isolated_face_hold.h
+    report_.held_isolated_corners =
+        hold_isolated_face_corners(complex_, state_.sharp_point);  // recover/isolated_face_hold.h
     report_.sharp_points = regions.num_sharp_points();
     report_.sharp_region_edges = regions.sharp_region_edges.size();
     for (const auto& faces : regions.sharp_region_face)
@@ -551,7 +552,7 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
   r.input_faces = static_cast<std::size_t>(complex.num_faces());
   r.input_sharp_edges = count_sharp_edges(complex, options.recognition.cos_theta);
   r.input_topology = input_topology;
-  r.sharp_points = r.sharp_region_edges = r.sharp_region_faces = r.held_near_boundary = 0;
+  r.sharp_points = r.sharp_region_edges = r.sharp_region_faces = r.held_near_boundary = r.held_isolated_corners = 0;
   r.seconds = RecoverTimings{};
   r.noisy = false;
   r.sharp_point.assign(static_cast<std::size_t>(joined.points_size()), 0);
@@ -561,6 +562,7 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
     r.sharp_region_edges += q.sharp_region_edges;
     r.sharp_region_faces += q.sharp_region_faces;
     r.held_near_boundary += q.held_near_boundary;
+    r.held_isolated_corners += q.held_isolated_corners;
     r.noisy = r.noisy || q.noisy;
     r.scale_groups.push_back({q.mean_edge, q.input_faces, q.output_faces, q.sharp_points, q.output_sharp_edges,
                               q.slivers.collapsed + q.final_slivers.collapsed, q.noisy, q.post_filtered});

@@ -169,6 +169,9 @@ struct RecoverReport {
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;
   std::size_t held_near_boundary = 0;  ///< sharp points held by boundary_hold_rings
+  /// Sharp points held because they are corners of an isolated triangle (no neighbour in
+  /// its own patch, recover/isolated_face_hold.h); counted after the boundary hold.
+  std::size_t held_isolated_corners = 0;
   GeometryRecoveringReport geometry;
   LaplacianRelaxationReport relaxation;
   std::vector<RecoverRoundReport> rounds;

@@ -86,6 +86,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
                       {"held_near_boundary", r.held_near_boundary},
+                      {"held_isolated_corners", r.held_isolated_corners},
                       {"unmarked_by_area", r.recognition.unmarked_by_area},
                       {"unmarked_by_plain_check", r.recognition.unmarked_by_plain_check},
                       {"degenerate_faces", r.recognition.degenerate_faces}};
@@ -273,7 +274,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                 << report.output_faces << ", " << model.complex.num_patches() << " patch"
                 << (model.complex.num_patches() == 1 ? "" : "es") << ", topology "
                 << (report.topology_unchanged ? "unchanged" : "CHANGED")
-                << (report.post_filtered ? ", post-filtered (noisy input)" : "") << ", "
+                << (report.post_filtered ? ", post-filtered (noisy input)" : "");
+      if (report.held_near_boundary + report.held_isolated_corners > 0)
+        std::cout << ", sharp vertices held: " << report.held_near_boundary << " next to a boundary, "
+                  << report.held_isolated_corners << " on isolated triangles";
+      std::cout << ", "
                 << report.seconds.total << " s\n";
     }
     if (!report.topology_unchanged) throw whet::app::ExitCode{1};
