@@ -70,7 +70,11 @@ const std::map<std::string, Section>& option_table() {
                     {"side_lock_full", number(0.0)},
                     {"side_lock_free", number(0.0)},
                     {"side_lock_cone_deg", number(0.0, 90.0, true)},
-                    {"keel_collapse_rel", number()}};
+                    {"keel_collapse_rel", number()},
+                    {"edge_ring_passes", integer(-1e9)},
+                    {"edge_ring_curved_full", number(0.0)},
+                    {"edge_ring_curved_free", number(0.0)},
+                    {"edge_ring_cone_deg", number(0.0, 180.0, true)}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

@@ -69,6 +69,14 @@ void check_options(const RecoverOptions& o) {
   lock.side_lock_free = o.side_lock_free;
   lock.side_lock_cone_deg = o.side_lock_cone_deg;
   check_side_lock(lock, "RecoverOptions");
+  if (!(o.edge_ring_curved_full >= 0.0 && o.edge_ring_curved_free > o.edge_ring_curved_full) ||
+      !std::isfinite(o.edge_ring_curved_free))
+    throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
+                       "free, got " + std::to_string(o.edge_ring_curved_full) + " and " +
+                       std::to_string(o.edge_ring_curved_free));
+  if (!(o.edge_ring_cone_deg > 0.0 && o.edge_ring_cone_deg <= 180.0))
+    throw InvalidInput("RecoverOptions.edge_ring_cone_deg must be in (0, 180], got " +
+                       std::to_string(o.edge_ring_cone_deg));
   if (!std::isfinite(o.keel_collapse_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_rel must be finite (negative = automatic, 0 = off)");
   if (!(o.noise_threshold_deg >= 0.0))
@@ -76,6 +84,10 @@ void check_options(const RecoverOptions& o) {
 }
 
 }  // namespace
+
+int edge_ring_passes(const RecoverOptions& o) {
+  return o.edge_ring_passes < 0 ? o.final_sharpen_passes : o.edge_ring_passes;
+}
 
 double keel_collapse_rel(const RecoverOptions& o) {
   return o.keel_collapse_rel < 0.0 ? o.alpha * o.sigma_c_rel : o.keel_collapse_rel;
@@ -172,7 +184,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 10.0 + options_.rounds * 3.0;
+    total_steps_ = 11.0 + options_.rounds * 3.0;
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -191,6 +203,7 @@ class Recoverer {
       report_.seconds.sharpen += seconds_since(t0);
       checkpoint("final VertexSharpen");
     }
+    edge_ring(field);
     keel_collapse();
     if (options_.final_cleanup) cleanup();
     final_slivers();
@@ -391,6 +404,29 @@ class Recoverer {
     report_.seconds.compaction += seconds_since(t0);
     checkpoint("EdgeCollapse (round " + std::to_string(r + 1) + ")");
     report_.rounds.push_back(rr);
+  }
+
+  // The keel points beside a recovered edge whose input surface bends at the filter's
+  // scale go onto their own side's units (recover/edge_ring_sharpen.h).
+  void edge_ring(const HermiteCollection& field) {
+    // Not on noisy input: the noise bends every point's surface beyond the curvature
+    // limit, so the rule cannot tell a blend there, and the non-sharp region of a noisy
+    // input moves only by the post-filter (Sec. 4.3), which moves all of it anyway.
+    const int passes = edge_ring_passes(options_);
+    if (passes <= 0 || report_.noisy) return;
+    const auto t0 = Clock::now();
+    EdgeRingSharpenOptions e;
+    e.params = report_.params;
+    e.passes = passes;
+    e.bisection_steps = options_.bisection_steps;
+    e.min_area = min_area_;
+    e.cos_theta = options_.recognition.cos_theta;
+    e.curved_full = options_.edge_ring_curved_full;
+    e.curved_free = options_.edge_ring_curved_free;
+    e.cone_deg = options_.edge_ring_cone_deg;
+    report_.edge_ring = sharpen_edge_ring(complex_, field, state_, input_units_, e);
+    report_.seconds.sharpen += seconds_since(t0);
+    checkpoint("edge-ring sharpening");
   }
 
   // The short edges between the recovered edges and the points beside them go (the

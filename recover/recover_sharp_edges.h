@@ -14,6 +14,7 @@
 #include "kernel/patch_complex.h"
 #include "recover/edge_collapse.h"
 #include "recover/edge_collapse_keel.h"
+#include "recover/edge_ring_sharpen.h"
 #include "recover/geometry_recovering.h"
 #include "recover/laplacian_relaxation.h"
 #include "recover/mesh_slicing.h"
@@ -117,6 +118,18 @@ struct RecoverOptions {
   /// limit alpha * sigma_c_rel (0.6 ||e||): the strip beside an edge keeps no edge that
   /// EdgeCollapse would have removed inside the sharp region; 0 = off.
   double keel_collapse_rel = -1.0;
+  /// Edge-ring sharpening after the final VertexSharpen, before the keel-sliver collapse
+  /// (ours, issue 7; recover/edge_ring_sharpen.h): the keel points beside a recovered
+  /// edge whose input surface bends by more than edge_ring_curved_full radians across
+  /// 2 sigma_c (a full step above edge_ring_curved_free; the side lock's limits) are
+  /// moved by Eq. 4 against the units of their own side (within edge_ring_cone_deg of
+  /// their input normal). Passes: negative (the default) = final_sharpen_passes; 0 = off.
+  /// Skipped on noisy input (noise bends every surface beyond the limit; the non-sharp
+  /// region there moves only by the post-filter).
+  int edge_ring_passes = -1;
+  double edge_ring_curved_full = 0.25;
+  double edge_ring_curved_free = 0.5;
+  double edge_ring_cone_deg = 30.0;
   /// Keep recognition's plain-mollification check (RecognitionOptions::plain_check_passes)
   /// on noisy input. Off by default: measured at 64^3 on the bundled models, the check
   /// lifts clean recovery (mean f1 0.976 -> 0.983; the cylinder 0.949 -> 1.000, its
@@ -164,7 +177,8 @@ struct RecoverReport {
   BilateralParams params;  ///< absolute sigma_c, sigma_s of Sec. 4
   SliverCleanupReport slivers;        ///< before recognition
   SliverCleanupReport final_slivers;  ///< after the last operator
-  KeelCollapseReport keel_collapse;   ///< after the final VertexSharpen
+  EdgeRingSharpenReport edge_ring;    ///< after the final VertexSharpen
+  KeelCollapseReport keel_collapse;   ///< after the edge-ring sharpening
   UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;
@@ -214,6 +228,10 @@ RecoverReport recover_sharp_edges(PatchComplex& complex, const RecoverOptions& o
 /// kAutomaticBoundaryHold ceil(2 * sigma_c_rel), the rings that VertexSharpen's support
 /// of 2 sigma_c spans.
 int boundary_hold_rings(const RecoverOptions& options);
+
+/// The edge-ring sharpening passes recover_sharp_edges() makes: options.edge_ring_passes,
+/// or final_sharpen_passes when that is negative (automatic).
+int edge_ring_passes(const RecoverOptions& options);
 
 /// The keel-sliver collapse limit x ||e|| that recover_sharp_edges() uses:
 /// options.keel_collapse_rel, or alpha * sigma_c_rel when that is negative (automatic).

@@ -63,6 +63,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
       {"keel_collapse_rel", whet::keel_collapse_rel(o)},
+      {"edge_ring_passes", whet::edge_ring_passes(o)},
+      {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
+      {"edge_ring_cone_deg", o.edge_ring_cone_deg},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
@@ -77,6 +80,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                              {"refused_topology", r.final_slivers.refused_topology},
                              {"refused_flip", r.final_slivers.refused_flip},
                              {"refused_intersection", r.final_slivers.refused_intersection}}}};
+  j["edge_ring"] = {{"candidates", r.edge_ring.candidates}, {"curved", r.edge_ring.curved},
+                    {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
+                    {"blocked", r.edge_ring.blocked}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
@@ -195,6 +201,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After the final VertexSharpen, collapse edges no longer than this x mean edge "
                   "from a recovered sharp edge to an inner point beside it into the edge point "
                   "(default: alpha x sigma_c = 0.6; 0 = off)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--edge-ring-passes", o.edge_ring_passes,
+                  "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points "
+                  "beside a recovered edge whose input surface bends (default: the final VertexSharpen's "
+                  "count, 2; 0 = off)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "

@@ -1,0 +1,133 @@
+#include "recover/edge_ring_sharpen.h"
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <string>
+
+#include "kernel/errors.h"
+#include "kernel/faces_around.h"
+#include "kernel/measures.h"
+#include "recover/edge_collapse_keel.h"
+
+namespace whet {
+
+namespace {
+
+void check_options(const EdgeRingSharpenOptions& o) {
+  check_bilateral_params(o.params);
+  auto fail = [](const std::string& what) { throw InvalidInput("sharpen_edge_ring: " + what); };
+  if (o.passes < 0) fail("passes must be >= 0, got " + std::to_string(o.passes));
+  if (o.bisection_steps < 0) fail("bisection_steps must be >= 0, got " + std::to_string(o.bisection_steps));
+  if (!(o.min_area >= 0.0) || !std::isfinite(o.min_area)) fail("min_area must be >= 0");
+  if (!(o.curved_full >= 0.0) || !(o.curved_free > o.curved_full) || !std::isfinite(o.curved_free))
+    fail("curved_full and curved_free must satisfy 0 <= full < free, got " + std::to_string(o.curved_full) +
+         " and " + std::to_string(o.curved_free));
+  if (!(o.cone_deg > 0.0 && o.cone_deg <= 180.0))
+    fail("cone_deg must be in (0, 180], got " + std::to_string(o.cone_deg));
+}
+
+}  // namespace
+
+double edge_ring_curvature_weight(const HermiteCollection& input_units, const Vec3& v, const Vec3& n,
+                                  std::span<const PatchId> patches, const EdgeRingSharpenOptions& options) {
+  const double cone = std::cos(options.cone_deg * std::numbers::pi / 180.0);
+  std::vector<std::int32_t> near;
+  input_units.gather_indices(v, options.params.sigma_c, patches, near);
+  const std::span<const HermiteUnit> units = input_units.units();
+  double num = 0.0, den = 0.0;
+  for (const std::int32_t i : near) {
+    const HermiteUnit& u = units[static_cast<std::size_t>(i)];
+    if (!(u.area > 0.0)) continue;
+    const double c = n.dot(u.normal);
+    if (c < cone) continue;
+    const double d = (u.center - v).norm();
+    num += u.area * std::atan2(n.cross(u.normal).norm(), c) * d;
+    den += u.area * d * d;
+  }
+  if (!(den > 0.0)) return 0.0;
+  const double turn = num / den * 2.0 * options.params.sigma_c;  // radians across 2 sigma_c
+  if (turn <= options.curved_full) return 0.0;
+  if (turn >= options.curved_free) return 1.0;
+  return (turn - options.curved_full) / (options.curved_free - options.curved_full);
+}
+
+EdgeRingSharpenReport sharpen_edge_ring(PatchComplex& complex, const HermiteCollection& field,
+                                        const MeshRecoveringState& state,
+                                        const HermiteCollection& input_units,
+                                        const EdgeRingSharpenOptions& options) {
+  check_options(options);
+  EdgeRingSharpenReport rep;
+  const std::size_t n_points = static_cast<std::size_t>(complex.points_size());
+  // Points of a recovered sharp edge (between two sharp points), judged once: nothing
+  // below moves a sharp point.
+  std::vector<char> edge_point(n_points, 0);
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (complex.kind(p) == PointKind::Unused || !state.is_sharp_point(p)) continue;
+    for (const PointId r : complex.point_neighbours(p))
+      if (state.is_sharp_point(r) && is_recovered_sharp_edge(complex, p, r, options.cos_theta)) {
+        edge_point[static_cast<std::size_t>(p)] = 1;
+        break;
+      }
+  }
+  struct Mover {
+    PointId point;
+    Vec3 normal;    // input normal (area-weighted input normals of its faces)
+    double weight;  // curvature weight
+    std::vector<PatchId> patches;
+  };
+  std::vector<Mover> movers;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (complex.kind(p) != PointKind::Inner || state.is_sharp_point(p)) continue;
+    bool beside = false;
+    Vec3 sum = Vec3::Zero();
+    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
+      int on_edge = 0;
+      for (const PointId r : t) on_edge += r != p && edge_point[static_cast<std::size_t>(r)];
+      beside = beside || on_edge == 2;
+      const Vec3 n = state.input_normal_of(f);
+      sum += n * triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    });
+    if (!beside) continue;
+    ++rep.candidates;
+    if (!(sum.norm() > 0.0)) continue;
+    const Vec3 n = sum.normalized();
+    std::vector<PatchId> patches = support_patches(complex, p);
+    const double w = edge_ring_curvature_weight(input_units, complex.position(p), n, patches, options);
+    if (!(w > 0.0)) continue;
+    movers.push_back(Mover{p, n, w, std::move(patches)});
+  }
+  rep.curved = movers.size();
+  const double radius = 2.0 * options.params.sigma_c;
+  const double cone = std::cos(options.cone_deg * std::numbers::pi / 180.0);
+  const std::span<const HermiteUnit> units = field.units();
+  std::vector<std::int32_t> near;
+  std::vector<HermiteUnit> own;
+  for (int pass = 0; pass < options.passes; ++pass) {
+    for (const Mover& m : movers) {
+      const Vec3 v = complex.position(m.point);
+      near.clear();
+      field.gather_indices(v, radius, m.patches, near);
+      own.clear();
+      for (const std::int32_t i : near) {
+        const HermiteUnit& u = units[static_cast<std::size_t>(i)];
+        if (u.normal.dot(m.normal) >= cone) own.push_back(u);
+      }
+      if (own.empty()) continue;
+      const Vec3 predicted = bilateral_predict(v, own, options.params);
+      if (!predicted.allFinite() || predicted == v) continue;
+      const Vec3 target = v + m.weight * (predicted - v);
+      const Vec3 x = flip_safe_position(complex, state, m.point, target, options.min_area, options.bisection_steps);
+      if (x == target)
+        ++rep.moves;
+      else if (x == v)
+        ++rep.blocked;
+      else
+        ++rep.clamped;
+      complex.set_position(m.point, x);
+    }
+  }
+  return rep;
+}
+
+}  // namespace whet
