@@ -18,6 +18,7 @@ void check_options(const EdgeRingSharpenOptions& o) {
   check_bilateral_params(o.params);
   auto fail = [](const std::string& what) { throw InvalidInput("sharpen_edge_ring: " + what); };
   if (o.passes < 0) fail("passes must be >= 0, got " + std::to_string(o.passes));
+  if (o.rings < 1) fail("rings must be >= 1, got " + std::to_string(o.rings));
   if (o.bisection_steps < 0) fail("bisection_steps must be >= 0, got " + std::to_string(o.bisection_steps));
   if (!(o.min_area >= 0.0) || !std::isfinite(o.min_area)) fail("min_area must be >= 0");
   if (!(o.curved_full >= 0.0) || !(o.curved_free > o.curved_full) || !std::isfinite(o.curved_free))
@@ -76,19 +77,38 @@ EdgeRingSharpenReport sharpen_edge_ring(PatchComplex& complex, const HermiteColl
     double weight;  // curvature weight
     std::vector<PatchId> patches;
   };
-  std::vector<Mover> movers;
+  // The keel points a move may reach: inner, not sharp.
+  auto keel = [&](PointId p) { return complex.kind(p) == PointKind::Inner && !state.is_sharp_point(p); };
+  // Ring 1: the apex of a triangle whose other two corners are edge points; ring k: a
+  // keel point next to ring k - 1.
+  std::vector<char> ring(n_points, 0);
   for (PointId p = 0; p < complex.points_size(); ++p) {
-    if (complex.kind(p) != PointKind::Inner || state.is_sharp_point(p)) continue;
+    if (!keel(p)) continue;
     bool beside = false;
-    Vec3 sum = Vec3::Zero();
-    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
       int on_edge = 0;
       for (const PointId r : t) on_edge += r != p && edge_point[static_cast<std::size_t>(r)];
       beside = beside || on_edge == 2;
+    });
+    ring[static_cast<std::size_t>(p)] = beside;
+  }
+  for (int k = 1; k < options.rings; ++k) {
+    std::vector<char> next = ring;
+    for (PointId p = 0; p < complex.points_size(); ++p) {
+      if (!keel(p) || ring[static_cast<std::size_t>(p)]) continue;
+      for (const PointId r : complex.point_neighbours(p))
+        if (ring[static_cast<std::size_t>(r)]) next[static_cast<std::size_t>(p)] = 1;
+    }
+    ring.swap(next);
+  }
+  std::vector<Mover> movers;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (!ring[static_cast<std::size_t>(p)]) continue;
+    Vec3 sum = Vec3::Zero();
+    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
       const Vec3 n = state.input_normal_of(f);
       sum += n * triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
     });
-    if (!beside) continue;
     ++rep.candidates;
     if (!(sum.norm() > 0.0)) continue;
     const Vec3 n = sum.normalized();

@@ -18,7 +18,8 @@
 // - an inner point (one patch, not on an open boundary) that is not a sharp point and
 //   is the apex of a triangle whose other two corners are points of a recovered sharp
 //   edge (edge_collapse_keel.h is_recovered_sharp_edge between two sharp points): it
-//   lies between a recovered edge and the keel;
+//   lies between a recovered edge and the keel; and, up to `rings` rings, the keel points
+//   next to those (the blend's band is about two edges wide);
 // - whose input surface bends: the one-sided curvature of the input triangles within
 //   sigma_c (normals within `cone_deg` of the point's input normal; the side lock's
 //   measure, geometry_recovering.h) turns by more than `curved_full` radians across the
@@ -46,6 +47,10 @@ namespace whet {
 struct EdgeRingSharpenOptions {
   BilateralParams params{};  ///< sigma_c, sigma_s of Sec. 4 (support 2 sigma_c)
   int passes = 2;            ///< Gauss-Seidel passes (the final VertexSharpen's count)
+  /// Rings of keel points beside the edge (>= 1): ring 1 by the apex rule, ring k the keel
+  /// points next to ring k - 1. 2: the band rounded sampling bends inwards by more than
+  /// 0.1 ||e|| is about two edges wide beside the sharp region (docs/recover.md).
+  int rings = 2;
   int bisection_steps = 12;  ///< halvings of the flip-preventing binary search
   double min_area = 0.0;     ///< smallest area a moved triangle may keep (model units^2)
   double cos_theta = 0.75;   ///< a recovered sharp edge: dihedral cosine below this
@@ -60,7 +65,7 @@ struct EdgeRingSharpenOptions {
 
 /// What sharpen_edge_ring() did.
 struct EdgeRingSharpenReport {
-  std::size_t candidates = 0;  ///< keel points beside a recovered edge (apex rule)
+  std::size_t candidates = 0;  ///< keel points in the rings beside a recovered edge
   std::size_t curved = 0;      ///< of those, with a curvature weight > 0 (the movers)
   std::size_t moves = 0, clamped = 0, blocked = 0;  ///< summed over passes, as VertexSharpen's
 };

@@ -74,6 +74,8 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
                        "free, got " + std::to_string(o.edge_ring_curved_full) + " and " +
                        std::to_string(o.edge_ring_curved_free));
+  if (o.edge_ring_rings < 1)
+    throw InvalidInput("RecoverOptions.edge_ring_rings must be >= 1, got " + std::to_string(o.edge_ring_rings));
   if (!(o.edge_ring_cone_deg > 0.0 && o.edge_ring_cone_deg <= 180.0))
     throw InvalidInput("RecoverOptions.edge_ring_cone_deg must be in (0, 180], got " +
                        std::to_string(o.edge_ring_cone_deg));
@@ -418,6 +420,7 @@ class Recoverer {
     EdgeRingSharpenOptions e;
     e.params = report_.params;
     e.passes = passes;
+    e.rings = options_.edge_ring_rings;
     e.bisection_steps = options_.bisection_steps;
     e.min_area = min_area_;
     e.cos_theta = options_.recognition.cos_theta;

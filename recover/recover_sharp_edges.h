@@ -127,6 +127,7 @@ struct RecoverOptions {
   /// Skipped on noisy input (noise bends every surface beyond the limit; the non-sharp
   /// region there moves only by the post-filter).
   int edge_ring_passes = -1;
+  int edge_ring_rings = 2;  ///< rings of keel points beside the edge (EdgeRingSharpenOptions::rings)
   double edge_ring_curved_full = 0.25;
   double edge_ring_curved_free = 0.5;
   double edge_ring_cone_deg = 30.0;

@@ -100,6 +100,18 @@ TEST_CASE("recover: edge-ring sharpening puts a bent keel point beside a recover
     if (k != static_cast<std::size_t>(at(4, 2))) CHECK((r.after[k] - r.before[k]).norm() < 1e-9);  // on their planes
 }
 
+TEST_CASE("recover: edge-ring sharpening takes the rings of keel points beside the edge") {
+  // Ring 1: the inner apexes (4, 1..3) of the triangles on the edge's column 3; ring 2
+  // adds their inner keel neighbours (5, 1..3). Sharp and boundary points never count.
+  EdgeRingSharpenOptions o = strip_options();
+  o.rings = 1;
+  CHECK(run_strip(Vec3(2.7, 2.0, -1.0), o).report.candidates == 3);
+  o.rings = 2;
+  CHECK(run_strip(Vec3(2.7, 2.0, -1.0), o).report.candidates == 6);
+  o.rings = 0;
+  CHECK_THROWS_AS(run_strip(Vec3(2.7, 2.0, -1.0), o), InvalidInput);
+}
+
 TEST_CASE("recover: edge-ring sharpening leaves a keel point on a flat side alone") {
   // (4, 2) moved within the vertical face: the input is flat there, the keel stays the input.
   const StripRun r = run_strip(Vec3(3.0, 2.3, -1.2));

@@ -63,7 +63,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
       {"keel_collapse_rel", whet::keel_collapse_rel(o)},
-      {"edge_ring_passes", whet::edge_ring_passes(o)},
+      {"edge_ring_passes", whet::edge_ring_passes(o)}, {"edge_ring_rings", o.edge_ring_rings},
       {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
@@ -207,6 +207,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "beside a recovered edge whose input surface bends (default: the final VertexSharpen's "
                   "count, 2; 0 = off)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--edge-ring-rings", o.edge_ring_rings,
+                  "Rings of keel points beside a recovered edge that the edge-ring sharpening may move "
+                  "(default 2)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
                   "paper's plain min)")
