@@ -69,6 +69,16 @@ void check_options(const RecoverOptions& o) {
   lock.side_lock_free = o.side_lock_free;
   lock.side_lock_cone_deg = o.side_lock_cone_deg;
   check_side_lock(lock, "RecoverOptions");
+  if (!(o.edge_ring_curved_full >= 0.0 && o.edge_ring_curved_free > o.edge_ring_curved_full) ||
+      !std::isfinite(o.edge_ring_curved_free))
+    throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
+                       "free, got " + std::to_string(o.edge_ring_curved_full) + " and " +
+                       std::to_string(o.edge_ring_curved_free));
+  if (o.edge_ring_rings < 1)
+    throw InvalidInput("RecoverOptions.edge_ring_rings must be >= 1, got " + std::to_string(o.edge_ring_rings));
+  if (!(o.edge_ring_cone_deg > 0.0 && o.edge_ring_cone_deg <= 180.0))
+    throw InvalidInput("RecoverOptions.edge_ring_cone_deg must be in (0, 180], got " +
+                       std::to_string(o.edge_ring_cone_deg));
   if (!std::isfinite(o.keel_collapse_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_rel must be finite (negative = automatic, 0 = off)");
   if (!(o.noise_threshold_deg >= 0.0))
@@ -76,6 +86,10 @@ void check_options(const RecoverOptions& o) {
 }
 
 }  // namespace
+
+int edge_ring_passes(const RecoverOptions& o) {
+  return o.edge_ring_passes < 0 ? o.final_sharpen_passes : o.edge_ring_passes;
+}
 
 double keel_collapse_rel(const RecoverOptions& o) {
   return o.keel_collapse_rel < 0.0 ? o.alpha * o.sigma_c_rel : o.keel_collapse_rel;
@@ -172,7 +186,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 10.0 + options_.rounds * 3.0;
+    total_steps_ = 11.0 + options_.rounds * 3.0;
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -191,6 +205,7 @@ class Recoverer {
       report_.seconds.sharpen += seconds_since(t0);
       checkpoint("final VertexSharpen");
     }
+    edge_ring(field);
     keel_collapse();
     if (options_.final_cleanup) cleanup();
     final_slivers();
@@ -317,7 +332,8 @@ class Recoverer {
     state_.sharp_point.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const auto& e : regions.sharp_region_edges) state_.add_sharp_edge(e[0], e[1]);
     report_.held_near_boundary = hold_near_boundary(complex_, boundary_hold_rings(options_), state_.sharp_point);
-    hold_isolated_face_corners(complex_, state_.sharp_point);  // recover/isolated_face_hold.h
+    report_.held_isolated_corners =
+        hold_isolated_face_corners(complex_, state_.sharp_point);  // recover/isolated_face_hold.h
     report_.sharp_points = regions.num_sharp_points();
     report_.sharp_region_edges = regions.sharp_region_edges.size();
     for (const auto& faces : regions.sharp_region_face)
@@ -390,6 +406,30 @@ class Recoverer {
     report_.seconds.compaction += seconds_since(t0);
     checkpoint("EdgeCollapse (round " + std::to_string(r + 1) + ")");
     report_.rounds.push_back(rr);
+  }
+
+  // The keel points beside a recovered edge whose input surface bends at the filter's
+  // scale go onto their own side's units (recover/edge_ring_sharpen.h).
+  void edge_ring(const HermiteCollection& field) {
+    // Not on noisy input: the noise bends every point's surface beyond the curvature
+    // limit, so the rule cannot tell a blend there, and the non-sharp region of a noisy
+    // input moves only by the post-filter (Sec. 4.3), which moves all of it anyway.
+    const int passes = edge_ring_passes(options_);
+    if (passes <= 0 || report_.noisy) return;
+    const auto t0 = Clock::now();
+    EdgeRingSharpenOptions e;
+    e.params = report_.params;
+    e.passes = passes;
+    e.rings = options_.edge_ring_rings;
+    e.bisection_steps = options_.bisection_steps;
+    e.min_area = min_area_;
+    e.cos_theta = options_.recognition.cos_theta;
+    e.curved_full = options_.edge_ring_curved_full;
+    e.curved_free = options_.edge_ring_curved_free;
+    e.cone_deg = options_.edge_ring_cone_deg;
+    report_.edge_ring = sharpen_edge_ring(complex_, field, state_, input_units_, e);
+    report_.seconds.sharpen += seconds_since(t0);
+    checkpoint("edge-ring sharpening");
   }
 
   // The short edges between the recovered edges and the points beside them go (the
@@ -551,7 +591,7 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
   r.input_faces = static_cast<std::size_t>(complex.num_faces());
   r.input_sharp_edges = count_sharp_edges(complex, options.recognition.cos_theta);
   r.input_topology = input_topology;
-  r.sharp_points = r.sharp_region_edges = r.sharp_region_faces = r.held_near_boundary = 0;
+  r.sharp_points = r.sharp_region_edges = r.sharp_region_faces = r.held_near_boundary = r.held_isolated_corners = 0;
   r.seconds = RecoverTimings{};
   r.noisy = false;
   r.sharp_point.assign(static_cast<std::size_t>(joined.points_size()), 0);
@@ -561,6 +601,7 @@ RecoverReport recover_scale_groups(PatchComplex& complex, const RecoverOptions& 
     r.sharp_region_edges += q.sharp_region_edges;
     r.sharp_region_faces += q.sharp_region_faces;
     r.held_near_boundary += q.held_near_boundary;
+    r.held_isolated_corners += q.held_isolated_corners;
     r.noisy = r.noisy || q.noisy;
     r.scale_groups.push_back({q.mean_edge, q.input_faces, q.output_faces, q.sharp_points, q.output_sharp_edges,
                               q.slivers.collapsed + q.final_slivers.collapsed, q.noisy, q.post_filtered});

@@ -63,6 +63,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
       {"keel_collapse_rel", whet::keel_collapse_rel(o)},
+      {"edge_ring_passes", whet::edge_ring_passes(o)}, {"edge_ring_rings", o.edge_ring_rings},
+      {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
+      {"edge_ring_cone_deg", o.edge_ring_cone_deg},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
@@ -77,6 +80,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                              {"refused_topology", r.final_slivers.refused_topology},
                              {"refused_flip", r.final_slivers.refused_flip},
                              {"refused_intersection", r.final_slivers.refused_intersection}}}};
+  j["edge_ring"] = {{"candidates", r.edge_ring.candidates}, {"curved", r.edge_ring.curved},
+                    {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
+                    {"blocked", r.edge_ring.blocked}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
@@ -86,6 +92,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
                       {"held_near_boundary", r.held_near_boundary},
+                      {"held_isolated_corners", r.held_isolated_corners},
                       {"unmarked_by_area", r.recognition.unmarked_by_area},
                       {"unmarked_by_plain_check", r.recognition.unmarked_by_plain_check},
                       {"degenerate_faces", r.recognition.degenerate_faces}};
@@ -195,6 +202,15 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "from a recovered sharp edge to an inner point beside it into the edge point "
                   "(default: alpha x sigma_c = 0.6; 0 = off)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--edge-ring-passes", o.edge_ring_passes,
+                  "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points "
+                  "beside a recovered edge whose input surface bends (default: the final VertexSharpen's "
+                  "count, 2; 0 = off)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--edge-ring-rings", o.edge_ring_rings,
+                  "Rings of keel points beside a recovered edge that the edge-ring sharpening may move "
+                  "(default 2)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
                   "paper's plain min)")
@@ -273,7 +289,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                 << report.output_faces << ", " << model.complex.num_patches() << " patch"
                 << (model.complex.num_patches() == 1 ? "" : "es") << ", topology "
                 << (report.topology_unchanged ? "unchanged" : "CHANGED")
-                << (report.post_filtered ? ", post-filtered (noisy input)" : "") << ", "
+                << (report.post_filtered ? ", post-filtered (noisy input)" : "");
+      if (report.held_near_boundary + report.held_isolated_corners > 0)
+        std::cout << ", sharp vertices held: " << report.held_near_boundary << " next to a boundary, "
+                  << report.held_isolated_corners << " on isolated triangles";
+      std::cout << ", "
                 << report.seconds.total << " s\n";
     }
     if (!report.topology_unchanged) throw whet::app::ExitCode{1};
