@@ -186,7 +186,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 11.0 + options_.rounds * 3.0;
+    total_steps_ = 13.0 + options_.rounds * 3.0;
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -209,6 +209,7 @@ class Recoverer {
     keel_collapse();
     if (options_.final_cleanup) cleanup();
     final_slivers();
+    if (options_.final_cleanup) needles_after_slivers();
     untangle();
     post_filter();
     const auto t0 = Clock::now();
@@ -270,6 +271,31 @@ class Recoverer {
     compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("final sliver clean-up");
+  }
+
+  // The final sliver clean-up removes degenerate triangles (zero-length edges between two
+  // sharp points, not sharp-region edges) that made EdgeCollapse refuse a needle beside
+  // them: their normal is arbitrary, so the flip guard fails on them, and coincident
+  // points break the link condition. EdgeCollapse gets the needles once more; the slivers
+  // its collapses can leave go as before.
+  void needles_after_slivers() {
+    if (report_.final_slivers.collapsed == 0) return;
+    auto t0 = Clock::now();
+    EdgeCollapseOptions c;
+    c.max_length = options_.alpha * report_.params.sigma_c;
+    c.min_area = min_area_;
+    report_.needle_collapse = collapse_short_edges(complex_, state_, c);
+    compact();
+    report_.seconds.collapse += seconds_since(t0);
+    checkpoint("EdgeCollapse after the sliver clean-up");
+    if (report_.needle_collapse.collapsed == 0) return;
+    t0 = Clock::now();
+    const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
+    report_.needle_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge, &state_);
+    carry_references(report_.needle_slivers.splits);
+    compact();
+    report_.seconds.slivers += seconds_since(t0);
+    checkpoint("sliver clean-up after EdgeCollapse");
   }
 
   // Garbage collection keeping the shared state and the reference positions aligned

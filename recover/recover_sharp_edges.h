@@ -65,7 +65,13 @@ struct RecoverOptions {
   /// pass (0 = always the full count).
   double sharpen_converged_rel = 1e-3;
   /// MeshSlicing + EdgeCollapse once more after the final VertexSharpen (not in the
-  /// paper: removes the caps the last sharpening made, which would stay as slivers).
+  /// paper: removes the caps the last sharpening made, which would stay as slivers);
+  /// and, when the final sliver clean-up collapsed something, EdgeCollapse once more
+  /// after it (then the sliver clean-up again if that collapsed something): a
+  /// degenerate triangle beside a needle (a zero-length edge between two sharp points,
+  /// which is not a sharp-region edge) has an arbitrary normal, so EdgeCollapse's flip
+  /// guard or the link condition refuses the needle's short edge until the sliver
+  /// clean-up has removed it (docs/recover.md, Decisions).
   bool final_cleanup = true;
   double alpha = 0.4;             ///< EdgeCollapse length limit alpha * sigma_c
   double cap_min_angle_deg = 150.0;  ///< MeshSlicing: a cap has an angle above this
@@ -192,6 +198,10 @@ struct RecoverReport {
   std::vector<RecoverRoundReport> rounds;
   VertexSharpenReport final_sharpen;
   RecoverRoundReport cleanup;  ///< the final MeshSlicing / EdgeCollapse (sharpen unused)
+  /// EdgeCollapse after the final sliver clean-up (RecoverOptions::final_cleanup), and
+  /// the sliver clean-up after that when it collapsed something.
+  EdgeCollapseReport needle_collapse;
+  SliverCleanupReport needle_slivers;
   double noise_deg = 0.0;       ///< the median dihedral angle of the input (degrees)
   bool noisy = false;           ///< noise_deg > RecoverOptions::noise_threshold_deg
   bool post_filtered = false;
