@@ -17,6 +17,7 @@
 #include "kernel/marching_cubes.h"
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
+#include "tests/soup_surface_check.h"
 
 using namespace whet;
 
@@ -34,75 +35,6 @@ ScalarGrid sample(const GridSpec& spec, const Field& f) {
   return g;
 }
 
-// Combinatorial check of a closed oriented two-manifold soup, independent of the kernel:
-// every directed edge once with its opposite once, every vertex link a single cycle.
-struct SurfaceCheck {
-  bool closed_manifold = true;
-  int euler = 0;
-  int components = 0;
-  std::string problem;
-};
-
-SurfaceCheck check_surface(const MeshSoup& s) {
-  SurfaceCheck r;
-  std::map<std::pair<int, int>, int> directed;
-  std::vector<std::vector<std::pair<int, int>>> link(s.positions.size());
-  std::set<int> used;
-  for (const Tri& t : s.triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      r.closed_manifold = false;
-      r.problem = "repeated vertex in a triangle";
-    }
-    for (int c = 0; c < 3; ++c) {
-      const int a = t[std::size_t(c)], b = t[std::size_t((c + 1) % 3)], o = t[std::size_t((c + 2) % 3)];
-      ++directed[{a, b}];
-      link[std::size_t(o)].push_back({a, b});
-      used.insert(a);
-    }
-  }
-  std::size_t undirected = 0;
-  for (const auto& [e, n] : directed) {
-    if (n != 1 || directed.count({e.second, e.first}) == 0 || directed.at({e.second, e.first}) != 1) {
-      r.closed_manifold = false;
-      r.problem = "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " not matched";
-    }
-    if (e.first < e.second) ++undirected;
-  }
-  for (int v : used) {
-    // The link edges a->b must form one cycle.
-    std::map<int, int> next;
-    for (auto [a, b] : link[std::size_t(v)]) next[a] = b;
-    if (next.size() != link[std::size_t(v)].size()) {
-      r.closed_manifold = false;
-      r.problem = "vertex " + std::to_string(v) + " link not simple";
-      continue;
-    }
-    int steps = 0, x = next.begin()->first;
-    do {
-      auto it = next.find(x);
-      if (it == next.end()) break;
-      x = it->second;
-      ++steps;
-    } while (x != next.begin()->first && steps <= int(next.size()));
-    if (steps != int(next.size())) {
-      r.closed_manifold = false;
-      r.problem = "vertex " + std::to_string(v) + " is not a single disk";
-    }
-  }
-  r.euler = int(used.size()) - int(undirected) + int(s.triangles.size());
-  // Components by union-find over triangle vertices.
-  std::vector<int> parent(s.positions.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
-  std::function<int(int)> find = [&](int x) { return parent[std::size_t(x)] == x ? x : parent[std::size_t(x)] = find(parent[std::size_t(x)]); };
-  for (const Tri& t : s.triangles) {
-    parent[std::size_t(find(t[0]))] = find(t[1]);
-    parent[std::size_t(find(t[1]))] = find(t[2]);
-  }
-  std::set<int> roots;
-  for (int v : used) roots.insert(find(v));
-  r.components = int(roots.size());
-  return r;
-}
 
 double sd_sphere(const Vec3& p, const Vec3& c, double r) { return (p - c).norm() - r; }
 double sd_box(const Vec3& p, const Vec3& c, const Eigen::Matrix3d& R, const Vec3& half) {
@@ -131,7 +63,7 @@ TEST_CASE("sampling: marching cubes of a sphere is a closed oriented sphere near
   const ScalarGrid g = sample(spec, [&](const Vec3& p) { return sd_sphere(p, c, r); });
   MarchingCubesReport rep;
   const MeshSoup m = marching_cubes(g, 0.0, {}, &rep);
-  const SurfaceCheck chk = check_surface(m);
+  const test::SurfaceCheck chk = test::check_surface(m);
   CHECK_MESSAGE(chk.closed_manifold, chk.problem);
   CHECK(chk.euler == 2);
   CHECK(chk.components == 1);
@@ -195,7 +127,7 @@ TEST_CASE("sampling: marching cubes on random scenes of spheres, boxes and tori"
     const GridSpec spec = grid_for_bounds(Vec3::Zero(), Vec3(2 * slot, 2 * slot, slot), res);
     const ScalarGrid g = sample(spec, scene_field);
     const MeshSoup m = marching_cubes(g, 0.0);
-    const SurfaceCheck chk = check_surface(m);
+    const test::SurfaceCheck chk = test::check_surface(m);
     INFO("scene " << scene << " res " << res << " h " << h << " kinds " << kinds);
     CHECK_MESSAGE(chk.closed_manifold, chk.problem);
     CHECK(chk.euler == expected_chi);
@@ -228,7 +160,7 @@ TEST_CASE("sampling: marching cubes of random noise fields stays closed and two-
     MarchingCubesReport rep;
     const MeshSoup m = marching_cubes(g, 0.0, {}, &rep);
     ambiguous += rep.ambiguous_faces;
-    const SurfaceCheck chk = check_surface(m);
+    const test::SurfaceCheck chk = test::check_surface(m);
     INFO("trial " << trial);
     CHECK_MESSAGE(chk.closed_manifold, chk.problem);
     CHECK(chk.euler % 2 == 0);
@@ -252,7 +184,7 @@ TEST_CASE("sampling: marching cubes closes fields that are inside at the grid bo
   g.spec = spec;
   g.values.assign(spec.num_nodes(), -1.0);  // everything inside
   const MeshSoup closed = marching_cubes(g, 0.0);
-  const SurfaceCheck chk = check_surface(closed);
+  const test::SurfaceCheck chk = test::check_surface(closed);
   CHECK_MESSAGE(chk.closed_manifold, chk.problem);
   CHECK(chk.euler == 2);
   const Vec3 size = spec.max_corner() - spec.origin;

@@ -21,6 +21,7 @@
 #include "kernel/multi_material.h"
 #include "kernel/patch_complex.h"
 #include "kernel/surface_nets.h"
+#include "tests/soup_surface_check.h"
 
 using namespace whet;
 
@@ -38,79 +39,6 @@ ScalarGrid sample_field(const GridSpec& spec, const Field& f) {
   return g;
 }
 
-// Combinatorial check of a closed oriented two-manifold soup, independent of the kernel:
-// every directed edge once with its opposite once, every vertex link a single cycle.
-struct SnSurfaceCheck {
-  bool closed_manifold = true;
-  bool balanced = true;  // every directed edge used as often as its opposite
-  int euler = 0;
-  int components = 0;
-  std::string problem;
-};
-
-SnSurfaceCheck sn_check_surface(const MeshSoup& s) {
-  SnSurfaceCheck r;
-  std::map<std::pair<int, int>, int> directed;
-  std::vector<std::vector<std::pair<int, int>>> link(s.positions.size());
-  std::set<int> used;
-  for (const Tri& t : s.triangles) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-      r.closed_manifold = false;
-      r.problem = "repeated vertex in a triangle";
-    }
-    for (int c = 0; c < 3; ++c) {
-      const int a = t[std::size_t(c)], b = t[std::size_t((c + 1) % 3)], o = t[std::size_t((c + 2) % 3)];
-      ++directed[{a, b}];
-      link[std::size_t(o)].push_back({a, b});
-      used.insert(a);
-    }
-  }
-  std::size_t undirected = 0;
-  for (const auto& [e, n] : directed) {
-    const auto it = directed.find({e.second, e.first});
-    const int back = it == directed.end() ? 0 : it->second;
-    if (n != back) r.balanced = false;
-    if (n != 1 || back != 1) {
-      r.closed_manifold = false;
-      r.problem = "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " not matched";
-    }
-    if (e.first < e.second || it == directed.end()) ++undirected;
-  }
-  for (int v : used) {
-    std::map<int, int> next;
-    for (auto [a, b] : link[std::size_t(v)]) next[a] = b;
-    if (next.size() != link[std::size_t(v)].size()) {
-      r.closed_manifold = false;
-      r.problem = "vertex " + std::to_string(v) + " link not simple";
-      continue;
-    }
-    int steps = 0, x = next.begin()->first;
-    do {
-      auto it = next.find(x);
-      if (it == next.end()) break;
-      x = it->second;
-      ++steps;
-    } while (x != next.begin()->first && steps <= int(next.size()));
-    if (steps != int(next.size())) {
-      r.closed_manifold = false;
-      r.problem = "vertex " + std::to_string(v) + " is not a single disk";
-    }
-  }
-  r.euler = int(used.size()) - int(undirected) + int(s.triangles.size());
-  std::vector<int> parent(s.positions.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
-  std::function<int(int)> find = [&](int x) {
-    return parent[std::size_t(x)] == x ? x : parent[std::size_t(x)] = find(parent[std::size_t(x)]);
-  };
-  for (const Tri& t : s.triangles) {
-    parent[std::size_t(find(t[0]))] = find(t[1]);
-    parent[std::size_t(find(t[1]))] = find(t[2]);
-  }
-  std::set<int> roots;
-  for (int v : used) roots.insert(find(v));
-  r.components = int(roots.size());
-  return r;
-}
 
 double sd_sphere(const Vec3& p, const Vec3& c, double r) { return (p - c).norm() - r; }
 double sd_box(const Vec3& p, const Vec3& c, const Eigen::Matrix3d& R, const Vec3& half) {
@@ -171,7 +99,7 @@ TEST_CASE("sampling: surface nets of a sphere, a box and a torus are closed outw
       const ScalarGrid g = sample_field(spec, s.f);
       SurfaceNetsReport rep;
       const MeshSoup m = surface_nets(g, 0.0, {}, &rep);
-      const SnSurfaceCheck chk = sn_check_surface(m);
+      const test::SurfaceCheck chk = test::check_surface(m);
       CHECK_MESSAGE(chk.closed_manifold, chk.problem);
       CHECK(chk.euler == s.euler);
       CHECK(chk.components == 1);
@@ -230,7 +158,7 @@ TEST_CASE("sampling: surface nets puts two sheets in one cell on two vertices") 
       }
   SurfaceNetsReport rep;
   const MeshSoup m = surface_nets(g, 0.0, {}, &rep);
-  const SnSurfaceCheck chk = sn_check_surface(m);
+  const test::SurfaceCheck chk = test::check_surface(m);
   CHECK_MESSAGE(chk.closed_manifold, chk.problem);
   CHECK(chk.components == 2);
   CHECK(chk.euler == 4);
@@ -246,7 +174,7 @@ TEST_CASE("sampling: surface nets puts two sheets in one cell on two vertices") 
   d.at(2, 2, 1) = -0.2;  // same face z = 1 of cell (1,1,0) and (1,1,1), on its diagonal
   SurfaceNetsReport r2;
   const MeshSoup m2 = surface_nets(d, 0.0, {}, &r2);
-  const SnSurfaceCheck c2 = sn_check_surface(m2);
+  const test::SurfaceCheck c2 = test::check_surface(m2);
   CHECK_MESSAGE(c2.closed_manifold, c2.problem);
   CHECK(c2.components == 2);
   CHECK(r2.split_cells > 0);
@@ -259,7 +187,7 @@ TEST_CASE("sampling: surface nets puts two sheets in one cell on two vertices") 
   d.at(2, 1, 1) = 0.1;
   d.at(1, 2, 1) = 0.1;
   const MeshSoup m3 = surface_nets(d, 0.0, {}, &r2);
-  const SnSurfaceCheck c3 = sn_check_surface(m3);
+  const test::SurfaceCheck c3 = test::check_surface(m3);
   CHECK(r2.doubled_links == 1);
   CHECK_MESSAGE(c3.closed_manifold, c3.problem);
   CHECK(c3.components == 1);
@@ -283,7 +211,7 @@ TEST_CASE("sampling: surface nets on random fields are closed two-manifolds, dou
     for (auto& v : g.values) v = trial % 5 == 0 ? std::round(u(rng)) : u(rng);  // exact iso values too
     SurfaceNetsReport rep;
     const MeshSoup m = surface_nets(g, 0.0, {}, &rep);
-    const SnSurfaceCheck chk = sn_check_surface(m);
+    const test::SurfaceCheck chk = test::check_surface(m);
     CHECK(chk.balanced);
     CHECK_MESSAGE(chk.closed_manifold, chk.problem);
     ++(rep.doubled_links == 0 ? without : with_doubled);
@@ -304,7 +232,7 @@ TEST_CASE("sampling: surface nets with an exact inside function puts crossings o
   opt.inside_function = [&](const Vec3& p) { return sd_sphere(p, c, 0.9) < 0.0; };
   opt.patch = PatchInfo{"outside|ball", "outside", "ball"};
   const MeshSoup m = surface_nets(g, 0.0, opt);
-  CHECK(sn_check_surface(m).closed_manifold);
+  CHECK(test::check_surface(m).closed_manifold);
   CHECK(m.patches[0].name == "outside|ball");
   const double exact = 4.0 / 3.0 * std::numbers::pi * 0.9 * 0.9 * 0.9;
   CHECK(std::abs(signed_volume(m) - exact) < 0.03 * exact);
