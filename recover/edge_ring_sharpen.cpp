@@ -9,6 +9,7 @@
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
 #include "recover/edge_collapse_keel.h"
+#include "recover/geometry_recovering.h"
 
 namespace whet {
 
@@ -33,21 +34,9 @@ void check_options(const EdgeRingSharpenOptions& o) {
 double edge_ring_curvature_weight(const HermiteCollection& input_units, const Vec3& v, const Vec3& n,
                                   std::span<const PatchId> patches, const EdgeRingSharpenOptions& options) {
   const double cone = std::cos(options.cone_deg * std::numbers::pi / 180.0);
-  std::vector<std::int32_t> near;
-  input_units.gather_indices(v, options.params.sigma_c, patches, near);
-  const std::span<const HermiteUnit> units = input_units.units();
-  double num = 0.0, den = 0.0;
-  for (const std::int32_t i : near) {
-    const HermiteUnit& u = units[static_cast<std::size_t>(i)];
-    if (!(u.area > 0.0)) continue;
-    const double c = n.dot(u.normal);
-    if (c < cone) continue;
-    const double d = (u.center - v).norm();
-    num += u.area * std::atan2(n.cross(u.normal).norm(), c) * d;
-    den += u.area * d * d;
-  }
-  if (!(den > 0.0)) return 0.0;
-  const double turn = num / den * 2.0 * options.params.sigma_c;  // radians across 2 sigma_c
+  const double kappa = one_sided_curvature(input_units, v, n, options.params.sigma_c, patches, cone);
+  if (kappa < 0.0) return 0.0;
+  const double turn = kappa * 2.0 * options.params.sigma_c;  // radians across 2 sigma_c
   if (turn <= options.curved_full) return 0.0;
   if (turn >= options.curved_free) return 1.0;
   return (turn - options.curved_full) / (options.curved_free - options.curved_full);

@@ -56,8 +56,6 @@ std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const ch
   const double k_free = options.side_lock_free / (2.0 * params.sigma_c);
   const double cone = std::cos(options.side_lock_cone_deg * std::numbers::pi / 180.0);
   const HermiteCollection faces(encode_hermite_units(complex), params.sigma_c);
-  const std::span<const HermiteUnit> units = faces.units();
-  std::vector<std::int32_t> near;
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!move[static_cast<std::size_t>(p)] || complex.kind(p) != PointKind::Inner) continue;
     Vec3 sum = Vec3::Zero();
@@ -68,20 +66,8 @@ std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const ch
     if (!(len > 0.0)) continue;
     const Vec3 n = sum / len;
     const Vec3& v = complex.position(p);
-    near.clear();
-    faces.gather_indices(v, params.sigma_c, complex.patches_around(p), near);
-    double num = 0.0, den = 0.0;
-    for (const std::int32_t i : near) {
-      const HermiteUnit& u = units[static_cast<std::size_t>(i)];
-      if (!(u.area > 0.0)) continue;
-      const double c = n.dot(u.normal);
-      if (c < cone) continue;
-      const double d = (u.center - v).norm();
-      num += u.area * std::atan2(n.cross(u.normal).norm(), c) * d;
-      den += u.area * d * d;
-    }
-    if (!(den > 0.0)) continue;
-    const double kappa = num / den;
+    const double kappa = one_sided_curvature(faces, v, n, params.sigma_c, complex.patches_around(p), cone);
+    if (kappa < 0.0) continue;
     const double w = kappa <= k_full ? 1.0
                      : kappa >= k_free ? 0.0
                                        : (k_free - kappa) / (k_free - k_full);
@@ -91,6 +77,24 @@ std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const ch
 }
 
 }  // namespace
+
+double one_sided_curvature(const HermiteCollection& units, const Vec3& v, const Vec3& n, double radius,
+                           std::span<const PatchId> patches, double cone_cos) {
+  std::vector<std::int32_t> near;
+  units.gather_indices(v, radius, patches, near);
+  const std::span<const HermiteUnit> all = units.units();
+  double num = 0.0, den = 0.0;
+  for (const std::int32_t i : near) {
+    const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+    if (!(u.area > 0.0)) continue;
+    const double c = n.dot(u.normal);
+    if (c < cone_cos) continue;
+    const double d = (u.center - v).norm();
+    num += u.area * std::atan2(n.cross(u.normal).norm(), c) * d;
+    den += u.area * d * d;
+  }
+  return den > 0.0 ? num / den : -1.0;
+}
 
 HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> sharp_point,
                                    const BilateralParams& params,

@@ -48,6 +48,16 @@ struct GeometryRecoveringReport {
 /// a lock, 0 < side_lock_cone_deg <= 90.
 void check_side_lock(const GeometryRecoveringOptions& options, const std::string& owner);
 
+/// One-sided curvature at v (radians per model unit): the area- and distance-weighted
+/// turn of the unit normals within `radius` of v (units of `patches`, sorted; empty = all)
+/// whose normal is within the angle of cosine `cone_cos` of n (unit), relative to n,
+/// i.e. sum area * angle(n, normal) * d / sum area * d^2 with d the distance from v to the
+/// unit's centre. The side lock's and the edge-ring sharpening's measure of how much the
+/// surface on the point's own side bends at the filter's scale. Returns a negative value
+/// when no unit qualifies.
+double one_sided_curvature(const HermiteCollection& units, const Vec3& v, const Vec3& n, double radius,
+                           std::span<const PatchId> patches, double cone_cos);
+
 /// Sec. 4.1: filters the sharp points (`sharp_point[p] != 0`, except points on an open
 /// patch boundary, which never move) `options.passes` times, encodes every triangle as a
 /// Hermite data unit of its patch, and restores every position: the complex's positions
