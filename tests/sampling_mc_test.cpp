@@ -17,35 +17,18 @@
 #include "kernel/marching_cubes.h"
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
+#include "tests/sampled_fields.h"
 #include "tests/soup_surface_check.h"
 
 using namespace whet;
 
 namespace {
 
-using Field = std::function<double(const Vec3&)>;
-
-ScalarGrid sample(const GridSpec& spec, const Field& f) {
-  ScalarGrid g;
-  g.spec = spec;
-  g.values.resize(spec.num_nodes());
-  for (int k = 0; k < spec.dims[2]; ++k)
-    for (int j = 0; j < spec.dims[1]; ++j)
-      for (int i = 0; i < spec.dims[0]; ++i) g.at(i, j, k) = f(spec.node(i, j, k));
-  return g;
-}
-
-
-double sd_sphere(const Vec3& p, const Vec3& c, double r) { return (p - c).norm() - r; }
-double sd_box(const Vec3& p, const Vec3& c, const Eigen::Matrix3d& R, const Vec3& half) {
-  const Vec3 q = (R.transpose() * (p - c)).cwiseAbs() - half;
-  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-}
-double sd_torus(const Vec3& p, const Vec3& c, const Eigen::Matrix3d& R, double big, double small) {
-  const Vec3 q = R.transpose() * (p - c);
-  const double xy = std::hypot(q.x(), q.y()) - big;
-  return std::hypot(xy, q.z()) - small;
-}
+using test::Field;
+using test::sd_box;
+using test::sd_sphere;
+using test::sd_torus;
+using test::sample_field;
 
 Eigen::Matrix3d random_rotation(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -60,7 +43,7 @@ TEST_CASE("sampling: marching cubes of a sphere is a closed oriented sphere near
   const Vec3 c(0.1, -0.2, 0.3);
   const double r = 1.0;
   const GridSpec spec = grid_for_bounds(c - Vec3::Constant(r), c + Vec3::Constant(r), 24);
-  const ScalarGrid g = sample(spec, [&](const Vec3& p) { return sd_sphere(p, c, r); });
+  const ScalarGrid g = sample_field(spec, [&](const Vec3& p) { return sd_sphere(p, c, r); });
   MarchingCubesReport rep;
   const MeshSoup m = marching_cubes(g, 0.0, {}, &rep);
   const test::SurfaceCheck chk = test::check_surface(m);
@@ -125,7 +108,7 @@ TEST_CASE("sampling: marching cubes on random scenes of spheres, boxes and tori"
       return d;
     };
     const GridSpec spec = grid_for_bounds(Vec3::Zero(), Vec3(2 * slot, 2 * slot, slot), res);
-    const ScalarGrid g = sample(spec, scene_field);
+    const ScalarGrid g = sample_field(spec, scene_field);
     const MeshSoup m = marching_cubes(g, 0.0);
     const test::SurfaceCheck chk = test::check_surface(m);
     INFO("scene " << scene << " res " << res << " h " << h << " kinds " << kinds);
@@ -196,7 +179,7 @@ TEST_CASE("sampling: marching cubes closes fields that are inside at the grid bo
 
 TEST_CASE("sampling: marching cubes follows the iso-value and the unwelded option") {
   const GridSpec spec = grid_for_bounds(Vec3::Constant(-1), Vec3::Constant(1), 16);
-  const ScalarGrid g = sample(spec, [](const Vec3& p) { return p.norm(); });
+  const ScalarGrid g = sample_field(spec, [](const Vec3& p) { return p.norm(); });
   const MeshSoup m = marching_cubes(g, 0.7);
   for (const Vec3& p : m.positions) CHECK(std::abs(p.norm() - 0.7) < spec.spacing);
   MarchingCubesOptions raw;

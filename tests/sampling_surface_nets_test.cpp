@@ -21,35 +21,18 @@
 #include "kernel/multi_material.h"
 #include "kernel/patch_complex.h"
 #include "kernel/surface_nets.h"
+#include "tests/sampled_fields.h"
 #include "tests/soup_surface_check.h"
 
 using namespace whet;
 
 namespace {
 
-using Field = std::function<double(const Vec3&)>;
-
-ScalarGrid sample_field(const GridSpec& spec, const Field& f) {
-  ScalarGrid g;
-  g.spec = spec;
-  g.values.resize(spec.num_nodes());
-  for (int k = 0; k < spec.dims[2]; ++k)
-    for (int j = 0; j < spec.dims[1]; ++j)
-      for (int i = 0; i < spec.dims[0]; ++i) g.at(i, j, k) = f(spec.node(i, j, k));
-  return g;
-}
-
-
-double sd_sphere(const Vec3& p, const Vec3& c, double r) { return (p - c).norm() - r; }
-double sd_box(const Vec3& p, const Vec3& c, const Eigen::Matrix3d& R, const Vec3& half) {
-  const Vec3 q = (R.transpose() * (p - c)).cwiseAbs() - half;
-  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-}
-double sd_torus(const Vec3& p, const Vec3& c, const Eigen::Matrix3d& R, double big, double small) {
-  const Vec3 q = R.transpose() * (p - c);
-  const double xy = std::hypot(q.x(), q.y()) - big;
-  return std::hypot(xy, q.z()) - small;
-}
+using test::Field;
+using test::sample_field;
+using test::sd_box;
+using test::sd_sphere;
+using test::sd_torus;
 
 // The cell (lower node) that contains p, and whether its eight corners change sign.
 bool in_crossed_cell(const ScalarGrid& g, const Vec3& p) {
