@@ -83,6 +83,12 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["edge_ring"] = {{"candidates", r.edge_ring.candidates}, {"curved", r.edge_ring.curved},
                     {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
                     {"blocked", r.edge_ring.blocked}};
+  // EdgeCollapse after the final sliver clean-up, and the clean-up of what it left.
+  j["needle_collapse"] = {{"candidates", r.needle_collapse.candidates},
+                          {"collapsed", r.needle_collapse.collapsed},
+                          {"refused_topology", r.needle_collapse.refused_topology},
+                          {"refused_flip", r.needle_collapse.refused_flip},
+                          {"slivers_collapsed", r.needle_slivers.collapsed}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
