@@ -29,6 +29,14 @@ bool is_recovered_sharp_edge(const PatchComplex& complex, PointId a, PointId b, 
   return normal(m.face(h)).dot(normal(m.face(PatchMesh::opposite(h)))) < cos_theta;
 }
 
+bool on_recovered_sharp_edge(const PatchComplex& complex, const MeshRecoveringState& state, PointId p,
+                             double cos_theta) {
+  if (!state.is_sharp_point(p)) return false;
+  for (const PointId r : complex.point_neighbours(p))
+    if (state.is_sharp_point(r) && is_recovered_sharp_edge(complex, p, r, cos_theta)) return true;
+  return false;
+}
+
 KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
                                          const KeelCollapseOptions& options) {
   if (!(options.cell > 0.0) || !std::isfinite(options.cell) || !(options.max_length >= 0.0) ||
@@ -39,12 +47,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   KeelCollapseReport rep;
   // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
   // held parts of the model, e.g. next to an open boundary, keep their input edges).
-  auto on_edge = [&](PointId p) {
-    if (!state.is_sharp_point(p)) return false;
-    for (const PointId r : complex.point_neighbours(p))
-      if (state.is_sharp_point(r) && is_recovered_sharp_edge(complex, p, r, options.cos_theta)) return true;
-    return false;
-  };
+  auto on_edge = [&](PointId p) { return on_recovered_sharp_edge(complex, state, p, options.cos_theta); };
   // p may go into q: an inner point (one patch, not on an open boundary) off every
   // recovered edge, next to a point q on one.
   auto removable = [&](PointId p) { return complex.kind(p) == PointKind::Inner && !on_edge(p); };

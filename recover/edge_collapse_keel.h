@@ -57,4 +57,9 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
 /// its two triangles' unit normals have a dot product below cos_theta.
 bool is_recovered_sharp_edge(const PatchComplex& complex, PointId a, PointId b, double cos_theta);
 
+/// True when p is a sharp point of `state` on a recovered sharp edge: one of its edges to
+/// another sharp point is_recovered_sharp_edge (judged on the current positions).
+bool on_recovered_sharp_edge(const PatchComplex& complex, const MeshRecoveringState& state, PointId p,
+                             double cos_theta);
+
 }  // namespace whet

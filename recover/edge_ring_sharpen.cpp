@@ -52,14 +52,9 @@ EdgeRingSharpenReport sharpen_edge_ring(PatchComplex& complex, const HermiteColl
   // Points of a recovered sharp edge (between two sharp points), judged once: nothing
   // below moves a sharp point.
   std::vector<char> edge_point(n_points, 0);
-  for (PointId p = 0; p < complex.points_size(); ++p) {
-    if (complex.kind(p) == PointKind::Unused || !state.is_sharp_point(p)) continue;
-    for (const PointId r : complex.point_neighbours(p))
-      if (state.is_sharp_point(r) && is_recovered_sharp_edge(complex, p, r, options.cos_theta)) {
-        edge_point[static_cast<std::size_t>(p)] = 1;
-        break;
-      }
-  }
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (complex.kind(p) != PointKind::Unused)
+      edge_point[static_cast<std::size_t>(p)] = on_recovered_sharp_edge(complex, state, p, options.cos_theta);
   struct Mover {
     PointId point;
     Vec3 normal;    // input normal (area-weighted input normals of its faces)
