@@ -73,6 +73,7 @@ const std::map<std::string, Section>& option_table() {
                     {"side_lock_free", number(0.0)},
                     {"side_lock_cone_deg", number(0.0, 90.0, true)},
                     {"keel_collapse_rel", number()},
+                    {"keel_collapse_bent_rel", number(0.0)},
                     {"edge_ring_passes", integer(-1e9)},
                     {"edge_ring_rings", integer(1)},
                     {"edge_ring_curved_full", number(0.0)},

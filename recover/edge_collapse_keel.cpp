@@ -40,7 +40,8 @@ bool on_recovered_sharp_edge(const PatchComplex& complex, const MeshRecoveringSt
 KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
                                          const KeelCollapseOptions& options) {
   if (!(options.cell > 0.0) || !std::isfinite(options.cell) || !(options.max_length >= 0.0) ||
-      !std::isfinite(options.max_length) || !(options.min_area >= 0.0) || !std::isfinite(options.min_area))
+      !std::isfinite(options.max_length) || !(options.min_area >= 0.0) || !std::isfinite(options.min_area) ||
+      !(options.bent_max_length >= 0.0) || !std::isfinite(options.bent_max_length))
     throw InvalidInput("collapse_keel_slivers: cell must be > 0 and max_length, min_area >= 0 (got " +
                        std::to_string(options.cell) + ", " + std::to_string(options.max_length) + ", " +
                        std::to_string(options.min_area) + ")");
@@ -52,6 +53,18 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   // recovered edge, next to a point q on one.
   auto removable = [&](PointId p) { return complex.kind(p) == PointKind::Inner && !on_edge(p); };
   auto length = [&](PointId a, PointId b) { return (complex.position(a) - complex.position(b)).norm(); };
+  // The limit for p -> q: the longer one where the input surface around p bends (judged
+  // once per point: positions do not change here) and q is on one patch only.
+  const double longest = std::max(options.max_length, options.bent ? options.bent_max_length : 0.0);
+  std::vector<signed char> bent_point(static_cast<std::size_t>(complex.points_size()), -1);
+  auto short_enough = [&](PointId p, PointId q, double l) {
+    if (l <= options.max_length) return true;
+    if (!(l <= longest)) return false;
+    if (complex.kind(q) != PointKind::Inner) return false;  // not into a junction (header)
+    signed char& b = bent_point[static_cast<std::size_t>(p)];
+    if (b < 0) b = options.bent(p) ? 1 : 0;
+    return b == 1;
+  };
   // Every surviving triangle around p keeps an area above min_area and does not turn over
   // (the recorded normals belong to the sharpening; the last strip beside an edge has
   // long left them, so this step judges a triangle against itself, as the sliver
@@ -69,17 +82,20 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     }
     return worst;
   };
-  auto keeps_orientation = [&](PointId p, PointId q) {
+  // `strict` (a collapse longer than max_length): the surviving triangles must also pass
+  // the sharpening's flip guard (state.keeps_orientation: recorded and input normals).
+  auto keeps_orientation = [&](PointId p, PointId q, bool strict) {
     bool ok = true;
     const Vec3& to = complex.position(q);
-    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
       if (!ok || t[0] == q || t[1] == q || t[2] == q) return;
       const Vec3& a = complex.position(t[0]);
       const Vec3& b = complex.position(t[1]);
       const Vec3& c = complex.position(t[2]);
       const Vec3 before = triangle_cross(a, b, c);
       const Vec3 after = triangle_cross(t[0] == p ? to : a, t[1] == p ? to : b, t[2] == p ? to : c);
-      if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0)) {
+      if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0) ||
+          (strict && !state.keeps_orientation(f, after, before))) {
         ok = false;
         return;
       }
@@ -96,7 +112,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   for (PointId q = 0; q < complex.points_size(); ++q) {
     if (complex.kind(q) == PointKind::Unused || !on_edge(q)) continue;
     for (const PointId p : complex.point_neighbours(q))
-      if (length(p, q) <= options.max_length && removable(p)) heap.emplace(length(p, q), p, q);
+      if (short_enough(p, q, length(p, q)) && removable(p)) heap.emplace(length(p, q), p, q);
   }
   rep.candidates = heap.size();
   if (heap.empty()) return rep;
@@ -112,7 +128,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       ++rep.refused_topology;
       continue;
     }
-    if (!keeps_orientation(p, q)) {
+    if (!keeps_orientation(p, q, l > options.max_length)) {
       ++rep.refused_flip;
       continue;
     }
@@ -128,8 +144,9 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     complex.collapse(p, q, complex.position(q));
     guard.after_collapse(complex, q);
     ++rep.collapsed;
+    if (l > options.max_length) ++rep.bent;
     for (const PointId r : complex.point_neighbours(q))
-      if (length(r, q) <= options.max_length && removable(r)) heap.emplace(length(r, q), r, q);
+      if (short_enough(r, q, length(r, q)) && removable(r)) heap.emplace(length(r, q), r, q);
   }
   return rep;
 }

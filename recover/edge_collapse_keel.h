@@ -8,6 +8,7 @@
 // an edge of the recovered edge, i.e. of the other side's face, and a tilt of a fraction
 // of a degree turns it past 90 degrees from that face (docs/recover.md, "Known limits").
 #include <cstddef>
+#include <functional>
 #include <span>
 
 #include "kernel/patch_complex.h"
@@ -24,6 +25,19 @@ struct KeelCollapseOptions {
   /// A collapse may not make a triangle with an angle above this (degrees) unless its
   /// three corners are sharp points, which the final MeshSlicing splits (its cap limit).
   double cap_min_angle_deg = 150.0;
+  /// A longer limit (0 = none; used only when above max_length) for an edge p -> q whose
+  /// p `bent` accepts and whose q is an inner point (one patch): where the input surface
+  /// beside the edge bends at the filter's scale, the strip between the edge and the
+  /// keel is what is left of the blend the edge replaced (docs/recover.md, Decisions).
+  /// Not into a junction point: collapsing an outer sheet's point into a junction over
+  /// that length can pass it through the interface sheet behind (mm_sandwich at 64^3: 4
+  /// new self-intersecting pairs that the untangling could not undo). Such a longer
+  /// collapse must also keep every surviving triangle within the sharpening's flip guard
+  /// (MeshRecoveringState::keeps_orientation: recorded and input normals): a triangle
+  /// reshaped over that length can otherwise turn by up to 90 degrees (rounded freeform:
+  /// 16 flipped against the truth right after the collapse, 6 at the end).
+  double bent_max_length = 0.0;
+  std::function<bool(PointId)> bent;  ///< empty: no point takes the longer limit
 };
 
 /// What collapse_keel_slivers() did.
@@ -33,12 +47,14 @@ struct KeelCollapseReport {
   std::size_t refused_topology = 0;      ///< link condition / patch rule
   std::size_t refused_flip = 0;          ///< a surviving triangle would flip or squash
   std::size_t refused_intersection = 0;  ///< a surviving triangle would pass through another
+  std::size_t bent = 0;                  ///< collapses of edges longer than max_length (bent input)
 };
 
 /// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
 /// between two sharp points of `state` that is_recovered_sharp_edge with
 /// options.cos_theta, judged live; the parts the recovery held keep their input edges)
-/// and p an inner point (one patch, not on an open boundary) on none, |p - q| <= options.max_length: p is removed
+/// and p an inner point (one patch, not on an open boundary) on none, |p - q| <= options.max_length
+/// (or <= options.bent_max_length under the rules of that field): p is removed
 /// into q, which keeps its position, when PatchComplex::is_collapse_ok(p, q) holds, no
 /// surviving triangle turns over (against its own normal before the collapse: the
 /// recorded normals of `state` belong to the sharpening and the last strip beside an

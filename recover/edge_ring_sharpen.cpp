@@ -42,6 +42,29 @@ double edge_ring_curvature_weight(const HermiteCollection& input_units, const Ve
   return (turn - options.curved_full) / (options.curved_free - options.curved_full);
 }
 
+namespace {
+
+// p's input normal: the area-weighted input normals of its faces (zero when none).
+Vec3 input_normal_at(const PatchComplex& complex, const MeshRecoveringState& state, PointId p) {
+  Vec3 sum = Vec3::Zero();
+  for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
+    const Vec3 n = state.input_normal_of(f);
+    sum += n * triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+  });
+  return sum;
+}
+
+}  // namespace
+
+double edge_ring_point_weight(const PatchComplex& complex, const MeshRecoveringState& state,
+                              const HermiteCollection& input_units, PointId p,
+                              const EdgeRingSharpenOptions& options) {
+  const Vec3 sum = input_normal_at(complex, state, p);
+  if (!(sum.norm() > 0.0)) return 0.0;
+  const std::vector<PatchId> patches = support_patches(complex, p);
+  return edge_ring_curvature_weight(input_units, complex.position(p), sum.normalized(), patches, options);
+}
+
 EdgeRingSharpenReport sharpen_edge_ring(PatchComplex& complex, const HermiteCollection& field,
                                         const MeshRecoveringState& state,
                                         const HermiteCollection& input_units,
@@ -88,11 +111,7 @@ EdgeRingSharpenReport sharpen_edge_ring(PatchComplex& complex, const HermiteColl
   std::vector<Mover> movers;
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!ring[static_cast<std::size_t>(p)]) continue;
-    Vec3 sum = Vec3::Zero();
-    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
-      const Vec3 n = state.input_normal_of(f);
-      sum += n * triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-    });
+    const Vec3 sum = input_normal_at(complex, state, p);
     ++rep.candidates;
     if (!(sum.norm() > 0.0)) continue;
     const Vec3 n = sum.normalized();

@@ -89,4 +89,11 @@ EdgeRingSharpenReport sharpen_edge_ring(PatchComplex& complex, const HermiteColl
 double edge_ring_curvature_weight(const HermiteCollection& input_units, const Vec3& v, const Vec3& n,
                                   std::span<const PatchId> patches, const EdgeRingSharpenOptions& options);
 
+/// The curvature weight of sharpen_edge_ring() for point p as it is now: its input
+/// normal (the area-weighted input normals of its faces, from `state`), its position and
+/// its patches (support_patches). 0 when its faces have no input normal.
+double edge_ring_point_weight(const PatchComplex& complex, const MeshRecoveringState& state,
+                              const HermiteCollection& input_units, PointId p,
+                              const EdgeRingSharpenOptions& options);
+
 }  // namespace whet

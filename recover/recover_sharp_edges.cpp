@@ -81,6 +81,9 @@ void check_options(const RecoverOptions& o) {
                        std::to_string(o.edge_ring_cone_deg));
   if (!std::isfinite(o.keel_collapse_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_rel must be finite (negative = automatic, 0 = off)");
+  if (!(o.keel_collapse_bent_rel >= 0.0) || !std::isfinite(o.keel_collapse_bent_rel))
+    throw InvalidInput("RecoverOptions.keel_collapse_bent_rel must be finite and >= 0 (0 = off), got " +
+                       std::to_string(o.keel_collapse_bent_rel));
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
@@ -470,6 +473,19 @@ class Recoverer {
     k.cell = report_.mean_edge;
     k.cos_theta = options_.recognition.cos_theta;
     k.cap_min_angle_deg = options_.cap_min_angle_deg;
+    // The longer limit where the input surface beside the edge bends (the edge-ring
+    // sharpening's test, the same limits); not on noisy input, whose noise bends it
+    // everywhere.
+    const double bent_rel = options_.keel_collapse_bent_rel;
+    EdgeRingSharpenOptions e;
+    e.params = report_.params;
+    e.curved_full = options_.edge_ring_curved_full;
+    e.curved_free = options_.edge_ring_curved_free;
+    e.cone_deg = options_.edge_ring_cone_deg;
+    if (bent_rel > keel_rel && !report_.noisy) {
+      k.bent_max_length = bent_rel * report_.mean_edge;
+      k.bent = [&](PointId p) { return edge_ring_point_weight(complex_, state_, input_units_, p, e) > 0.0; };
+    }
     report_.keel_collapse = collapse_keel_slivers(complex_, state_, k);
     compact();
     report_.seconds.collapse += seconds_since(t0);

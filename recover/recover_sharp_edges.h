@@ -124,6 +124,15 @@ struct RecoverOptions {
   /// limit alpha * sigma_c_rel (0.6 ||e||): the strip beside an edge keeps no edge that
   /// EdgeCollapse would have removed inside the sharp region; 0 = off.
   double keel_collapse_rel = -1.0;
+  /// The keel-sliver collapse's longer limit (x ||e||) for a point beside the edge whose
+  /// input surface bends at the filter's scale (the edge-ring sharpening's curvature
+  /// weight is above 0: what is left of a blend), collapsed into an edge point on one
+  /// patch; such a collapse must also pass the sharpening's flip guard
+  /// (recover/edge_collapse_keel.h). 2: the band that rounded sampling bends inwards
+  /// beside the sharp region is about two edges wide (the reason for edge_ring_rings =
+  /// 2; docs/recover.md). 0 (or below keel_collapse_rel) = off. Not on noisy input (the
+  /// noise bends every point's surface).
+  double keel_collapse_bent_rel = 2.0;
   /// Edge-ring sharpening after the final VertexSharpen, before the keel-sliver collapse
   /// (ours, issue 7; recover/edge_ring_sharpen.h): the keel points beside a recovered
   /// edge whose input surface bends by more than edge_ring_curved_full radians across

@@ -168,3 +168,87 @@ TEST_CASE("recover: the keel-sliver collapse makes no cap it cannot slice (freef
   CHECK(r.input->new_flipped == 0);
   CHECK(r.input->new_self_intersections == 0);
 }
+
+TEST_CASE("recover: the keel-sliver collapse's longer limit takes only points whose input bends") {
+  // The point beside the edge is 0.8 from it, beyond max_length 0.6: only the longer
+  // limit (0.9; every other point is at least 1 from an edge point) for a point `bent`
+  // accepts takes it.
+  for (const bool bent : {false, true}) {
+    PatchComplex c = PatchComplex::from_soup(folded_strip(0.8));
+    MeshRecoveringState state = strip_state();
+    KeelCollapseOptions o;
+    o.max_length = 0.6;
+    o.bent_max_length = 0.9;
+    o.cell = 1.0;
+    int asked = 0;
+    o.bent = [&](PointId p) {
+      ++asked;
+      CHECK(p == 4 * 5 + 2);  // the only point within the longer limit of an edge point
+      return bent;
+    };
+    const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+    CHECK(asked == 1);  // judged once per point
+    CHECK(r.candidates == (bent ? 1u : 0u));
+    CHECK(r.collapsed == (bent ? 1u : 0u));
+    CHECK(r.bent == (bent ? 1u : 0u));
+    CHECK((c.kind(4 * 5 + 2) == PointKind::Unused) == bent);
+    c.garbage_collection();
+    c.validate();
+  }
+  KeelCollapseOptions o;
+  o.cell = 1.0;
+  o.bent_max_length = -1.0;
+  PatchComplex c = PatchComplex::from_soup(folded_strip(0.8));
+  MeshRecoveringState state = strip_state();
+  CHECK_THROWS_AS(collapse_keel_slivers(c, state, o), InvalidInput);
+}
+
+TEST_CASE("recover: a collapse over the keel-sliver collapse's longer limit must pass the flip guard") {
+  // Recorded normals all (0, 0, 1): the vertical face's triangles (normal (1, 0, 0)) fail
+  // the sharpening's guard (min_normal_cos 0.4). A collapse within max_length is judged
+  // against the triangles themselves only and goes; the same collapse under the longer
+  // limit is refused.
+  for (const bool longer : {false, true}) {
+    PatchComplex c = PatchComplex::from_soup(folded_strip(0.8));
+    MeshRecoveringState state = strip_state();
+    state.min_normal_cos = 0.4;
+    state.recorded_normal.assign(1, std::vector<Vec3>(static_cast<std::size_t>(c.num_faces()), Vec3(0, 0, 1)));
+    KeelCollapseOptions o;
+    o.max_length = longer ? 0.6 : 0.9;
+    o.bent_max_length = longer ? 0.9 : 0.0;
+    o.bent = [](PointId) { return true; };
+    o.cell = 1.0;
+    const KeelCollapseReport r = collapse_keel_slivers(c, state, o);
+    CHECK(r.candidates == 1);
+    CHECK(r.collapsed == (longer ? 0u : 1u));
+    CHECK(r.refused_flip == (longer ? 1u : 0u));
+  }
+}
+
+TEST_CASE("recover: the longer keel-sliver limit on bent input lowers mm_stepped_shaft's normal error (rounded 64^3)") {
+  // Issue 7's nearest normal-error miss: rounded mm_stepped_shaft at 0.649x the input's
+  // with the keel-sliver collapse at alpha sigma_c only (docs/recover.md, Decisions).
+  const MeshSoup input = rounded_bundled("mm_stepped_shaft");
+  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/mm_stepped_shaft.obj");
+  QualityOptions q;
+  q.samples = 20000;
+  auto run = [&](double bent_rel, RecoverReport& rep) {
+    PatchComplex c = PatchComplex::from_soup(input);
+    RecoverOptions o;
+    o.keel_collapse_bent_rel = bent_rel;
+    rep = recover_sharp_edges(c, o);
+    return compare_quality(c.to_soup(), truth, q, &input);
+  };
+  RecoverReport with_rep, without_rep;
+  const QualityReport with = run(2.0, with_rep);
+  const QualityReport without = run(0.0, without_rep);
+  REQUIRE(with.input.has_value());
+  REQUIRE(without.input.has_value());
+  CHECK(with_rep.keel_collapse.bent > 0);
+  CHECK(without_rep.keel_collapse.bent == 0);
+  CHECK(with.normal_err_deg < without.normal_err_deg - 0.05);
+  CHECK(with.input->new_flipped == 0);
+  CHECK(with.input->new_self_intersections == 0);
+  CHECK(with_rep.topology_unchanged);
+  CHECK(with.f1 >= without.f1);
+}

@@ -54,6 +54,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "side_lock_free", r.side_lock_free);
   take(o, "side_lock_cone_deg", r.side_lock_cone_deg);
   take(o, "keel_collapse_rel", r.keel_collapse_rel);
+  take(o, "keel_collapse_bent_rel", r.keel_collapse_bent_rel);
   take(o, "edge_ring_passes", r.edge_ring_passes);
   take(o, "edge_ring_rings", r.edge_ring_rings);
   take(o, "edge_ring_curved_full", r.edge_ring_curved_full);

@@ -62,7 +62,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
-      {"keel_collapse_rel", whet::keel_collapse_rel(o)},
+      {"keel_collapse_rel", whet::keel_collapse_rel(o)}, {"keel_collapse_bent_rel", o.keel_collapse_bent_rel},
       {"edge_ring_passes", whet::edge_ring_passes(o)}, {"edge_ring_rings", o.edge_ring_rings},
       {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
@@ -93,7 +93,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
                         {"refused_flip", r.keel_collapse.refused_flip},
-                        {"refused_intersection", r.keel_collapse.refused_intersection}};
+                        {"refused_intersection", r.keel_collapse.refused_intersection},
+                        {"bent", r.keel_collapse.bent}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
@@ -207,6 +208,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After the final VertexSharpen, collapse edges no longer than this x mean edge "
                   "from a recovered sharp edge to an inner point beside it into the edge point "
                   "(default: alpha x sigma_c = 0.6; 0 = off)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--keel-collapse-bent", o.keel_collapse_bent_rel,
+                  "The keel-sliver collapse's limit x mean edge for points beside the edge whose input "
+                  "surface bends at the filter's scale, into edge points on one patch (default 2; 0 = off)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--edge-ring-passes", o.edge_ring_passes,
                   "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points "
