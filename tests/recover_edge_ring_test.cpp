@@ -157,6 +157,9 @@ TEST_CASE("recover: no new flipped triangle on the cylinder at rounded 64^3 (edg
     PatchComplex c = PatchComplex::from_soup(input);
     RecoverOptions o;
     o.edge_ring_passes = ring_passes;
+    // The keel-sliver collapse's longer limit on bent input removes these flips too
+    // (recover_keel_collapse_test.cpp): off here, so that this checks the edge-ring rule.
+    o.keel_collapse_bent_rel = 0.0;
     rep = recover_sharp_edges(c, o);
     return compare_quality(c.to_soup(), truth, q, &input);
   };
