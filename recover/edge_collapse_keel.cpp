@@ -42,9 +42,9 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   if (!(options.cell > 0.0) || !std::isfinite(options.cell) || !(options.max_length >= 0.0) ||
       !std::isfinite(options.max_length) || !(options.min_area >= 0.0) || !std::isfinite(options.min_area) ||
       !(options.bent_max_length >= 0.0) || !std::isfinite(options.bent_max_length))
-    throw InvalidInput("collapse_keel_slivers: cell must be > 0 and max_length, min_area >= 0 (got " +
+    throw InvalidInput("collapse_keel_slivers: cell must be > 0 and max_length, min_area, bent_max_length >= 0 (got " +
                        std::to_string(options.cell) + ", " + std::to_string(options.max_length) + ", " +
-                       std::to_string(options.min_area) + ")");
+                       std::to_string(options.min_area) + ", " + std::to_string(options.bent_max_length) + ")");
   KeelCollapseReport rep;
   // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
   // held parts of the model, e.g. next to an open boundary, keep their input edges).
