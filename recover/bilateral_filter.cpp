@@ -30,6 +30,20 @@ struct Accumulator {
     sum += w * (v + h * n);  // p_f(v) = v + <c(f) - v, n(f)> n(f)
     k += w;
   }
+  /// The same plane for a point whose own side has unit normal m: a plane of another
+  /// side (n.m < cone_cos) predicts the foot of v on the line where the point's tangent
+  /// plane (through v, normal m) meets it (FilterPassOptions::own_normal).
+  void add_slide(const Vec3& v, const Vec3& c, const Vec3& n, double a, const Vec3& m, double cone_cos,
+                 double share) {
+    if (!(n.dot(m) < cone_cos)) return add(v, c, n, a);  // bit for bit the paper's step
+    if (!(a > 0.0)) return;
+    const Vec3 d = c - v;
+    const double h = d.dot(n);
+    const double w = weight(d, h, a);
+    if (!(w > 0.0)) return;
+    sum += w * (v + (1.0 - share) * h * n + share * filter_step(h, n, m, cone_cos));
+    k += w;
+  }
   Vec3 result(const Vec3& v) const { return k > 0.0 ? Vec3(sum / k) : v; }
 };
 
@@ -147,6 +161,15 @@ FilterPassReport filter_pass(PatchComplex& complex, const BilateralParams& param
     throw InvalidInput("bilateral_pass: move_mask has " +
                        std::to_string(options.move_mask.size()) + " entries, the complex has " +
                        std::to_string(n) + " points");
+  if (!options.own_normal.empty() && options.own_normal.size() != n)
+    throw InvalidInput("bilateral_pass: own_normal has " + std::to_string(options.own_normal.size()) +
+                       " entries, the complex has " + std::to_string(n) + " points");
+  if (!options.slide_weight.empty() && options.slide_weight.size() != n)
+    throw InvalidInput("bilateral_pass: slide_weight has " + std::to_string(options.slide_weight.size()) +
+                       " entries, the complex has " + std::to_string(n) + " points");
+  if (!options.own_normal.empty() && !(options.slide_cone_cos > -1.0 && options.slide_cone_cos <= 1.0))
+    throw InvalidInput("bilateral_pass: slide_cone_cos must be in (-1, 1], got " +
+                       std::to_string(options.slide_cone_cos));
   std::vector<PointId> selected;
   selected.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -181,10 +204,15 @@ FilterPassReport filter_pass(PatchComplex& complex, const BilateralParams& param
       if (!patches.empty()) grid.faces_within(cc, v, radius, faces, patches);
       supported[k] = faces.empty() ? 0 : 1;
       Accumulator acc(params);
+      const Vec3 m = options.own_normal.empty() ? Vec3::Zero() : options.own_normal[static_cast<std::size_t>(p)];
+      const double share = options.slide_weight.empty() ? 1.0 : options.slide_weight[static_cast<std::size_t>(p)];
+      const bool slide = m != Vec3::Zero() && share > 0.0;
       for (const FaceRef f : faces) {
         const std::size_t q = planes.slot(f);
         if (!(planes.area[q] > 0.0)) continue;
-        acc.add(v, planes.center[q], planes.normal[q], planes.area[q]);
+        if (slide) acc.add_slide(v, planes.center[q], planes.normal[q], planes.area[q], m, options.slide_cone_cos,
+                                 share);
+        else acc.add(v, planes.center[q], planes.normal[q], planes.area[q]);
       }
       predicted[k] = acc.result(v);
     }

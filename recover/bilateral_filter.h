@@ -39,6 +39,21 @@ class BilateralWeight {
   double inv_2c2_, inv_2s2_;
 };
 
+/// The step one supporting plane (unit normal n, signed distance h = <c - v, n> of v to
+/// it) predicts for a point whose own side has unit normal m (zero: the paper's step
+/// h n, Eq. 5): for a plane of another side (n.m < cone_cos) the step to the foot of v on
+/// the line where v's tangent plane (normal m) meets the plane, h / sin(n, m) along the
+/// unit part of n normal to m; h n when n is (anti)parallel to m. See
+/// FilterPassOptions::own_normal.
+inline Vec3 filter_step(double h, const Vec3& n, const Vec3& m, double cone_cos) {
+  if (m == Vec3::Zero()) return h * n;
+  const double nm = n.dot(m);
+  if (!(nm < cone_cos)) return h * n;
+  const Vec3 t = n - nm * m;
+  const double t2 = t.squaredNorm();
+  return t2 > 1e-12 ? Vec3((h / t2) * t) : Vec3(h * n);
+}
+
 /// Throws InvalidInput unless both sigmas are finite and > 0.
 void check_bilateral_params(const BilateralParams& params);
 
@@ -71,6 +86,21 @@ struct FilterPassOptions {
   /// Worker threads; 0 = std::thread::hardware_concurrency(). The result does not depend
   /// on it (Jacobi update).
   int threads = 1;
+  /// Other-face slide (ours, geometry recovering; docs/recover.md): per PointId, the
+  /// point's own-side unit normal m at the positions the pass reads, or zero for the
+  /// paper's step. Empty = the paper's step everywhere; else exactly points_size() long
+  /// (throws InvalidInput otherwise). For a point with m != 0, a supporting plane whose
+  /// normal n makes an angle with m whose cosine is below `slide_cone_cos` (another side
+  /// of the model) predicts the foot of v on the line where the point's own tangent plane
+  /// (through v, normal m) meets that plane, v + h / sin(n, m) t, t the unit part of n
+  /// normal to m, instead of v + h n: its pull moves the point along its own side only.
+  /// The weight is the paper's (Eq. 2, 3 on h). At a right angle both predictions agree.
+  std::span<const Vec3> own_normal = {};
+  double slide_cone_cos = 1.0;  ///< in (-1, 1]; only used with own_normal
+  /// Per PointId, in [0, 1]: the share of the slide in such a plane's step (the rest is
+  /// the paper's step). Empty = 1 everywhere; else points_size() long.
+  std::span<const double> slide_weight = {};
+
 };
 
 /// What a pass did.

@@ -1,5 +1,6 @@
 #include "recover/geometry_recovering.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -34,6 +35,13 @@ void check_side_lock(const GeometryRecoveringOptions& o, const std::string& owne
   if (o.side_lock_free > 0.0 && !(o.side_lock_cone_deg > 0.0 && o.side_lock_cone_deg <= 90.0))
     throw InvalidInput(owner + ": side_lock_cone_deg must be in (0, 90], got " +
                        std::to_string(o.side_lock_cone_deg));
+  if (!(o.slide_cone_deg >= 0.0 && o.slide_cone_deg < 180.0))
+    throw InvalidInput(owner + ": slide_cone_deg must be in [0, 180) (0 = off), got " +
+                       std::to_string(o.slide_cone_deg));
+  if (o.slide_cone_deg > 0.0 &&
+      !(o.slide_keel_full_deg >= 0.0 && o.slide_keel_free_deg > o.slide_keel_full_deg && o.slide_keel_free_deg <= 180.0))
+    throw InvalidInput(owner + ": slide_keel_full_deg and slide_keel_free_deg must satisfy 0 <= full < free <= 180, got " +
+                       std::to_string(o.slide_keel_full_deg) + " and " + std::to_string(o.slide_keel_free_deg));
 }
 
 namespace {
@@ -72,6 +80,75 @@ std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const ch
                      : kappa >= k_free ? 0.0
                                        : (k_free - kappa) / (k_free - k_full);
     if (w > 0.0) out.push_back(SideLock{p, n, w});
+  }
+  return out;
+}
+
+/// The own-side normal of every filtered inner point at the current positions (the
+/// area-weighted normal of its triangles), zero elsewhere (common points, degenerate
+/// rings): FilterPassOptions::own_normal.
+void own_normals(const PatchComplex& complex, std::span<const char> move, std::vector<Vec3>& out) {
+  out.assign(static_cast<std::size_t>(complex.points_size()), Vec3::Zero());
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (!move[static_cast<std::size_t>(p)] || complex.kind(p) != PointKind::Inner) continue;
+    Vec3 sum = Vec3::Zero();
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      sum += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    });
+    const double len = sum.norm();
+    if (len > 0.0) out[static_cast<std::size_t>(p)] = sum / len;
+  }
+}
+
+/// The slide's share per point (GeometryRecoveringOptions::slide_keel_full_deg), from
+/// the input positions (the keel triangles: no corner filtered): 0 for points that do not move, common points, and points with
+/// no keel triangle within 2 sigma_c.
+std::vector<double> slide_weights(const PatchComplex& complex, std::span<const char> move,
+                                  const BilateralParams& params, const GeometryRecoveringOptions& options,
+                                  std::size_t& sliding) {
+  std::vector<double> out(static_cast<std::size_t>(complex.points_size()), 0.0);
+  sliding = 0;
+  std::vector<HermiteUnit> units;
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (FaceId f = 0; f < m.faces_size(); ++f) {
+      if (m.is_deleted_face(f)) continue;
+      const Tri t = complex.face_points(FaceRef{i, f});
+      bool fixed = true;
+      for (const PointId q : t) fixed = fixed && !move[static_cast<std::size_t>(q)];
+      if (!fixed) continue;
+      units.push_back(make_hermite_unit(complex, FaceRef{i, f}));
+    }
+  }
+  const double radius = 2.0 * params.sigma_c;
+  const HermiteCollection keel_units(std::move(units), radius);
+  const std::span<const HermiteUnit> all = keel_units.units();
+  std::vector<std::int32_t> near;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (!move[static_cast<std::size_t>(p)] || complex.kind(p) != PointKind::Inner) continue;
+    Vec3 sum = Vec3::Zero();
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      sum += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    });
+    const double len = sum.norm();
+    if (!(len > 0.0)) continue;
+    const Vec3 n = sum / len;
+    near.clear();
+    keel_units.gather_indices(complex.position(p), radius, complex.patches_around(p), near);
+    double best = -2.0;  // cosine of the smallest angle to a keel triangle's normal
+    for (const std::int32_t i : near) {
+      const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+      if (u.area > 0.0) best = std::max(best, n.dot(u.normal));
+    }
+    if (best < -1.5) continue;
+    const double alpha = std::acos(std::clamp(best, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    const double w = alpha <= options.slide_keel_full_deg ? 1.0
+                     : alpha >= options.slide_keel_free_deg
+                         ? 0.0
+                         : (options.slide_keel_free_deg - alpha) /
+                               (options.slide_keel_free_deg - options.slide_keel_full_deg);
+    out[static_cast<std::size_t>(p)] = w;
+    if (w > 0.0) ++sliding;
   }
   return out;
 }
@@ -118,7 +195,15 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
     pass.threads = options.threads;
     const std::vector<SideLock> locks = side_locks(complex, move, params, options);
     rep.locked_points = locks.size();
-    if (locks.empty()) {
+    const bool slide = options.slide_cone_deg > 0.0;
+    std::vector<Vec3> own;
+    std::vector<double> share;
+    if (slide) {
+      pass.slide_cone_cos = std::cos(options.slide_cone_deg * std::numbers::pi / 180.0);
+      share = slide_weights(complex, move, params, options, rep.sliding_points);
+      pass.slide_weight = share;
+    }
+    if (locks.empty() && !slide) {
       bilateral_passes(complex, params, options.passes, pass);
     } else {
       // Each pass: the filter moves every point (Jacobi); then a locked point gives back
@@ -131,6 +216,14 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
       for (std::size_t k = 0; k < locks.size(); ++k) patches[k] = support_patches(complex, locks[k].point);
       std::vector<double> give_back(locks.size(), 0.0);
       for (int i = 0; i < options.passes; ++i) {
+        if (slide) {
+          own_normals(complex, move, own);
+          pass.own_normal = own;
+        }
+        if (locks.empty()) {
+          bilateral_pass(complex, params, pass);
+          continue;
+        }
         const SpatialGrid grid(complex, radius);
         parallel_for(locks.size(), options.threads, [&](std::size_t b, std::size_t e) {
           std::vector<FaceRef> faces;
@@ -148,7 +241,16 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
               const double w = weight(d, h, u.area);
               if (!(w > 0.0)) continue;
               total += w;
-              if (n.dot(locks[k].normal) < cone) across += w * h * n.dot(locks[k].normal);
+              if (n.dot(locks[k].normal) < cone) {
+                // the push this plane gave along the lock's normal: the paper's step, or
+                // the slide's when the point slides (FilterPassOptions::own_normal)
+                const std::size_t q = static_cast<std::size_t>(locks[k].point);
+                if (slide && share[q] > 0.0)
+                  across += w * ((1.0 - share[q]) * h * n + share[q] * filter_step(h, n, own[q], pass.slide_cone_cos))
+                                    .dot(locks[k].normal);
+                else
+                  across += w * h * n.dot(locks[k].normal);
+              }
             }
             give_back[k] = total > 0.0 ? locks[k].weight * across / total : 0.0;
           }

@@ -32,6 +32,23 @@ struct GeometryRecoveringOptions {
   double side_lock_full = 0.0;
   double side_lock_free = 0.0;
   double side_lock_cone_deg = 30.0;
+  /// Other-face slide (ours, see docs/recover.md): in each pass, a filtered inner point
+  /// with own-side normal m (the area-weighted normal of its triangles at the pass's
+  /// positions) takes the pull of every supporting plane turned by more than
+  /// `slide_cone_deg` from m along its own tangent plane only, to the line where that
+  /// plane meets the other one (FilterPassOptions::own_normal), so the faces of another
+  /// side draw it towards the crease along its side, never off it. Common points keep the
+  /// paper's step. 0 = off (the paper's step, the default: it costs rounded sampling's
+  /// blends the runaway they need, docs/recover.md Known limits).
+  double slide_cone_deg = 0.0;
+  /// The slide acts only where the point's input surface is parallel to the keel next to
+  /// it: alpha = the smallest angle between the point's input normal and the normal of a
+  /// keel triangle (no corner filtered) with its centre within 2 sigma_c; full slide for
+  /// alpha <= slide_keel_full_deg, none for alpha >= slide_keel_free_deg (a blend between
+  /// two keel faces must still run onto their extensions), linear between. No keel
+  /// triangle in the support (a wall thinner than the support): no slide.
+  double slide_keel_full_deg = 5.0;
+  double slide_keel_free_deg = 10.0;
 };
 
 /// What geometry recovering did.
@@ -41,11 +58,13 @@ struct GeometryRecoveringReport {
   double max_displacement = 0.0;    ///< largest distance a sharp point travelled (model units)
   double mean_displacement = 0.0;   ///< over the filtered points (model units)
   std::size_t locked_points = 0;    ///< filtered points with a side lock (any weight > 0)
+  std::size_t sliding_points = 0;   ///< filtered points with an other-face slide (any weight > 0)
 };
 
 /// Throws InvalidInput (the message starts with `owner`) unless the side lock's limits
-/// satisfy 0 <= side_lock_full < side_lock_free (or side_lock_free = 0, no lock) and, with
-/// a lock, 0 < side_lock_cone_deg <= 90.
+/// satisfy 0 <= side_lock_full < side_lock_free (or side_lock_free = 0, no lock), with
+/// a lock 0 < side_lock_cone_deg <= 90, 0 <= slide_cone_deg < 180 and, with a slide,
+/// 0 <= slide_keel_full_deg < slide_keel_free_deg <= 180.
 void check_side_lock(const GeometryRecoveringOptions& options, const std::string& owner);
 
 /// One-sided curvature at v (radians per model unit): the area- and distance-weighted

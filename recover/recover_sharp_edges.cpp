@@ -68,6 +68,9 @@ void check_options(const RecoverOptions& o) {
   lock.side_lock_full = o.side_lock_full;
   lock.side_lock_free = o.side_lock_free;
   lock.side_lock_cone_deg = o.side_lock_cone_deg;
+  lock.slide_cone_deg = o.geometry_slide_cone_deg;
+  lock.slide_keel_full_deg = o.geometry_slide_keel_full_deg;
+  lock.slide_keel_free_deg = o.geometry_slide_keel_free_deg;
   check_side_lock(lock, "RecoverOptions");
   if (!(o.edge_ring_curved_full >= 0.0 && o.edge_ring_curved_free > o.edge_ring_curved_full) ||
       !std::isfinite(o.edge_ring_curved_free))
@@ -376,6 +379,9 @@ class Recoverer {
     g.side_lock_full = options_.side_lock_full;
     g.side_lock_free = options_.side_lock_free;
     g.side_lock_cone_deg = options_.side_lock_cone_deg;
+    g.slide_cone_deg = options_.geometry_slide_cone_deg;
+    g.slide_keel_full_deg = options_.geometry_slide_keel_full_deg;
+    g.slide_keel_free_deg = options_.geometry_slide_keel_free_deg;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     report_.seconds.geometry = seconds_since(t0);

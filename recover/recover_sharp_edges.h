@@ -56,6 +56,16 @@ struct RecoverOptions {
   double side_lock_full = 0.25;
   double side_lock_free = 0.5;
   double side_lock_cone_deg = 30.0;  ///< faces beyond this from the point's normal belong to another side
+  /// Geometry recovering's other-face slide (ours; GeometryRecoveringOptions::slide_cone_deg):
+  /// a plane turned by more than this (degrees) from a sharp point's current normal pulls
+  /// it along its own tangent plane only, towards the line where the two meet, where its
+  /// input normal is within geometry_slide_keel_full_deg (full) to _free_deg (none) of a
+  /// keel triangle's normal within 2 sigma_c. 0 = off (the default: at 30 it takes
+  /// freeform mc64 f1 0.951 -> 0.989 but rounded64's mean f1 down by 0.014,
+  /// docs/recover.md Known limits).
+  double geometry_slide_cone_deg = 0.0;
+  double geometry_slide_keel_full_deg = 5.0;   ///< GeometryRecoveringOptions::slide_keel_full_deg
+  double geometry_slide_keel_free_deg = 10.0;  ///< GeometryRecoveringOptions::slide_keel_free_deg
   int relaxation_passes = 3;      ///< Laplacian relaxation passes before the loop
   double relaxation_lambda = 0.5; ///< umbrella step
   int rounds = 4;                 ///< loop rounds (the paper: 3 to 5)

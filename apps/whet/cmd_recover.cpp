@@ -57,6 +57,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"geometry_passes", o.geometry_passes}, {"relaxation_passes", o.relaxation_passes},
       {"side_lock_full", o.side_lock_full}, {"side_lock_free", o.side_lock_free},
       {"side_lock_cone_deg", o.side_lock_cone_deg},
+      {"geometry_slide_cone_deg", o.geometry_slide_cone_deg},
+      {"geometry_slide_keel_full_deg", o.geometry_slide_keel_full_deg},
+      {"geometry_slide_keel_free_deg", o.geometry_slide_keel_free_deg},
       {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
       {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
@@ -105,6 +108,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["geometry_recovering"] = {{"passes", r.geometry.passes},
                               {"filtered_points", r.geometry.filtered_points},
                               {"locked_points", r.geometry.locked_points},
+                              {"sliding_points", r.geometry.sliding_points},
                               {"max_displacement", r.geometry.max_displacement},
                               {"mean_displacement", r.geometry.mean_displacement}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
@@ -237,6 +241,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "... and is free above this turn, linearly between (default 0.5; 0 = no side "
                   "lock, the paper's filter)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
+                  "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
+                  "normal pull it along its own tangent plane only, where its input normal is within "
+                  "5-10 degrees of a keel triangle's (default 0 = off, the paper's step)")
+      ->check(CLI::Range(0.0, 179.0));
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")
