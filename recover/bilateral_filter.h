@@ -100,7 +100,6 @@ struct FilterPassOptions {
   /// Per PointId, in [0, 1]: the share of the slide in such a plane's step (the rest is
   /// the paper's step). Empty = 1 everywhere; else points_size() long.
   std::span<const double> slide_weight = {};
-
 };
 
 /// What a pass did.

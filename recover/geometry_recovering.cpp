@@ -101,8 +101,8 @@ void own_normals(const PatchComplex& complex, std::span<const char> move, std::v
 }
 
 /// The slide's share per point (GeometryRecoveringOptions::slide_keel_full_deg), from
-/// the input positions (the keel triangles: no corner filtered): 0 for points that do not move, common points, and points with
-/// no keel triangle within 2 sigma_c.
+/// the input positions (keel triangles: no corner filtered); 0 for points that do not
+/// move, common points, and points with no keel triangle within 2 sigma_c.
 std::vector<double> slide_weights(const PatchComplex& complex, std::span<const char> move,
                                   const BilateralParams& params, const GeometryRecoveringOptions& options,
                                   std::size_t& sliding) {
