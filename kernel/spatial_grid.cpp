@@ -45,8 +45,41 @@ int clamp_cell(double x, double o, double w, int n) {
   return static_cast<int>(c);
 }
 
-bool patch_selected(std::span<const PatchId> only, PatchId p) {
-  return only.empty() || std::binary_search(only.begin(), only.end(), p);
+/// Face-index ranges [first, first + count) of the selected patches (face_refs_ is sorted
+/// by patch, so a patch's faces are one range; adjacent selected patches are merged).
+struct SelectedRanges {
+  static constexpr std::size_t kMax = 8;
+  std::array<std::uint32_t, kMax> first{}, count{};
+  std::size_t n = 0;
+  bool all = false;       ///< every face selected: no test
+  bool overflow = false;  ///< more than kMax ranges: test by binary search on the patch
+};
+
+SelectedRanges select_ranges(std::span<const PatchId> only, const std::vector<std::uint32_t>& patch_first) {
+  SelectedRanges s;
+  const auto npatches = static_cast<PatchId>(patch_first.size()) - 1;
+  if (only.empty()) {
+    s.all = true;
+    return s;
+  }
+  for (const PatchId p : only) {
+    if (p < 0 || p >= npatches) continue;  // no face of that patch is stored
+    const std::uint32_t b = patch_first[static_cast<std::size_t>(p)];
+    const std::uint32_t e = patch_first[static_cast<std::size_t>(p) + 1];
+    if (b == e) continue;
+    if (s.n > 0 && s.first[s.n - 1] + s.count[s.n - 1] == b) {
+      s.count[s.n - 1] += e - b;
+    } else if (s.n < SelectedRanges::kMax) {
+      s.first[s.n] = b;
+      s.count[s.n] = e - b;
+      ++s.n;
+    } else {
+      s.overflow = true;
+      return s;
+    }
+  }
+  if (s.n == 1 && s.first[0] == 0 && s.count[0] == patch_first.back()) s.all = true;
+  return s;
 }
 
 }  // namespace
@@ -80,6 +113,7 @@ void SpatialGrid::build(const PatchComplex& complex) {
   side_face_.clear();
   side_box_.clear();
   rho_ = {0.0, 0.0, 0.0};
+  patch_first_.assign(static_cast<std::size_t>(std::max<PatchId>(complex.num_patches(), 0)) + 1, 0);
   face_refs_.reserve(static_cast<std::size_t>(complex.num_faces()));
   face_boxes_.reserve(face_refs_.capacity());
   face_tris_.reserve(face_refs_.capacity());
@@ -101,6 +135,7 @@ void SpatialGrid::build(const PatchComplex& complex) {
       face_boxes_.push_back({fb.min.x(), fb.min.y(), fb.min.z(), fb.max.x(), fb.max.y(), fb.max.z()});
       face_tris_.push_back(t);
     }
+    patch_first_[static_cast<std::size_t>(i) + 1] = static_cast<std::uint32_t>(face_refs_.size());
   }
   // Cells of half the requested (query) width: a query of radius r = requested width
   // then scans a cube of about 2 (r + rho) + r / 2 on a side.
@@ -169,12 +204,10 @@ template <class Accept>
 void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
                         std::span<const PatchId> only_patches, Accept&& accept) const {
   if (face_refs_.empty() || !(r > 0.0) || !p.allFinite()) return;
+  const SelectedRanges sel = select_ranges(only_patches, patch_first_);
+  if (!sel.all && !sel.overflow && sel.n == 0) return;  // no stored face of those patches
   thread_local std::vector<std::uint32_t> hits;  // face indices; sorted at the end
   hits.clear();
-  auto consider = [&](std::uint32_t k, const std::array<double, 6>& b) {
-    if (!patch_selected(only_patches, face_refs_[k].patch)) return;
-    if (accept(k, b)) hits.push_back(k);
-  };
   // A face within r of p has its box within r of p, so its box centre within r + rho
   // per axis: the cells of [p - r - rho, p + r + rho] hold every binned face that can
   // be reported. The reach is widened far beyond any rounding of the centres, of rho and
@@ -195,17 +228,40 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
     qlo[ak] = clamp_cell(p[k] - reach, origin_[k], cell_width_, dims_[ak]);
     qhi[ak] = clamp_cell(p[k] + reach, origin_[k], cell_width_, dims_[ak]);
   }
-  if (inside) {
-    for (int z = qlo[2]; z <= qhi[2]; ++z)
-      for (int y = qlo[1]; y <= qhi[1]; ++y) {
-        // A row of cells along x is one contiguous run of entries.
-        const std::size_t row = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0];
-        const auto e0 = static_cast<std::size_t>(cell_start_[row + qlo[0]]);
-        const auto e1 = static_cast<std::size_t>(cell_start_[row + qhi[0] + 1]);
-        for (std::size_t e = e0; e < e1; ++e) consider(entry_face_[e], entry_box_[e]);
-      }
+  // The scan, with the patch test as a cheap predicate on the face index.
+  auto scan = [&](auto&& selected) {
+    if (inside) {
+      for (int z = qlo[2]; z <= qhi[2]; ++z)
+        for (int y = qlo[1]; y <= qhi[1]; ++y) {
+          // A row of cells along x is one contiguous run of entries.
+          const std::size_t row = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0];
+          const auto e0 = static_cast<std::size_t>(cell_start_[row + qlo[0]]);
+          const auto e1 = static_cast<std::size_t>(cell_start_[row + qhi[0] + 1]);
+          for (std::size_t e = e0; e < e1; ++e) {
+            const std::uint32_t k = entry_face_[e];
+            if (selected(k) && accept(k, entry_box_[e])) hits.push_back(k);
+          }
+        }
+    }
+    for (std::size_t s = 0; s < side_face_.size(); ++s)
+      if (selected(side_face_[s]) && accept(side_face_[s], side_box_[s])) hits.push_back(side_face_[s]);
+  };
+  if (sel.all) {
+    scan([](std::uint32_t) { return true; });
+  } else if (sel.overflow) {
+    scan([&](std::uint32_t k) {
+      return std::binary_search(only_patches.begin(), only_patches.end(), face_refs_[k].patch);
+    });
+  } else if (sel.n == 1) {
+    const std::uint32_t first = sel.first[0], count = sel.count[0];
+    scan([first, count](std::uint32_t k) { return k - first < count; });  // unsigned wrap
+  } else {
+    scan([&sel](std::uint32_t k) {
+      for (std::size_t i = 0; i < sel.n; ++i)
+        if (k - sel.first[i] < sel.count[i]) return true;
+      return false;
+    });
   }
-  for (std::size_t s = 0; s < side_face_.size(); ++s) consider(side_face_[s], side_box_[s]);
   // Face indices follow (patch, face) order, so sorting them sorts the references.
   std::sort(hits.begin(), hits.end());
   for (const std::uint32_t k : hits) out.push_back(face_refs_[k]);

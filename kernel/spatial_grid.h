@@ -126,6 +126,9 @@ class SpatialGrid {
   std::vector<std::uint32_t> side_face_;      ///< faces with a box wider than 2 requested widths, ascending
   std::vector<std::array<double, 6>> side_box_;
   std::vector<FaceRef> face_refs_;            ///< inserted faces, sorted by (patch, face)
+  /// Per patch id: the first index into face_refs_ of its faces (size patches + 1), so a
+  /// patch filter is a range test on the face index (no load per candidate).
+  std::vector<std::uint32_t> patch_first_;
   std::vector<Tri> face_tris_;                ///< per face: its corner points
   std::vector<std::array<double, 6>> face_boxes_;  ///< build scratch, kept for reuse
   std::vector<std::uint32_t> face_cell_;           ///< build scratch: cell of each face (or side)
