@@ -180,6 +180,7 @@ FilterPassReport filter_pass(PatchComplex& complex, const BilateralParams& param
       const Vec3& v = cc.position(p);
       if (!patches.empty()) grid.faces_within(cc, v, radius, faces, patches);
       supported[k] = faces.empty() ? 0 : 1;
+      if (options.on_support) options.on_support(p, v, faces);
       Accumulator acc(params);
       for (const FaceRef f : faces) {
         const std::size_t q = planes.slot(f);

@@ -7,6 +7,7 @@
 // a common vertex. See docs/bilateral-filter.md.
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -71,6 +72,12 @@ struct FilterPassOptions {
   /// Worker threads; 0 = std::thread::hardware_concurrency(). The result does not depend
   /// on it (Jacobi update).
   int threads = 1;
+  /// Optional: called once per selected point with the support the pass gathered for it
+  /// (the faces of its support patches within 2 sigma_c of its position before the pass,
+  /// sorted by (patch, face); empty when it has none), from the worker threads, before
+  /// any position changes, so the complex may be read but not written. Lets a caller
+  /// reuse the pass's queries (geometry recovering's side lock).
+  std::function<void(PointId point, const Vec3& v, std::span<const FaceRef> faces)> on_support;
 };
 
 /// What a pass did.

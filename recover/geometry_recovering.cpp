@@ -123,36 +123,35 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
     } else {
       // Each pass: the filter moves every point (Jacobi); then a locked point gives back
       // `weight` times the part of its step that the faces across the cone (another face
-      // of the model) pushed along its normal, computed at the positions the pass read.
-      const double radius = 2.0 * params.sigma_c;
+      // of the model) pushed along its normal, computed at the positions the pass read,
+      // over the support the pass gathered for it (its query: same point, radius 2
+      // sigma_c and support patches).
       const BilateralWeight weight(params);
       const double cone = std::cos(options.side_lock_cone_deg * std::numbers::pi / 180.0);
-      std::vector<std::vector<PatchId>> patches(locks.size());
-      for (std::size_t k = 0; k < locks.size(); ++k) patches[k] = support_patches(complex, locks[k].point);
+      std::vector<std::int32_t> lock_of(static_cast<std::size_t>(complex.points_size()), -1);
+      for (std::size_t k = 0; k < locks.size(); ++k)
+        lock_of[static_cast<std::size_t>(locks[k].point)] = static_cast<std::int32_t>(k);
       std::vector<double> give_back(locks.size(), 0.0);
+      const PatchComplex& cc = complex;
+      pass.on_support = [&](PointId p, const Vec3& v, std::span<const FaceRef> faces) {
+        const std::int32_t slot = lock_of[static_cast<std::size_t>(p)];
+        if (slot < 0) return;
+        const SideLock& lock = locks[static_cast<std::size_t>(slot)];
+        double total = 0.0, across = 0.0;
+        for (const FaceRef f : faces) {
+          const HermiteUnit u = make_hermite_unit(cc, f);
+          if (!(u.area > 0.0)) continue;
+          const Vec3& n = u.normal;
+          const Vec3 d = u.center - v;
+          const double h = d.dot(n);
+          const double w = weight(d, h, u.area);
+          if (!(w > 0.0)) continue;
+          total += w;
+          if (n.dot(lock.normal) < cone) across += w * h * n.dot(lock.normal);
+        }
+        give_back[static_cast<std::size_t>(slot)] = total > 0.0 ? lock.weight * across / total : 0.0;
+      };
       for (int i = 0; i < options.passes; ++i) {
-        const SpatialGrid grid(complex, radius);
-        parallel_for(locks.size(), options.threads, [&](std::size_t b, std::size_t e) {
-          std::vector<FaceRef> faces;
-          for (std::size_t k = b; k < e; ++k) {
-            const Vec3 v = complex.position(locks[k].point);
-            faces.clear();
-            grid.faces_within(complex, v, radius, faces, patches[k]);
-            double total = 0.0, across = 0.0;
-            for (const FaceRef f : faces) {
-              const HermiteUnit u = make_hermite_unit(complex, f);
-              if (!(u.area > 0.0)) continue;
-              const Vec3& n = u.normal;
-              const Vec3 d = u.center - v;
-              const double h = d.dot(n);
-              const double w = weight(d, h, u.area);
-              if (!(w > 0.0)) continue;
-              total += w;
-              if (n.dot(locks[k].normal) < cone) across += w * h * n.dot(locks[k].normal);
-            }
-            give_back[k] = total > 0.0 ? locks[k].weight * across / total : 0.0;
-          }
-        }, 64);
         bilateral_pass(complex, params, pass);
         for (std::size_t k = 0; k < locks.size(); ++k)
           complex.set_position(locks[k].point,
