@@ -37,12 +37,15 @@ std::array<int, 3> grid_dims(const Vec3& extent, double& width, double max_cells
   throw InvalidInput("spatial grid: cannot size the grid (non-finite extent?)");
 }
 
-/// floor((x - o) / w) clamped to [0, n - 1], computed in double before the cast.
+/// floor((x - o) / w) clamped to [0, n - 1], computed in double before the cast. Without
+/// a call to floor (a libm call on baseline x86-64): with q = (x - o) / w, floor(q) > 0 iff
+/// q >= 1 (false for NaN), floor(q) >= n - 1 iff q >= n - 1 (an integer), and for q >= 1
+/// the truncating cast is floor; the same cell as the floor form for every input.
 int clamp_cell(double x, double o, double w, int n) {
-  const double c = std::floor((x - o) / w);
-  if (!(c > 0.0)) return 0;  // also catches NaN
-  if (c >= static_cast<double>(n - 1)) return n - 1;
-  return static_cast<int>(c);
+  const double q = (x - o) / w;
+  if (!(q >= 1.0)) return 0;  // also catches NaN
+  if (q >= static_cast<double>(n - 1)) return n - 1;
+  return static_cast<int>(q);
 }
 
 /// Face-index ranges [first, first + count) of the selected patches (face_refs_ is sorted
