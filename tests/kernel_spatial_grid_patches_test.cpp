@@ -1,6 +1,6 @@
-// Tests of the patch filter of SpatialGrid queries (kernel/spatial_grid.h): the grid
-// turns the requested patches into ranges of its face indices (merged when adjacent, a
-// binary search past eight ranges); every selection must give what brute force gives.
+// Tests of SpatialGrid queries (kernel/spatial_grid.h) against brute force: the patch
+// filter (the grid turns the requested patches into ranges of its face indices, merged
+// when adjacent, a binary search past eight ranges) and a wide range of radii.
 #include "kernel/spatial_grid.h"
 
 #include <doctest/doctest.h>
@@ -93,4 +93,32 @@ TEST_CASE("spatial_grid: a selection of more than eight patch ranges agrees with
   REQUIRE(ten_apart.size() == 10);  // past the inline limit of eight ranges
   REQUIRE(eight_apart.size() == 8);  // exactly at it
   check_selections(c, 2.5, {ten_apart, eight_apart, all, {3}, {0, 19}, {4, 5, 6, 7}}, 41);
+}
+
+TEST_CASE("spatial_grid: queries of radii 0.1-6 cell widths and points outside the box agree with brute force") {
+  // The first and last cells of each axis hold clamped centres; large radii span many
+  // cells. Brute force decides.
+  auto soup = testmesh::box(7, 5, 6, 1.0);
+  testmesh::jitter(soup, 0.3, 5);
+  testmesh::transform(soup, testmesh::test_rotation(), Vec3(1.0e3, -2.5e3, 4.0e2));
+  const PatchComplex c = PatchComplex::from_soup(soup);
+  const BoundingBox box = bounding_box(c);
+  std::mt19937 rng(53);
+  std::uniform_real_distribution<double> u(-0.4, 1.4);  // a third of the points outside the box
+  for (const double width : {1.0, 2.2}) {
+    const SpatialGrid grid(c, width);
+    for (const double rel : {0.1, 0.5, 1.0, 1.7, 3.0, 6.0}) {
+      const double r = rel * grid.cell_width();
+      int nonempty = 0;
+      std::vector<FaceRef> got;
+      for (int q = 0; q < 120; ++q) {
+        const Vec3 p = box.min + (box.max - box.min).cwiseProduct(Vec3(u(rng), u(rng), u(rng)));
+        got.clear();
+        grid.faces_within(c, p, r, got);
+        CHECK(got == brute_within(c, p, r, {}));
+        if (!got.empty()) ++nonempty;
+      }
+      CHECK(nonempty > 0);
+    }
+  }
 }
