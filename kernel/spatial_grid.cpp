@@ -210,7 +210,6 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
   const SelectedRanges sel = select_ranges(only_patches, patch_first_);
   if (!sel.all && !sel.overflow && sel.n == 0) return;  // no stored face of those patches
   thread_local std::vector<std::uint32_t> hits;  // face indices; sorted at the end
-  hits.clear();
   // A face within r of p has its box within r of p, so its box centre within r + rho
   // per axis: the cells of [p - r - rho, p + r + rho] hold every binned face that can
   // be reported. The reach is widened far beyond any rounding of the centres, of rho and
@@ -231,23 +230,41 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
     qlo[ak] = clamp_cell(p[k] - reach, origin_[k], cell_width_, dims_[ak]);
     qhi[ak] = clamp_cell(p[k] + reach, origin_[k], cell_width_, dims_[ak]);
   }
-  // The scan, with the patch test as a cheap predicate on the face index.
+  // The scan, with the patch test as a cheap predicate on the face index. The grid's
+  // arrays and sizes are read into locals and the hits written by index into a buffer
+  // sized per run of entries, so no store of a hit makes the compiler reload them.
+  if (hits.size() < 64) hits.resize(64);
+  std::uint32_t* h = hits.data();
+  std::size_t nh = 0, cap = hits.size();
+  const auto room_for = [&](std::size_t more) {
+    if (nh + more > cap) {
+      hits.resize(std::max(2 * cap, nh + more));
+      h = hits.data();
+      cap = hits.size();
+    }
+  };
+  const std::int64_t* const cs = cell_start_.data();
+  const std::uint32_t* const ef = entry_face_.data();
+  const std::array<double, 6>* const eb = entry_box_.data();
+  const std::size_t d0 = static_cast<std::size_t>(dims_[0]), d1 = static_cast<std::size_t>(dims_[1]);
   auto scan = [&](auto&& selected) {
     if (inside) {
       for (int z = qlo[2]; z <= qhi[2]; ++z)
         for (int y = qlo[1]; y <= qhi[1]; ++y) {
           // A row of cells along x is one contiguous run of entries.
-          const std::size_t row = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0];
-          const auto e0 = static_cast<std::size_t>(cell_start_[row + qlo[0]]);
-          const auto e1 = static_cast<std::size_t>(cell_start_[row + qhi[0] + 1]);
+          const std::size_t row = (static_cast<std::size_t>(z) * d1 + static_cast<std::size_t>(y)) * d0;
+          const auto e0 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(qlo[0])]);
+          const auto e1 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(qhi[0]) + 1]);
+          room_for(e1 - e0);
           for (std::size_t e = e0; e < e1; ++e) {
-            const std::uint32_t k = entry_face_[e];
-            if (selected(k) && accept(k, entry_box_[e])) hits.push_back(k);
+            const std::uint32_t k = ef[e];
+            if (selected(k) && accept(k, eb[e])) h[nh++] = k;
           }
         }
     }
+    room_for(side_face_.size());
     for (std::size_t s = 0; s < side_face_.size(); ++s)
-      if (selected(side_face_[s]) && accept(side_face_[s], side_box_[s])) hits.push_back(side_face_[s]);
+      if (selected(side_face_[s]) && accept(side_face_[s], side_box_[s])) h[nh++] = side_face_[s];
   };
   if (sel.all) {
     scan([](std::uint32_t) { return true; });
@@ -266,21 +283,39 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
     });
   }
   // Face indices follow (patch, face) order, so sorting them sorts the references.
-  std::sort(hits.begin(), hits.end());
-  for (const std::uint32_t k : hits) out.push_back(face_refs_[k]);
+  std::sort(h, h + nh);
+  const std::size_t first = out.size();
+  out.resize(first + nh);
+  FaceRef* const o = out.data() + first;
+  const FaceRef* const refs = face_refs_.data();
+  for (std::size_t i = 0; i < nh; ++i) o[i] = refs[h[i]];
 }
 
 void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, double r,
                                std::vector<FaceRef>& out,
                                std::span<const PatchId> only_patches) const {
   // Cheap bounds first, the exact distance only when they cannot decide
-  // (triangle_within(), the same set as testing every candidate exactly).
-  const auto& x = complex.positions();
+  // (triangle_within(), the same set as testing every candidate exactly): the box test
+  // of box_rejects() and the corner test of triangle_within_unboxed(), written out with
+  // their thresholds computed once (the same expressions, so the same decisions).
+  const Vec3* const x = complex.positions().data();
+  const Tri* const tris = face_tris_.data();
+  const double px = p.x(), py = p.y(), pz = p.z();
+  const double reject2 = r * r * (1.0 + 1e-9);  // box_rejects()
+  const double accept2 = r * r * (1.0 - 1e-9);  // triangle_within_unboxed()
   query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>& b) {
-    if (box_rejects(b, p, r)) return false;  // before loading the corners
-    const Tri& t = face_tris_[k];
-    return triangle_within_unboxed(p, r, x[static_cast<std::size_t>(t[0])],
-                                   x[static_cast<std::size_t>(t[1])], x[static_cast<std::size_t>(t[2])]);
+    const double dx = std::max(std::max(b[0] - px, px - b[3]), 0.0);
+    const double dy = std::max(std::max(b[1] - py, py - b[4]), 0.0);
+    const double dz = std::max(std::max(b[2] - pz, pz - b[5]), 0.0);
+    if (dx * dx + dy * dy + dz * dz > reject2) return false;  // before loading the corners
+    const Tri& t = tris[k];
+    const Vec3& a = x[static_cast<std::size_t>(t[0])];
+    const Vec3& bb = x[static_cast<std::size_t>(t[1])];
+    const Vec3& c = x[static_cast<std::size_t>(t[2])];
+    if ((a - p).squaredNorm() < accept2 || (bb - p).squaredNorm() < accept2 ||
+        (c - p).squaredNorm() < accept2)
+      return true;
+    return point_triangle_distance(p, a, bb, c) < r;
   });
 }
 
