@@ -384,16 +384,39 @@ void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>
     lo[k] = clamp_cell(p[k] - r, origin_[k], cell_width_, dims_[static_cast<std::size_t>(k)]);
     hi[k] = clamp_cell(p[k] + r, origin_[k], cell_width_, dims_[static_cast<std::size_t>(k)]);
   }
-  const std::size_t first = out.size();
+  // Rows of cells along x are contiguous runs of items (the same visiting order as cell
+  // by cell). The output is sized for every item of the runs first, then written by index
+  // with the grid's arrays in locals (a store of a hit makes the compiler reload nothing),
+  // and cut back to the hits.
+  const std::int64_t* const cs = cell_start_.data();
+  const std::int32_t* const items = cell_items_.data();
+  const Vec3* const pts = points_.data();
+  const std::size_t d0 = static_cast<std::size_t>(dims_[0]), d1 = static_cast<std::size_t>(dims_[1]);
+  const auto row_of = [&](int z, int y) {
+    return (static_cast<std::size_t>(z) * d1 + static_cast<std::size_t>(y)) * d0;
+  };
+  std::size_t runs = 0;
   for (int z = lo[2]; z <= hi[2]; ++z)
-    for (int y = lo[1]; y <= hi[1]; ++y)
-      for (int x = lo[0]; x <= hi[0]; ++x) {
-        const std::size_t c = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
-        for (std::int64_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
-          const std::int32_t i = cell_items_[static_cast<std::size_t>(e)];
-          if ((points_[static_cast<std::size_t>(i)] - p).squaredNorm() < r2) out.push_back(i);
-        }
+    for (int y = lo[1]; y <= hi[1]; ++y) {
+      const std::size_t row = row_of(z, y);
+      runs += static_cast<std::size_t>(cs[row + static_cast<std::size_t>(hi[0]) + 1] -
+                                       cs[row + static_cast<std::size_t>(lo[0])]);
+    }
+  const std::size_t first = out.size();
+  out.resize(first + runs);
+  std::int32_t* const o = out.data() + first;
+  std::size_t n = 0;
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y) {
+      const std::size_t row = row_of(z, y);
+      const auto e1 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(hi[0]) + 1]);
+      for (auto e = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(lo[0])]); e < e1; ++e) {
+        const std::int32_t i = items[e];
+        o[n] = i;
+        n += (pts[static_cast<std::size_t>(i)] - p).squaredNorm() < r2 ? 1 : 0;
       }
+    }
+  out.resize(first + n);
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
