@@ -203,9 +203,10 @@ void SpatialGrid::build(const PatchComplex& complex) {
   cell_start_.pop_back();  // now begin(c) = cell_start_[c], end(c) = cell_start_[c + 1]
 }
 
-template <class Accept>
+template <class Prefilter, class Accept>
 void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
-                        std::span<const PatchId> only_patches, Accept&& accept) const {
+                        std::span<const PatchId> only_patches, Prefilter&& prefilter,
+                        Accept&& accept) const {
   if (face_refs_.empty() || !(r > 0.0) || !p.allFinite()) return;
   const SelectedRanges sel = select_ranges(only_patches, patch_first_);
   if (!sel.all && !sel.overflow && sel.n == 0) return;  // no stored face of those patches
@@ -256,15 +257,20 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
           const auto e0 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(qlo[0])]);
           const auto e1 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(qhi[0]) + 1]);
           room_for(e1 - e0);
+          // Stage 1, branch-free: the patch test and the cheap bound (the box) keep a
+          // candidate by advancing the count over the slot it was written to.
           for (std::size_t e = e0; e < e1; ++e) {
             const std::uint32_t k = ef[e];
-            if (selected(k) && accept(k, eb[e])) h[nh++] = k;
+            h[nh] = k;
+            nh += static_cast<std::size_t>(selected(k) & prefilter(eb[e]));
           }
         }
     }
     room_for(side_face_.size());
-    for (std::size_t s = 0; s < side_face_.size(); ++s)
-      if (selected(side_face_[s]) && accept(side_face_[s], side_box_[s])) h[nh++] = side_face_[s];
+    for (std::size_t s = 0; s < side_face_.size(); ++s) {
+      h[nh] = side_face_[s];
+      nh += static_cast<std::size_t>(selected(side_face_[s]) & prefilter(side_box_[s]));
+    }
   };
   if (sel.all) {
     scan([](std::uint32_t) { return true; });
@@ -282,6 +288,12 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
       return false;
     });
   }
+  // Stage 2: the full test on the survivors, compacted in place (the order of the hits
+  // does not matter before the sort).
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < nh; ++i)
+    if (accept(h[i])) h[kept++] = h[i];
+  nh = kept;
   // Face indices follow (patch, face) order, so sorting them sorts the references.
   std::sort(h, h + nh);
   const std::size_t first = out.size();
@@ -303,11 +315,13 @@ void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, doubl
   const double px = p.x(), py = p.y(), pz = p.z();
   const double reject2 = r * r * (1.0 + 1e-9);  // box_rejects()
   const double accept2 = r * r * (1.0 - 1e-9);  // triangle_within_unboxed()
-  query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>& b) {
+  const auto box_keeps = [&](const std::array<double, 6>& b) {
     const double dx = std::max(std::max(b[0] - px, px - b[3]), 0.0);
     const double dy = std::max(std::max(b[1] - py, py - b[4]), 0.0);
     const double dz = std::max(std::max(b[2] - pz, pz - b[5]), 0.0);
-    if (dx * dx + dy * dy + dz * dz > reject2) return false;  // before loading the corners
+    return !(dx * dx + dy * dy + dz * dz > reject2);  // box_rejects(), negated
+  };
+  query(p, r, out, only_patches, box_keeps, [&](std::uint32_t k) {
     const Tri& t = tris[k];
     const Vec3& a = x[static_cast<std::size_t>(t[0])];
     const Vec3& bb = x[static_cast<std::size_t>(t[1])];
@@ -324,7 +338,7 @@ void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const 
                                              std::span<const PatchId> only_patches) const {
   const double r2 = r * r;
   const auto& x = complex.positions();
-  query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>&) {
+  query(p, r, out, only_patches, [](const std::array<double, 6>&) { return true; }, [&](std::uint32_t k) {
     const Tri& t = face_tris_[k];
     const Vec3 c = triangle_centroid(x[static_cast<std::size_t>(t[0])],
                                      x[static_cast<std::size_t>(t[1])],
@@ -385,9 +399,8 @@ void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>
     hi[k] = clamp_cell(p[k] + r, origin_[k], cell_width_, dims_[static_cast<std::size_t>(k)]);
   }
   // Rows of cells along x are contiguous runs of items (the same visiting order as cell
-  // by cell). The output is sized for every item of the runs first, then written by index
-  // with the grid's arrays in locals (a store of a hit makes the compiler reload nothing),
-  // and cut back to the hits.
+  // by cell). A per-thread buffer is sized for every item of the runs first, then written
+  // by index (branch-free) with the grid's arrays in locals; the hits are sorted there.
   const std::int64_t* const cs = cell_start_.data();
   const std::int32_t* const items = cell_items_.data();
   const Vec3* const pts = points_.data();
@@ -402,9 +415,9 @@ void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>
       runs += static_cast<std::size_t>(cs[row + static_cast<std::size_t>(hi[0]) + 1] -
                                        cs[row + static_cast<std::size_t>(lo[0])]);
     }
-  const std::size_t first = out.size();
-  out.resize(first + runs);
-  std::int32_t* const o = out.data() + first;
+  thread_local std::vector<std::int32_t> buf;  // candidates written here, hits appended to out
+  if (buf.size() < runs) buf.resize(std::max(runs, 2 * buf.size()));
+  std::int32_t* const o = buf.data();
   std::size_t n = 0;
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y) {
@@ -416,8 +429,10 @@ void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>
         n += (pts[static_cast<std::size_t>(i)] - p).squaredNorm() < r2 ? 1 : 0;
       }
     }
-  out.resize(first + n);
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+  // Appending only the hits keeps the caller's capacity at what it was (VertexSharpen
+  // keeps one such list per mover).
+  std::sort(o, o + n);
+  out.insert(out.end(), o, o + n);
 }
 
 }  // namespace whet

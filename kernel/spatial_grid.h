@@ -107,9 +107,11 @@ class SpatialGrid {
                                   std::span<const PatchId> only_patches = {}) const;
 
  private:
-  template <class Accept>
+  /// The scan behind both queries: `prefilter(box)` (cheap, evaluated branch-free on every
+  /// candidate of the selected patches) then `accept(face index)` on the survivors.
+  template <class Prefilter, class Accept>
   void query(const Vec3& p, double r, std::vector<FaceRef>& out,
-             std::span<const PatchId> only_patches, Accept&& accept) const;
+             std::span<const PatchId> only_patches, Prefilter&& prefilter, Accept&& accept) const;
   void build(const PatchComplex& complex);
   std::array<int, 3> cell_of(const Vec3& p) const;
 
