@@ -203,10 +203,10 @@ void SpatialGrid::build(const PatchComplex& complex) {
   cell_start_.pop_back();  // now begin(c) = cell_start_[c], end(c) = cell_start_[c + 1]
 }
 
-template <class Prefilter, class Accept>
+template <class Prefilter, class Accept, class Decide>
 void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
                         std::span<const PatchId> only_patches, Prefilter&& prefilter,
-                        Accept&& accept) const {
+                        Accept&& accept, Decide&& decide) const {
   if (face_refs_.empty() || !(r > 0.0) || !p.allFinite()) return;
   const SelectedRanges sel = select_ranges(only_patches, patch_first_);
   if (!sel.all && !sel.overflow && sel.n == 0) return;  // no stored face of those patches
@@ -289,10 +289,22 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
     });
   }
   // Stage 2: the full test on the survivors, compacted in place (the order of the hits
-  // does not matter before the sort).
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < nh; ++i)
-    if (accept(h[i])) h[kept++] = h[i];
+  // does not matter before the sort): accept(k) is 1 (in), 0 (out) or 2 (undecided by the
+  // cheap tests: `decide(k)` settles it, after the branch-free pass).
+  thread_local std::vector<std::uint32_t> undecided;
+  if (undecided.size() < nh) undecided.resize(std::max(nh, 2 * undecided.size()));
+  std::uint32_t* const u = undecided.data();
+  std::size_t kept = 0, nu = 0;
+  for (std::size_t i = 0; i < nh; ++i) {
+    const std::uint32_t k = h[i];
+    const int a = accept(k);
+    h[kept] = k;
+    kept += static_cast<std::size_t>(a == 1);
+    u[nu] = k;
+    nu += static_cast<std::size_t>(a == 2);
+  }
+  for (std::size_t i = 0; i < nu; ++i)
+    if (decide(u[i])) h[kept++] = u[i];
   nh = kept;
   // Face indices follow (patch, face) order, so sorting them sorts the references.
   std::sort(h, h + nh);
@@ -321,16 +333,19 @@ void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, doubl
     const double dz = std::max(std::max(b[2] - pz, pz - b[5]), 0.0);
     return !(dx * dx + dy * dy + dz * dz > reject2);  // box_rejects(), negated
   };
-  query(p, r, out, only_patches, box_keeps, [&](std::uint32_t k) {
+  const auto corners_accept = [&](std::uint32_t k) {  // 1: a corner within r, else 2
     const Tri& t = tris[k];
-    const Vec3& a = x[static_cast<std::size_t>(t[0])];
-    const Vec3& bb = x[static_cast<std::size_t>(t[1])];
-    const Vec3& c = x[static_cast<std::size_t>(t[2])];
-    if ((a - p).squaredNorm() < accept2 || (bb - p).squaredNorm() < accept2 ||
-        (c - p).squaredNorm() < accept2)
-      return true;
-    return point_triangle_distance(p, a, bb, c) < r;
-  });
+    const bool in = ((x[static_cast<std::size_t>(t[0])] - p).squaredNorm() < accept2) |
+                    ((x[static_cast<std::size_t>(t[1])] - p).squaredNorm() < accept2) |
+                    ((x[static_cast<std::size_t>(t[2])] - p).squaredNorm() < accept2);
+    return in ? 1 : 2;
+  };
+  const auto exact = [&](std::uint32_t k) {
+    const Tri& t = tris[k];
+    return point_triangle_distance(p, x[static_cast<std::size_t>(t[0])], x[static_cast<std::size_t>(t[1])],
+                                   x[static_cast<std::size_t>(t[2])]) < r;
+  };
+  query(p, r, out, only_patches, box_keeps, corners_accept, exact);
 }
 
 void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const Vec3& p,
@@ -338,13 +353,16 @@ void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const 
                                              std::span<const PatchId> only_patches) const {
   const double r2 = r * r;
   const auto& x = complex.positions();
-  query(p, r, out, only_patches, [](const std::array<double, 6>&) { return true; }, [&](std::uint32_t k) {
-    const Tri& t = face_tris_[k];
-    const Vec3 c = triangle_centroid(x[static_cast<std::size_t>(t[0])],
-                                     x[static_cast<std::size_t>(t[1])],
-                                     x[static_cast<std::size_t>(t[2])]);
-    return (c - p).squaredNorm() < r2;
-  });
+  query(
+      p, r, out, only_patches, [](const std::array<double, 6>&) { return true; },
+      [&](std::uint32_t k) {
+        const Tri& t = face_tris_[k];
+        const Vec3 c = triangle_centroid(x[static_cast<std::size_t>(t[0])],
+                                         x[static_cast<std::size_t>(t[1])],
+                                         x[static_cast<std::size_t>(t[2])]);
+        return (c - p).squaredNorm() < r2 ? 1 : 0;
+      },
+      [](std::uint32_t) { return false; });
 }
 
 // ---------------------------------------------------------------- PointGrid

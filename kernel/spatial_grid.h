@@ -108,10 +108,11 @@ class SpatialGrid {
 
  private:
   /// The scan behind both queries: `prefilter(box)` (cheap, evaluated branch-free on every
-  /// candidate of the selected patches) then `accept(face index)` on the survivors.
-  template <class Prefilter, class Accept>
-  void query(const Vec3& p, double r, std::vector<FaceRef>& out,
-             std::span<const PatchId> only_patches, Prefilter&& prefilter, Accept&& accept) const;
+  /// candidate of the selected patches), then `accept(face index)` on the survivors (1 in,
+  /// 0 out, 2 undecided; also used branch-free), then `decide(face index)` on the undecided.
+  template <class Prefilter, class Accept, class Decide>
+  void query(const Vec3& p, double r, std::vector<FaceRef>& out, std::span<const PatchId> only_patches,
+             Prefilter&& prefilter, Accept&& accept, Decide&& decide) const;
   void build(const PatchComplex& complex);
   std::array<int, 3> cell_of(const Vec3& p) const;
 
