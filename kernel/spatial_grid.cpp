@@ -37,16 +37,52 @@ std::array<int, 3> grid_dims(const Vec3& extent, double& width, double max_cells
   throw InvalidInput("spatial grid: cannot size the grid (non-finite extent?)");
 }
 
-/// floor((x - o) / w) clamped to [0, n - 1], computed in double before the cast.
+/// floor((x - o) / w) clamped to [0, n - 1], computed in double before the cast. Without
+/// a call to floor (a libm call on baseline x86-64): with q = (x - o) / w, floor(q) > 0 iff
+/// q >= 1 (false for NaN), floor(q) >= n - 1 iff q >= n - 1 (an integer), and for q >= 1
+/// the truncating cast is floor; the same cell as the floor form for every input.
 int clamp_cell(double x, double o, double w, int n) {
-  const double c = std::floor((x - o) / w);
-  if (!(c > 0.0)) return 0;  // also catches NaN
-  if (c >= static_cast<double>(n - 1)) return n - 1;
-  return static_cast<int>(c);
+  const double q = (x - o) / w;
+  if (!(q >= 1.0)) return 0;  // also catches NaN
+  if (q >= static_cast<double>(n - 1)) return n - 1;
+  return static_cast<int>(q);
 }
 
-bool patch_selected(std::span<const PatchId> only, PatchId p) {
-  return only.empty() || std::binary_search(only.begin(), only.end(), p);
+/// Face-index ranges [first, first + count) of the selected patches (face_refs_ is sorted
+/// by patch, so a patch's faces are one range; adjacent selected patches are merged).
+struct SelectedRanges {
+  static constexpr std::size_t kMax = 8;
+  std::array<std::uint32_t, kMax> first{}, count{};
+  std::size_t n = 0;
+  bool all = false;       ///< every face selected: no test
+  bool overflow = false;  ///< more than kMax ranges: test by binary search on the patch
+};
+
+SelectedRanges select_ranges(std::span<const PatchId> only, const std::vector<std::uint32_t>& patch_first) {
+  SelectedRanges s;
+  const auto npatches = static_cast<PatchId>(patch_first.size()) - 1;
+  if (only.empty()) {
+    s.all = true;
+    return s;
+  }
+  for (const PatchId p : only) {
+    if (p < 0 || p >= npatches) continue;  // no face of that patch is stored
+    const std::uint32_t b = patch_first[static_cast<std::size_t>(p)];
+    const std::uint32_t e = patch_first[static_cast<std::size_t>(p) + 1];
+    if (b == e) continue;
+    if (s.n > 0 && s.first[s.n - 1] + s.count[s.n - 1] == b) {
+      s.count[s.n - 1] += e - b;
+    } else if (s.n < SelectedRanges::kMax) {
+      s.first[s.n] = b;
+      s.count[s.n] = e - b;
+      ++s.n;
+    } else {
+      s.overflow = true;
+      return s;
+    }
+  }
+  if (s.n == 1 && s.first[0] == 0 && s.count[0] == patch_first.back()) s.all = true;
+  return s;
 }
 
 }  // namespace
@@ -80,6 +116,7 @@ void SpatialGrid::build(const PatchComplex& complex) {
   side_face_.clear();
   side_box_.clear();
   rho_ = {0.0, 0.0, 0.0};
+  patch_first_.assign(static_cast<std::size_t>(std::max<PatchId>(complex.num_patches(), 0)) + 1, 0);
   face_refs_.reserve(static_cast<std::size_t>(complex.num_faces()));
   face_boxes_.reserve(face_refs_.capacity());
   face_tris_.reserve(face_refs_.capacity());
@@ -101,6 +138,7 @@ void SpatialGrid::build(const PatchComplex& complex) {
       face_boxes_.push_back({fb.min.x(), fb.min.y(), fb.min.z(), fb.max.x(), fb.max.y(), fb.max.z()});
       face_tris_.push_back(t);
     }
+    patch_first_[static_cast<std::size_t>(i) + 1] = static_cast<std::uint32_t>(face_refs_.size());
   }
   // Cells of half the requested (query) width: a query of radius r = requested width
   // then scans a cube of about 2 (r + rho) + r / 2 on a side.
@@ -165,16 +203,14 @@ void SpatialGrid::build(const PatchComplex& complex) {
   cell_start_.pop_back();  // now begin(c) = cell_start_[c], end(c) = cell_start_[c + 1]
 }
 
-template <class Accept>
+template <class Prefilter, class Accept, class Decide>
 void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
-                        std::span<const PatchId> only_patches, Accept&& accept) const {
+                        std::span<const PatchId> only_patches, Prefilter&& prefilter,
+                        Accept&& accept, Decide&& decide) const {
   if (face_refs_.empty() || !(r > 0.0) || !p.allFinite()) return;
+  const SelectedRanges sel = select_ranges(only_patches, patch_first_);
+  if (!sel.all && !sel.overflow && sel.n == 0) return;  // no stored face of those patches
   thread_local std::vector<std::uint32_t> hits;  // face indices; sorted at the end
-  hits.clear();
-  auto consider = [&](std::uint32_t k, const std::array<double, 6>& b) {
-    if (!patch_selected(only_patches, face_refs_[k].patch)) return;
-    if (accept(k, b)) hits.push_back(k);
-  };
   // A face within r of p has its box within r of p, so its box centre within r + rho
   // per axis: the cells of [p - r - rho, p + r + rho] hold every binned face that can
   // be reported. The reach is widened far beyond any rounding of the centres, of rho and
@@ -195,34 +231,121 @@ void SpatialGrid::query(const Vec3& p, double r, std::vector<FaceRef>& out,
     qlo[ak] = clamp_cell(p[k] - reach, origin_[k], cell_width_, dims_[ak]);
     qhi[ak] = clamp_cell(p[k] + reach, origin_[k], cell_width_, dims_[ak]);
   }
-  if (inside) {
-    for (int z = qlo[2]; z <= qhi[2]; ++z)
-      for (int y = qlo[1]; y <= qhi[1]; ++y) {
-        // A row of cells along x is one contiguous run of entries.
-        const std::size_t row = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0];
-        const auto e0 = static_cast<std::size_t>(cell_start_[row + qlo[0]]);
-        const auto e1 = static_cast<std::size_t>(cell_start_[row + qhi[0] + 1]);
-        for (std::size_t e = e0; e < e1; ++e) consider(entry_face_[e], entry_box_[e]);
-      }
+  // The scan, with the patch test as a cheap predicate on the face index. The grid's
+  // arrays and sizes are read into locals and the hits written by index into a buffer
+  // sized per run of entries, so no store of a hit makes the compiler reload them.
+  if (hits.size() < 64) hits.resize(64);
+  std::uint32_t* h = hits.data();
+  std::size_t nh = 0, cap = hits.size();
+  const auto room_for = [&](std::size_t more) {
+    if (nh + more > cap) {
+      hits.resize(std::max(2 * cap, nh + more));
+      h = hits.data();
+      cap = hits.size();
+    }
+  };
+  const std::int64_t* const cs = cell_start_.data();
+  const std::uint32_t* const ef = entry_face_.data();
+  const std::array<double, 6>* const eb = entry_box_.data();
+  const std::size_t d0 = static_cast<std::size_t>(dims_[0]), d1 = static_cast<std::size_t>(dims_[1]);
+  auto scan = [&](auto&& selected) {
+    if (inside) {
+      for (int z = qlo[2]; z <= qhi[2]; ++z)
+        for (int y = qlo[1]; y <= qhi[1]; ++y) {
+          // A row of cells along x is one contiguous run of entries.
+          const std::size_t row = (static_cast<std::size_t>(z) * d1 + static_cast<std::size_t>(y)) * d0;
+          const auto e0 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(qlo[0])]);
+          const auto e1 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(qhi[0]) + 1]);
+          room_for(e1 - e0);
+          // Stage 1, branch-free: the patch test and the cheap bound (the box) keep a
+          // candidate by advancing the count over the slot it was written to.
+          for (std::size_t e = e0; e < e1; ++e) {
+            const std::uint32_t k = ef[e];
+            h[nh] = k;
+            nh += static_cast<std::size_t>(selected(k) & prefilter(eb[e]));
+          }
+        }
+    }
+    room_for(side_face_.size());
+    for (std::size_t s = 0; s < side_face_.size(); ++s) {
+      h[nh] = side_face_[s];
+      nh += static_cast<std::size_t>(selected(side_face_[s]) & prefilter(side_box_[s]));
+    }
+  };
+  if (sel.all) {
+    scan([](std::uint32_t) { return true; });
+  } else if (sel.overflow) {
+    scan([&](std::uint32_t k) {
+      return std::binary_search(only_patches.begin(), only_patches.end(), face_refs_[k].patch);
+    });
+  } else if (sel.n == 1) {
+    const std::uint32_t first = sel.first[0], count = sel.count[0];
+    scan([first, count](std::uint32_t k) { return k - first < count; });  // unsigned wrap
+  } else {
+    scan([&sel](std::uint32_t k) {
+      for (std::size_t i = 0; i < sel.n; ++i)
+        if (k - sel.first[i] < sel.count[i]) return true;
+      return false;
+    });
   }
-  for (std::size_t s = 0; s < side_face_.size(); ++s) consider(side_face_[s], side_box_[s]);
+  // Stage 2: the full test on the survivors, compacted in place (the order of the hits
+  // does not matter before the sort): accept(k) is 1 (in), 0 (out) or 2 (undecided by the
+  // cheap tests: `decide(k)` settles it, after the branch-free pass).
+  thread_local std::vector<std::uint32_t> undecided;
+  if (undecided.size() < nh) undecided.resize(std::max(nh, 2 * undecided.size()));
+  std::uint32_t* const u = undecided.data();
+  std::size_t kept = 0, nu = 0;
+  for (std::size_t i = 0; i < nh; ++i) {
+    const std::uint32_t k = h[i];
+    const int a = accept(k);
+    h[kept] = k;
+    kept += static_cast<std::size_t>(a == 1);
+    u[nu] = k;
+    nu += static_cast<std::size_t>(a == 2);
+  }
+  for (std::size_t i = 0; i < nu; ++i)
+    if (decide(u[i])) h[kept++] = u[i];
+  nh = kept;
   // Face indices follow (patch, face) order, so sorting them sorts the references.
-  std::sort(hits.begin(), hits.end());
-  for (const std::uint32_t k : hits) out.push_back(face_refs_[k]);
+  std::sort(h, h + nh);
+  const std::size_t first = out.size();
+  out.resize(first + nh);
+  FaceRef* const o = out.data() + first;
+  const FaceRef* const refs = face_refs_.data();
+  for (std::size_t i = 0; i < nh; ++i) o[i] = refs[h[i]];
 }
 
 void SpatialGrid::faces_within(const PatchComplex& complex, const Vec3& p, double r,
                                std::vector<FaceRef>& out,
                                std::span<const PatchId> only_patches) const {
   // Cheap bounds first, the exact distance only when they cannot decide
-  // (triangle_within(), the same set as testing every candidate exactly).
-  const auto& x = complex.positions();
-  query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>& b) {
-    if (box_rejects(b, p, r)) return false;  // before loading the corners
-    const Tri& t = face_tris_[k];
-    return triangle_within_unboxed(p, r, x[static_cast<std::size_t>(t[0])],
-                                   x[static_cast<std::size_t>(t[1])], x[static_cast<std::size_t>(t[2])]);
-  });
+  // (triangle_within(), the same set as testing every candidate exactly): the box test
+  // of box_rejects() and the corner test of triangle_within_unboxed(), written out with
+  // their thresholds computed once (the same expressions, so the same decisions).
+  const Vec3* const x = complex.positions().data();
+  const Tri* const tris = face_tris_.data();
+  const double px = p.x(), py = p.y(), pz = p.z();
+  const double reject2 = r * r * (1.0 + 1e-9);  // box_rejects()
+  const double accept2 = r * r * (1.0 - 1e-9);  // triangle_within_unboxed()
+  const auto box_keeps = [&](const std::array<double, 6>& b) {
+    const double dx = std::max(std::max(b[0] - px, px - b[3]), 0.0);
+    const double dy = std::max(std::max(b[1] - py, py - b[4]), 0.0);
+    const double dz = std::max(std::max(b[2] - pz, pz - b[5]), 0.0);
+    return !(dx * dx + dy * dy + dz * dz > reject2);  // box_rejects(), negated
+  };
+  const auto corners_accept = [&](std::uint32_t k) {  // 1: a corner within r, else 2
+    const Tri& t = tris[k];
+    const bool in = ((x[static_cast<std::size_t>(t[0])] - p).squaredNorm() < accept2) |
+                    ((x[static_cast<std::size_t>(t[1])] - p).squaredNorm() < accept2) |
+                    ((x[static_cast<std::size_t>(t[2])] - p).squaredNorm() < accept2);
+    return in ? 1 : 2;
+  };
+  const auto exact = [&](std::uint32_t k) {
+    const Tri& t = tris[k];
+    return point_triangle_distance(p, x[static_cast<std::size_t>(t[0])], x[static_cast<std::size_t>(t[1])],
+                                   x[static_cast<std::size_t>(t[2])]) < r;
+  };
+  query(p, r, out, only_patches, box_keeps, corners_accept, exact);
 }
 
 void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const Vec3& p,
@@ -230,13 +353,16 @@ void SpatialGrid::faces_with_centroid_within(const PatchComplex& complex, const 
                                              std::span<const PatchId> only_patches) const {
   const double r2 = r * r;
   const auto& x = complex.positions();
-  query(p, r, out, only_patches, [&](std::size_t k, const std::array<double, 6>&) {
-    const Tri& t = face_tris_[k];
-    const Vec3 c = triangle_centroid(x[static_cast<std::size_t>(t[0])],
-                                     x[static_cast<std::size_t>(t[1])],
-                                     x[static_cast<std::size_t>(t[2])]);
-    return (c - p).squaredNorm() < r2;
-  });
+  query(
+      p, r, out, only_patches, [](const std::array<double, 6>&) { return true; },
+      [&](std::uint32_t k) {
+        const Tri& t = face_tris_[k];
+        const Vec3 c = triangle_centroid(x[static_cast<std::size_t>(t[0])],
+                                         x[static_cast<std::size_t>(t[1])],
+                                         x[static_cast<std::size_t>(t[2])]);
+        return (c - p).squaredNorm() < r2 ? 1 : 0;
+      },
+      [](std::uint32_t) { return false; });
 }
 
 // ---------------------------------------------------------------- PointGrid
@@ -290,17 +416,41 @@ void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>
     lo[k] = clamp_cell(p[k] - r, origin_[k], cell_width_, dims_[static_cast<std::size_t>(k)]);
     hi[k] = clamp_cell(p[k] + r, origin_[k], cell_width_, dims_[static_cast<std::size_t>(k)]);
   }
-  const std::size_t first = out.size();
+  // Rows of cells along x are contiguous runs of items (the same visiting order as cell
+  // by cell). A per-thread buffer is sized for every item of the runs first, then written
+  // by index (branch-free) with the grid's arrays in locals; the hits are sorted there.
+  const std::int64_t* const cs = cell_start_.data();
+  const std::int32_t* const items = cell_items_.data();
+  const Vec3* const pts = points_.data();
+  const std::size_t d0 = static_cast<std::size_t>(dims_[0]), d1 = static_cast<std::size_t>(dims_[1]);
+  const auto row_of = [&](int z, int y) {
+    return (static_cast<std::size_t>(z) * d1 + static_cast<std::size_t>(y)) * d0;
+  };
+  std::size_t runs = 0;
   for (int z = lo[2]; z <= hi[2]; ++z)
-    for (int y = lo[1]; y <= hi[1]; ++y)
-      for (int x = lo[0]; x <= hi[0]; ++x) {
-        const std::size_t c = (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
-        for (std::int64_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
-          const std::int32_t i = cell_items_[static_cast<std::size_t>(e)];
-          if ((points_[static_cast<std::size_t>(i)] - p).squaredNorm() < r2) out.push_back(i);
-        }
+    for (int y = lo[1]; y <= hi[1]; ++y) {
+      const std::size_t row = row_of(z, y);
+      runs += static_cast<std::size_t>(cs[row + static_cast<std::size_t>(hi[0]) + 1] -
+                                       cs[row + static_cast<std::size_t>(lo[0])]);
+    }
+  thread_local std::vector<std::int32_t> buf;  // candidates written here, hits appended to out
+  if (buf.size() < runs) buf.resize(std::max(runs, 2 * buf.size()));
+  std::int32_t* const o = buf.data();
+  std::size_t n = 0;
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y) {
+      const std::size_t row = row_of(z, y);
+      const auto e1 = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(hi[0]) + 1]);
+      for (auto e = static_cast<std::size_t>(cs[row + static_cast<std::size_t>(lo[0])]); e < e1; ++e) {
+        const std::int32_t i = items[e];
+        o[n] = i;
+        n += (pts[static_cast<std::size_t>(i)] - p).squaredNorm() < r2 ? 1 : 0;
       }
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+    }
+  // Appending only the hits keeps the caller's capacity at what it was (VertexSharpen
+  // keeps one such list per mover).
+  std::sort(o, o + n);
+  out.insert(out.end(), o, o + n);
 }
 
 }  // namespace whet

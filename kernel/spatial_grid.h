@@ -107,9 +107,12 @@ class SpatialGrid {
                                   std::span<const PatchId> only_patches = {}) const;
 
  private:
-  template <class Accept>
-  void query(const Vec3& p, double r, std::vector<FaceRef>& out,
-             std::span<const PatchId> only_patches, Accept&& accept) const;
+  /// The scan behind both queries: `prefilter(box)` (cheap, evaluated branch-free on every
+  /// candidate of the selected patches), then `accept(face index)` on the survivors (1 in,
+  /// 0 out, 2 undecided; also used branch-free), then `decide(face index)` on the undecided.
+  template <class Prefilter, class Accept, class Decide>
+  void query(const Vec3& p, double r, std::vector<FaceRef>& out, std::span<const PatchId> only_patches,
+             Prefilter&& prefilter, Accept&& accept, Decide&& decide) const;
   void build(const PatchComplex& complex);
   std::array<int, 3> cell_of(const Vec3& p) const;
 
@@ -126,6 +129,9 @@ class SpatialGrid {
   std::vector<std::uint32_t> side_face_;      ///< faces with a box wider than 2 requested widths, ascending
   std::vector<std::array<double, 6>> side_box_;
   std::vector<FaceRef> face_refs_;            ///< inserted faces, sorted by (patch, face)
+  /// Per patch id: the first index into face_refs_ of its faces (size patches + 1), so a
+  /// patch filter is a range test on the face index (no load per candidate).
+  std::vector<std::uint32_t> patch_first_;
   std::vector<Tri> face_tris_;                ///< per face: its corner points
   std::vector<std::array<double, 6>> face_boxes_;  ///< build scratch, kept for reuse
   std::vector<std::uint32_t> face_cell_;           ///< build scratch: cell of each face (or side)

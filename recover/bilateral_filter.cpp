@@ -203,6 +203,7 @@ FilterPassReport filter_pass(PatchComplex& complex, const BilateralParams& param
       const Vec3& v = cc.position(p);
       if (!patches.empty()) grid.faces_within(cc, v, radius, faces, patches);
       supported[k] = faces.empty() ? 0 : 1;
+      if (options.on_support) options.on_support(p, v, faces);
       Accumulator acc(params);
       const Vec3 m = options.own_normal.empty() ? Vec3::Zero() : options.own_normal[static_cast<std::size_t>(p)];
       const double share = options.slide_weight.empty() ? 1.0 : options.slide_weight[static_cast<std::size_t>(p)];
