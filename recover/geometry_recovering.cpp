@@ -52,6 +52,17 @@ struct SideLock {
   double weight = 0.0;         ///< 1: no motion along the normal; 0: free
 };
 
+/// The area-weighted unit normal of p's triangles at the current positions; zero for a
+/// degenerate ring (the triangles' crosses sum to zero).
+Vec3 ring_normal(const PatchComplex& complex, PointId p) {
+  Vec3 sum = Vec3::Zero();
+  for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+    sum += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+  });
+  const double len = sum.norm();
+  return len > 0.0 ? Vec3(sum / len) : Vec3::Zero();
+}
+
 /// The filtered points whose input surface is flat at the filter's scale (see
 /// GeometryRecoveringOptions::side_lock_full). Points shared by several patches lie on a
 /// junction curve and are never locked.
@@ -66,13 +77,8 @@ std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const ch
   const HermiteCollection faces(encode_hermite_units(complex), params.sigma_c);
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!move[static_cast<std::size_t>(p)] || complex.kind(p) != PointKind::Inner) continue;
-    Vec3 sum = Vec3::Zero();
-    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
-      sum += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-    });
-    const double len = sum.norm();
-    if (!(len > 0.0)) continue;
-    const Vec3 n = sum / len;
+    const Vec3 n = ring_normal(complex, p);
+    if (n.isZero(0.0)) continue;
     const Vec3& v = complex.position(p);
     const double kappa = one_sided_curvature(faces, v, n, params.sigma_c, complex.patches_around(p), cone);
     if (kappa < 0.0) continue;
@@ -91,12 +97,7 @@ void own_normals(const PatchComplex& complex, std::span<const char> move, std::v
   out.assign(static_cast<std::size_t>(complex.points_size()), Vec3::Zero());
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!move[static_cast<std::size_t>(p)] || complex.kind(p) != PointKind::Inner) continue;
-    Vec3 sum = Vec3::Zero();
-    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
-      sum += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-    });
-    const double len = sum.norm();
-    if (len > 0.0) out[static_cast<std::size_t>(p)] = sum / len;
+    out[static_cast<std::size_t>(p)] = ring_normal(complex, p);
   }
 }
 
@@ -126,13 +127,8 @@ std::vector<double> slide_weights(const PatchComplex& complex, std::span<const c
   std::vector<std::int32_t> near;
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!move[static_cast<std::size_t>(p)] || complex.kind(p) != PointKind::Inner) continue;
-    Vec3 sum = Vec3::Zero();
-    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
-      sum += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-    });
-    const double len = sum.norm();
-    if (!(len > 0.0)) continue;
-    const Vec3 n = sum / len;
+    const Vec3 n = ring_normal(complex, p);
+    if (n.isZero(0.0)) continue;
     near.clear();
     keel_units.gather_indices(complex.position(p), radius, complex.patches_around(p), near);
     double best = -2.0;  // cosine of the smallest angle to a keel triangle's normal
