@@ -148,8 +148,10 @@ TEST_CASE("recover: the geometry slide puts freeform's 57-degree creases back on
   CAPTURE(c.normal_err_deg);
   // Measured at 64^3 (default -> slide): f1 0.951 -> 0.989, normal error 2.27 -> 2.15 deg,
   // hausdorff 0.0054 -> 0.004 (the input's 0.0034).
-  CHECK(a.f1 < 0.96);
+  // (session 8: 0.955 -> 0.989 on main). The slide must make the difference, not the
+  // default's shortfall: a better default must not fail this test.
   CHECK(c.f1 >= 0.98);
+  CHECK(c.f1 > a.f1 + 0.02);
   CHECK(c.normal_err_deg < a.normal_err_deg);
   CHECK(c.hausdorff < a.hausdorff);
   CHECK(c.e_mean < a.e_mean);
