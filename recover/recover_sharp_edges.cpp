@@ -23,6 +23,20 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+/// The geometry-recovering options RecoverOptions sets (side lock, slide, passes, threads).
+GeometryRecoveringOptions geometry_options(const RecoverOptions& o) {
+  GeometryRecoveringOptions g;
+  g.passes = o.geometry_passes;
+  g.threads = o.threads;
+  g.side_lock_full = o.side_lock_full;
+  g.side_lock_free = o.side_lock_free;
+  g.side_lock_cone_deg = o.side_lock_cone_deg;
+  g.slide_cone_deg = o.geometry_slide_cone_deg;
+  g.slide_keel_full_deg = o.geometry_slide_keel_full_deg;
+  g.slide_keel_free_deg = o.geometry_slide_keel_free_deg;
+  return g;
+}
+
 void check_options(const RecoverOptions& o) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v))
@@ -64,14 +78,7 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.min_area_rel must be finite and >= 0");
   if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
     throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
-  GeometryRecoveringOptions lock;
-  lock.side_lock_full = o.side_lock_full;
-  lock.side_lock_free = o.side_lock_free;
-  lock.side_lock_cone_deg = o.side_lock_cone_deg;
-  lock.slide_cone_deg = o.geometry_slide_cone_deg;
-  lock.slide_keel_full_deg = o.geometry_slide_keel_full_deg;
-  lock.slide_keel_free_deg = o.geometry_slide_keel_free_deg;
-  check_side_lock(lock, "RecoverOptions");
+  check_side_lock(geometry_options(o), "RecoverOptions");
   if (!(o.edge_ring_curved_full >= 0.0 && o.edge_ring_curved_free > o.edge_ring_curved_full) ||
       !std::isfinite(o.edge_ring_curved_free))
     throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
@@ -376,15 +383,7 @@ class Recoverer {
 
   HermiteCollection recover_geometry_step() {
     const auto t0 = Clock::now();
-    GeometryRecoveringOptions g;
-    g.passes = options_.geometry_passes;
-    g.threads = options_.threads;
-    g.side_lock_full = options_.side_lock_full;
-    g.side_lock_free = options_.side_lock_free;
-    g.side_lock_cone_deg = options_.side_lock_cone_deg;
-    g.slide_cone_deg = options_.geometry_slide_cone_deg;
-    g.slide_keel_full_deg = options_.geometry_slide_keel_full_deg;
-    g.slide_keel_free_deg = options_.geometry_slide_keel_free_deg;
+    const GeometryRecoveringOptions g = geometry_options(options_);
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     report_.seconds.geometry = seconds_since(t0);
@@ -445,6 +444,17 @@ class Recoverer {
 
   // The keel points beside a recovered edge whose input surface bends at the filter's
   // scale go onto their own side's units (recover/edge_ring_sharpen.h).
+  // The edge-ring sharpening's "does the input bend here" test (parameters, curvature
+  // limits, own-side cone), shared by that step and the keel-sliver collapse's longer limit.
+  EdgeRingSharpenOptions edge_ring_bend_test() const {
+    EdgeRingSharpenOptions e;
+    e.params = report_.params;
+    e.curved_full = options_.edge_ring_curved_full;
+    e.curved_free = options_.edge_ring_curved_free;
+    e.cone_deg = options_.edge_ring_cone_deg;
+    return e;
+  }
+
   void edge_ring(const HermiteCollection& field) {
     // Not on noisy input: the noise bends every point's surface beyond the curvature
     // limit, so the rule cannot tell a blend there, and the non-sharp region of a noisy
@@ -452,16 +462,12 @@ class Recoverer {
     const int passes = edge_ring_passes(options_);
     if (passes <= 0 || report_.noisy) return;
     const auto t0 = Clock::now();
-    EdgeRingSharpenOptions e;
-    e.params = report_.params;
+    EdgeRingSharpenOptions e = edge_ring_bend_test();
     e.passes = passes;
     e.rings = options_.edge_ring_rings;
     e.bisection_steps = options_.bisection_steps;
     e.min_area = min_area_;
     e.cos_theta = options_.recognition.cos_theta;
-    e.curved_full = options_.edge_ring_curved_full;
-    e.curved_free = options_.edge_ring_curved_free;
-    e.cone_deg = options_.edge_ring_cone_deg;
     report_.edge_ring = sharpen_edge_ring(complex_, field, state_, input_units_, e);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("edge-ring sharpening");
@@ -483,11 +489,7 @@ class Recoverer {
     // sharpening's test, the same limits); not on noisy input, whose noise bends it
     // everywhere.
     const double bent_rel = options_.keel_collapse_bent_rel;
-    EdgeRingSharpenOptions e;
-    e.params = report_.params;
-    e.curved_full = options_.edge_ring_curved_full;
-    e.curved_free = options_.edge_ring_curved_free;
-    e.cone_deg = options_.edge_ring_cone_deg;
+    const EdgeRingSharpenOptions e = edge_ring_bend_test();
     if (bent_rel > keel_rel && !report_.noisy) {
       k.bent_max_length = bent_rel * report_.mean_edge;
       k.bent = [&](PointId p) { return edge_ring_point_weight(complex_, state_, input_units_, p, e) > 0.0; };
