@@ -72,6 +72,7 @@ const std::map<std::string, Section>& option_table() {
                     {"side_lock_full", number(0.0)},
                     {"side_lock_free", number(0.0)},
                     {"side_lock_cone_deg", number(0.0, 90.0, true)},
+                    {"thin_wall_lock", number(0.0, 1.0)},
                     {"geometry_slide_cone_deg", number(0.0, 180.0, false, true)},
                     {"geometry_slide_keel_full_deg", number(0.0, 180.0)},
                     {"geometry_slide_keel_free_deg", number(0.0, 180.0)},

@@ -35,6 +35,9 @@ void check_side_lock(const GeometryRecoveringOptions& o, const std::string& owne
   if (o.side_lock_free > 0.0 && !(o.side_lock_cone_deg > 0.0 && o.side_lock_cone_deg <= 90.0))
     throw InvalidInput(owner + ": side_lock_cone_deg must be in (0, 90], got " +
                        std::to_string(o.side_lock_cone_deg));
+  if (!(o.thin_wall_lock >= 0.0 && o.thin_wall_lock <= 1.0))
+    throw InvalidInput(owner + ": thin_wall_lock must be in [0, 1] (0 = off), got " +
+                       std::to_string(o.thin_wall_lock));
   if (!(o.slide_cone_deg >= 0.0 && o.slide_cone_deg < 180.0))
     throw InvalidInput(owner + ": slide_cone_deg must be in [0, 180) (0 = off), got " +
                        std::to_string(o.slide_cone_deg));
@@ -63,6 +66,34 @@ Vec3 ring_normal(const PatchComplex& complex, PointId p) {
   return len > 0.0 ? Vec3(sum / len) : Vec3::Zero();
 }
 
+/// True when the support of a point at v with input normal n (faces within `radius`, of
+/// `patches`) holds two faces on either side of a thin solid the point lies across:
+/// both normals within the cone of being perpendicular to n (|n_f.n| < sin(cone)), turned
+/// by more than 180 degrees minus the cone from each other (n_f.n_g < -cone_cos), and each
+/// behind the other ((c_g - c_f).n_f < 0 and (c_f - c_g).n_g < 0: the solid between them,
+/// not a slot). See GeometryRecoveringOptions::thin_wall_lock.
+bool in_thin_wall(const HermiteCollection& faces, const Vec3& v, const Vec3& n, double radius,
+                  std::span<const PatchId> patches, double cone_cos) {
+  const double sin_cone = std::sqrt(std::max(0.0, 1.0 - cone_cos * cone_cos));
+  std::vector<std::int32_t> near;
+  faces.gather_indices(v, radius, patches, near);
+  const std::span<const HermiteUnit> all = faces.units();
+  std::vector<const HermiteUnit*> side;
+  for (const std::int32_t i : near) {
+    const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+    if (u.area > 0.0 && std::abs(u.normal.dot(n)) < sin_cone) side.push_back(&u);
+  }
+  for (std::size_t a = 0; a < side.size(); ++a)
+    for (std::size_t b = a + 1; b < side.size(); ++b) {
+      const HermiteUnit& f = *side[a];
+      const HermiteUnit& g = *side[b];
+      if (f.normal.dot(g.normal) < -cone_cos && (g.center - f.center).dot(f.normal) < 0.0 &&
+          (f.center - g.center).dot(g.normal) < 0.0)
+        return true;
+    }
+  return false;
+}
+
 /// The filtered points whose input surface is flat at the filter's scale (see
 /// GeometryRecoveringOptions::side_lock_full). Points shared by several patches lie on a
 /// junction curve and are never locked.
@@ -82,9 +113,11 @@ std::vector<SideLock> side_locks(const PatchComplex& complex, std::span<const ch
     const Vec3& v = complex.position(p);
     const double kappa = one_sided_curvature(faces, v, n, params.sigma_c, complex.patches_around(p), cone);
     if (kappa < 0.0) continue;
-    const double w = kappa <= k_full ? 1.0
-                     : kappa >= k_free ? 0.0
-                                       : (k_free - kappa) / (k_free - k_full);
+    double w = kappa <= k_full ? 1.0
+               : kappa >= k_free ? 0.0
+                                 : (k_free - kappa) / (k_free - k_full);
+    if (w < options.thin_wall_lock && in_thin_wall(faces, v, n, 2.0 * params.sigma_c, complex.patches_around(p), cone))
+      w = options.thin_wall_lock;
     if (w > 0.0) out.push_back(SideLock{p, n, w});
   }
   return out;

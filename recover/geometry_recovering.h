@@ -32,6 +32,15 @@ struct GeometryRecoveringOptions {
   double side_lock_full = 0.0;
   double side_lock_free = 0.0;
   double side_lock_cone_deg = 30.0;
+  /// Thin-wall lock (ours, see docs/recover.md "Thin walls"): a point lying across a
+  /// solid thinner than the support -- its support (2 sigma_c) holds two input faces
+  /// perpendicular to its input normal n within `side_lock_cone_deg`, opposite each other
+  /// within that cone and each behind the other (a slab's top and bottom seen from its
+  /// wall; a slot's walls face each other and do not count) -- gets at least this side
+  /// lock weight, whatever its flatness: such a wall has no keel of its own, and without
+  /// it the blends or chamfers of its two edges push it outwards pass after pass. A
+  /// weight in [0, 1]; 0 = off. Needs the side lock (side_lock_free > 0).
+  double thin_wall_lock = 0.0;
   /// Other-face slide (ours, see docs/recover.md): in each pass, a filtered inner point
   /// with own-side normal m (the area-weighted normal of its triangles at the pass's
   /// positions) takes the pull of every supporting plane turned by more than
@@ -63,7 +72,7 @@ struct GeometryRecoveringReport {
 
 /// Throws InvalidInput (the message starts with `owner`) unless the side lock's limits
 /// satisfy 0 <= side_lock_full < side_lock_free (or side_lock_free = 0, no lock), with
-/// a lock 0 < side_lock_cone_deg <= 90, 0 <= slide_cone_deg < 180 and, with a slide,
+/// a lock 0 < side_lock_cone_deg <= 90, 0 <= thin_wall_lock <= 1, 0 <= slide_cone_deg < 180 and, with a slide,
 /// 0 <= slide_keel_full_deg < slide_keel_free_deg <= 180.
 void check_side_lock(const GeometryRecoveringOptions& options, const std::string& owner);
 

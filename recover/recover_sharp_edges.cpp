@@ -31,6 +31,7 @@ GeometryRecoveringOptions geometry_options(const RecoverOptions& o) {
   g.side_lock_full = o.side_lock_full;
   g.side_lock_free = o.side_lock_free;
   g.side_lock_cone_deg = o.side_lock_cone_deg;
+  g.thin_wall_lock = o.thin_wall_lock;
   g.slide_cone_deg = o.geometry_slide_cone_deg;
   g.slide_keel_full_deg = o.geometry_slide_keel_full_deg;
   g.slide_keel_free_deg = o.geometry_slide_keel_free_deg;
@@ -383,7 +384,10 @@ class Recoverer {
 
   HermiteCollection recover_geometry_step() {
     const auto t0 = Clock::now();
-    const GeometryRecoveringOptions g = geometry_options(options_);
+    GeometryRecoveringOptions g = geometry_options(options_);
+    // Noise scatters the face normals: opposite faces are everywhere, so no thin wall is
+    // told from them (the noise bends every surface, as for the edge-ring sharpening).
+    if (report_.noisy) g.thin_wall_lock = 0.0;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     report_.seconds.geometry = seconds_since(t0);

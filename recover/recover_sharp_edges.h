@@ -56,6 +56,12 @@ struct RecoverOptions {
   double side_lock_full = 0.25;
   double side_lock_free = 0.5;
   double side_lock_cone_deg = 30.0;  ///< faces beyond this from the point's normal belong to another side
+  /// Geometry recovering's thin-wall lock (ours; GeometryRecoveringOptions::thin_wall_lock):
+  /// the least side-lock weight of a point lying across a solid thinner than the support
+  /// (two opposite input faces, each behind the other, both perpendicular to its normal
+  /// within side_lock_cone_deg). In [0, 1]; 0 = off. 0.25: measured (docs/recover.md).
+  /// Not on noisy input (noise puts opposite faces everywhere).
+  double thin_wall_lock = 0.25;
   /// Geometry recovering's other-face slide (ours; GeometryRecoveringOptions::slide_cone_deg):
   /// a plane turned by more than this (degrees) from a sharp point's current normal pulls
   /// it along its own tangent plane only, towards the line where the two meet, where its

@@ -53,6 +53,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "side_lock_full", r.side_lock_full);
   take(o, "side_lock_free", r.side_lock_free);
   take(o, "side_lock_cone_deg", r.side_lock_cone_deg);
+  take(o, "thin_wall_lock", r.thin_wall_lock);
   take(o, "geometry_slide_cone_deg", r.geometry_slide_cone_deg);
   take(o, "geometry_slide_keel_full_deg", r.geometry_slide_keel_full_deg);
   take(o, "geometry_slide_keel_free_deg", r.geometry_slide_keel_free_deg);

@@ -56,7 +56,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"sigma_c", r.params.sigma_c}, {"sigma_s", r.params.sigma_s},
       {"geometry_passes", o.geometry_passes}, {"relaxation_passes", o.relaxation_passes},
       {"side_lock_full", o.side_lock_full}, {"side_lock_free", o.side_lock_free},
-      {"side_lock_cone_deg", o.side_lock_cone_deg},
+      {"side_lock_cone_deg", o.side_lock_cone_deg}, {"thin_wall_lock", o.thin_wall_lock},
       {"geometry_slide_cone_deg", o.geometry_slide_cone_deg},
       {"geometry_slide_keel_full_deg", o.geometry_slide_keel_full_deg},
       {"geometry_slide_keel_free_deg", o.geometry_slide_keel_free_deg},
@@ -246,6 +246,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "... and is free above this turn, linearly between (default 0.5; 0 = no side "
                   "lock, the paper's filter)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--thin-wall-lock", o.thin_wall_lock,
+                  "Geometry recovering: the least side-lock weight of a sharp point lying across a "
+                  "solid thinner than 2 sigma_c (two opposite faces, perpendicular to its normal, with "
+                  "the solid between them) (default 0.25; 0 = off)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
