@@ -31,7 +31,11 @@ TEST_CASE("recover: no new flipped needle on two_grooves at surface nets 64^3 (E
       surface_nets_multi_label(sample_scene_labels(tg->scene, grid_for_bounds(b.min, b.max, 64, 2)), mo);
   const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/two_grooves.obj");
   PatchComplex c = PatchComplex::from_soup(input);
-  const RecoverReport rep = recover_sharp_edges(c, RecoverOptions{});
+  // The thin-wall lock (on by default since session 9) keeps the rib's top from drifting,
+  // and the needle does not arise; the case is kept for the mechanism without it.
+  RecoverOptions o;
+  o.thin_wall_lock = 0.0;
+  const RecoverReport rep = recover_sharp_edges(c, o);
   CHECK(rep.topology_unchanged);
   // Before the extra EdgeCollapse: one needle (edges 1.62 / 0.13 / 1.62 ||e||) between
   // the rib wall and the top, counted as new flipped; its short edge was refused by the
