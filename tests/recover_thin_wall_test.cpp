@@ -5,6 +5,7 @@
 // slab at surface nets and rounded 64^3, docs/recover.md).
 #include <doctest/doctest.h>
 
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "kernel/surface_nets.h"
 #include "recover/geometry_recovering.h"
 #include "recover/recover_sharp_edges.h"
+#include "sampled_fields.h"
 
 namespace {
 using namespace whet;
@@ -76,6 +78,38 @@ TEST_CASE("recover: forming_plate's thin slab gets no new flipped triangle at su
 
 TEST_CASE("recover: forming_plate's thin slab gets no new flipped triangle at rounded 64^3 (thin-wall lock)") {
   check_slab(false);
+}
+
+namespace {
+
+/// Surface nets at 32 cells of a 1 x 1 block, turned by 20 degrees about a tilted axis:
+/// a slab 0.1 thick (2 ||e||), or a block 0.5 thick with a slot 0.1 wide and 0.3 deep
+/// cut into its top. Returns how many filtered points geometry recovering locked.
+std::size_t locked_points(bool slab, double thin_wall_lock) {
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(20.0 * std::numbers::pi / 180.0, Vec3(0.1, 0.2, 1.0).normalized()).toRotationMatrix();
+  const GridSpec spec = grid_for_bounds(Vec3::Constant(-0.8), Vec3::Constant(0.8), 32, 2);
+  const ScalarGrid g = test::sample_field(spec, [&](const Vec3& p) {
+    if (slab) return test::sd_box(p, Vec3::Zero(), R, Vec3(0.5, 0.5, 0.05));
+    const double block = test::sd_box(p, Vec3::Zero(), R, Vec3(0.5, 0.5, 0.25));
+    const double slot = test::sd_box(p, R * Vec3(0.0, 0.0, 0.25), R, Vec3(0.05, 0.7, 0.15));
+    return std::max(block, -slot);
+  });
+  PatchComplex c = PatchComplex::from_soup(surface_nets(g, 0.0));
+  RecoverOptions o;
+  o.thin_wall_lock = thin_wall_lock;
+  const RecoverReport rep = recover_sharp_edges(c, o);
+  REQUIRE(!rep.noisy);
+  CHECK(rep.topology_unchanged);
+  return rep.geometry.locked_points;
+}
+
+}  // namespace
+
+TEST_CASE("recover: the thin-wall lock takes a slab's walls, not a slot's floor") {
+  // Measured: slab 60 -> 196 locked points, slot 180 -> 180 (its walls face each other).
+  CHECK(locked_points(true, 0.25) > locked_points(true, 0.0) + 50);
+  CHECK(locked_points(false, 0.25) == locked_points(false, 0.0));
 }
 
 TEST_CASE("recover: thin_wall_lock outside [0, 1] is refused") {
