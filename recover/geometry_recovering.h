@@ -32,7 +32,7 @@ struct GeometryRecoveringOptions {
   double side_lock_full = 0.0;
   double side_lock_free = 0.0;
   double side_lock_cone_deg = 30.0;
-  /// Thin-wall lock (ours, see docs/recover.md "Thin walls"): a point lying across a
+  /// Thin-wall lock (ours, docs/recover.md "Thin-wall lock"): an inner point lying across a
   /// solid thinner than the support -- its support (2 sigma_c) holds two input faces
   /// perpendicular to its input normal n within `side_lock_cone_deg`, opposite each other
   /// within that cone and each behind the other (a slab's top and bottom seen from its
