@@ -1,5 +1,6 @@
-// `whet make-models -o DIR [--only NAME] [--stats RES ...]` (maintenance, hidden from the
-// help list): regenerates the bundled models: DIR/NAME.json (scene with the implicit
+// `whet make-models -o DIR [--set bundled|unseen] [--only NAME] [--stats RES ...]`
+// (maintenance, hidden from the help list): regenerates the bundled models (or, with
+// --set unseen, the models the bundled set lacks, for bench/models_unseen/): DIR/NAME.json (scene with the implicit
 // description), DIR/gt/NAME.obj (exact ground truth) and DIR/inputs/default_64.obj (the
 // default model sampled at 64^3). --stats samples every model at the given resolutions
 // and prints triangle counts and times (the table of docs/models.md).
@@ -18,12 +19,14 @@
 #include "kernel/errors.h"
 #include "kernel/multi_material.h"
 #include "kernel/shape_generators.h"
+#include "kernel/shape_generators_unseen.h"
 
 namespace {
 
 struct MakeModelsArgs {
   std::string output;
   std::string only;
+  std::string set = "bundled";
   std::vector<int> stats;
 };
 
@@ -47,14 +50,17 @@ const bool registered = whet::app::register_command("make-models", [](CLI::App& 
   sub->group("");  // hidden
   whet::app::add_output_option(sub, args->output);
   sub->add_option("--only", args->only, "Only this model");
+  sub->add_option("--set", args->set, "Which models: bundled (models/) or unseen (bench/models_unseen/)")
+      ->check(CLI::IsMember({"bundled", "unseen"}));
   sub->add_option("--stats", args->stats, "Also sample every model at these resolutions and print counts/times");
   sub->callback([args] {
     namespace fs = std::filesystem;
     const fs::path dir = args->output;
     fs::create_directories(dir / "gt");
-    fs::create_directories(dir / "inputs");
+    const bool unseen = args->set == "unseen";
+    if (!unseen) fs::create_directories(dir / "inputs");
     bool found = false;
-    for (const whet::BundledModel& m : whet::bundled_models()) {
+    for (const whet::BundledModel& m : unseen ? whet::unseen_models() : whet::bundled_models()) {
       if (!args->only.empty() && m.name != args->only) continue;
       found = true;
       nlohmann::json mats = nlohmann::json::array();
@@ -70,7 +76,7 @@ const bool registered = whet::app::register_command("make-models", [](CLI::App& 
       whet::write_file_atomically(dir / (m.name + ".json"), scene.dump(2) + "\n");
       whet::write_mesh(dir / "gt" / (m.name + ".obj"), m.ground_truth);
       std::cout << m.name << ": ground truth " << m.ground_truth.triangles.size() << " triangles";
-      if (m.name == "default") {
+      if (!unseen && m.name == "default") {
         const whet::MeshSoup in = sample(m.scene, 64, nullptr);
         whet::write_mesh(dir / "inputs" / "default_64.obj", in);
         std::cout << ", inputs/default_64.obj " << in.triangles.size() << " triangles";
