@@ -113,7 +113,36 @@ bool PatchComplex::is_collapse_ok(PointId from, PointId to) const {
     const HalfedgeId h = m.find_halfedge(r.vertex, v1);
     if (h == kInvalid || !m.is_collapse_ok(h)) return false;
   }
-  return true;
+  // No face may land on a face of another patch (pmp's link condition sees one patch
+  // only): two patches holding one triangle enclose a material region of zero volume,
+  // and the soup of the result loses one of them (where four materials meet along a
+  // curve, a sampler's small diagonal patches get there; issue 7, unseen models).
+  std::vector<std::pair<PointId, PointId>> at_to;  // the other two points of faces around `to`
+  auto other_two = [&](const PatchMesh& m, FaceId f, PointId centre, PointId skip, auto&& fn) {
+    const Tri t = m.face_points(f);
+    if (t[0] == skip || t[1] == skip || t[2] == skip) return;  // removed by the collapse
+    const int k = t[0] == centre ? 0 : t[1] == centre ? 1 : 2;
+    const PointId a = t[std::size_t((k + 1) % 3)], b = t[std::size_t((k + 2) % 3)];
+    fn(std::min(a, b), std::max(a, b));
+  };
+  for (const auto& r : users_[to]) {
+    const PatchMesh& m = patches_[r.patch];
+    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+      if (m.face(h) != kInvalid)
+        other_two(m, m.face(h), to, from, [&](PointId a, PointId b) { at_to.emplace_back(a, b); });
+    });
+  }
+  bool lands = false;
+  for (const auto& r : users_[from]) {
+    const PatchMesh& m = patches_[r.patch];
+    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+      if (m.face(h) != kInvalid)
+        other_two(m, m.face(h), from, to, [&](PointId a, PointId b) {
+          if (std::find(at_to.begin(), at_to.end(), std::pair{a, b}) != at_to.end()) lands = true;
+        });
+    });
+  }
+  return !lands;
 }
 
 void PatchComplex::collapse(PointId from, PointId to, const Vec3& position) {

@@ -120,7 +120,9 @@ class PatchComplex {
   /// True when collapsing point `from` into point `to` keeps every patch two-manifold
   /// and its topology unchanged: the edge {from,to} exists in every patch holding
   /// `from`, the patches around `from` are a subset of those around `to` (a common
-  /// vertex only slides along its junction), and pmp's link condition holds in each.
+  /// vertex only slides along its junction), pmp's link condition holds in each, and no
+  /// surviving face ends up with the three points of a face of another patch (two
+  /// patches would share a triangle: a material region of zero volume).
   bool is_collapse_ok(PointId from, PointId to) const;
   /// Collapses `from` into `to` in every patch and moves `to` to `position`.
   /// Throws TopologyError when !is_collapse_ok(from, to); nothing changes then.
