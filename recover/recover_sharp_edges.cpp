@@ -352,6 +352,7 @@ class Recoverer {
         UnfoldOptions f;
         f.radius = report_.mean_edge;
         f.min_area = min_area_;
+        f.threads = options_.threads;
         folds = unfold_triangles(complex_, state_, reference_, input_units_, f);
       }
       report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "kernel/bvh.h"
@@ -179,6 +181,37 @@ Vec3 repair_safe_position(const PatchComplex& complex, const MeshRecoveringState
   return v + lo * (target - v);
 }
 
+// After a round of fold repairs moved `moved` (complex positions; `soup` not yet): the
+// crossing pairs are updated, and while a pair not in `allowed` (sorted) has a point
+// moved this round, those points go back to `start` and are no longer `movable`.
+void undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder& finder, const std::vector<Pair>& allowed,
+                        std::vector<Pair>& pairs, std::vector<PointId>& moved, const std::vector<Vec3>& start,
+                        std::vector<char>& movable, std::size_t& moves) {
+  std::sort(moved.begin(), moved.end());
+  std::vector<PointId> changed = moved;
+  while (!changed.empty()) {
+    for (const PointId p : changed) soup.positions[static_cast<std::size_t>(p)] = complex.position(p);
+    pairs = finder.update(changed, pairs);
+    changed.clear();
+    for (const Pair& q : pairs) {
+      if (std::binary_search(allowed.begin(), allowed.end(), q)) continue;
+      for (const FaceId f : {q.first, q.second})
+        for (const PointId p : soup.triangles[static_cast<std::size_t>(f)])
+          if (std::binary_search(moved.begin(), moved.end(), p) && movable[static_cast<std::size_t>(p)]) {
+            complex.set_position(p, start[static_cast<std::size_t>(p)]);
+            movable[static_cast<std::size_t>(p)] = 0;
+            changed.push_back(p);
+          }
+    }
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    moves -= changed.size();
+    std::vector<PointId> kept;
+    std::set_difference(moved.begin(), moved.end(), changed.begin(), changed.end(), std::back_inserter(kept));
+    if (!changed.empty()) moved = std::move(kept);
+  }
+}
+
 }  // namespace
 
 std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<const Vec3> reference) {
@@ -297,18 +330,37 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
   };
   std::vector<FaceRef> folded = all_folded();
   rep.folded_before = folded.size();
+  // A repair must not make two sheets cross that did not (where four materials meet
+  // along a curve, moving a point back towards the input pushed a small patch through
+  // its neighbour; issue 7, unseen models): the pairs that cross now are allowed, a
+  // round's move that adds one is undone and that point is not moved again.
+  std::vector<char> movable(static_cast<std::size_t>(complex.points_size()), 0);
+  std::vector<Vec3> start_of_round(static_cast<std::size_t>(complex.points_size()));
+  MeshSoup soup;
+  std::unique_ptr<PairFinder> finder;
+  std::vector<Pair> allowed, pairs;
+  if (!folded.empty()) {
+    for (PointId p = 0; p < complex.points_size(); ++p) {
+      const Vec3& x = ref[static_cast<std::size_t>(p)];
+      movable[static_cast<std::size_t>(p)] = x.allFinite() && x != complex.position(p);
+    }
+    soup = soup_by_point_id(complex);
+    finder = std::make_unique<PairFinder>(soup, movable, options.threads);
+    allowed = pairs = finder->all_pairs();
+  }
   for (int round = 0; round < options.rounds && !folded.empty(); ++round) {
     std::vector<PointId> points;
     for (const FaceRef& f : folded)
       for (const PointId p : complex.face_points(f)) {
         const Vec3& x = ref[static_cast<std::size_t>(p)];
-        if (x.allFinite() && x != complex.position(p)) points.push_back(p);
+        if (movable[static_cast<std::size_t>(p)] && x != complex.position(p)) points.push_back(p);
       }
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
     std::vector<PointId> moved_now;
     for (const PointId p : points) {  // Gauss-Seidel, in point order
       const Vec3 v = complex.position(p);
+      start_of_round[static_cast<std::size_t>(p)] = v;
       const Vec3 half = 0.5 * (v + ref[static_cast<std::size_t>(p)]);
       const Vec3 x = repair_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
       if (x == v) continue;
@@ -337,6 +389,8 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
       ++rep.moves;
       moved_now.push_back(p);
     }
+    if (moved_now.empty()) break;
+    undo_new_crossings(complex, soup, *finder, allowed, pairs, moved_now, start_of_round, movable, rep.moves);
     if (moved_now.empty()) break;
     // Only the faces around moved points can have changed (the input units are fixed).
     std::vector<FaceRef> touched;

@@ -26,6 +26,8 @@ struct UnfoldOptions {
   /// point have a fold_cosine() below this (60 degrees): a repaired triangle ends with
   /// a margin, not just past 90 degrees from the input surface.
   double repaired_cos = 0.5;
+  /// For the search for crossings a repair must not add; the result does not depend on it.
+  int threads = 1;
 };
 
 /// What unfold_triangles() did.
@@ -99,7 +101,9 @@ double fold_cosine(const PatchComplex& complex, const HermiteCollection& input, 
 /// already, as a fold often does, does not block) and refused when it would leave more
 /// folded triangles around the point than before, for options.rounds rounds. A step
 /// that leaves fewer folded triangles is cut down (binary search, bisection_steps) to the
-/// shortest one that still leaves fewer triangles below options.repaired_cos.
+/// shortest one that still leaves fewer triangles below options.repaired_cos. A round's
+/// moves that make two triangles intersect (exact, as count_self_intersections) that did
+/// not at the start are undone, and those points stay where they are from then on.
 /// `input` holds the units of the input triangles (encode_hermite_units before any
 /// operator). Pre-condition: the complex has no garbage; options.radius > 0.
 UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& state,
