@@ -57,6 +57,10 @@ LoadedModel load_model(const std::filesystem::path& path, const LoadOptions& opt
   if (b.dropped_degenerate > 0)
     model.warnings.push_back(file + std::to_string(b.dropped_degenerate) +
                              " degenerate triangles (repeated corner or zero area) were dropped");
+  if (b.split_collinear > 0)
+    model.warnings.push_back(file + std::to_string(b.split_collinear) +
+                             " zero-area triangles of three collinear points were removed by splitting the "
+                             "triangles on their long edge (no slit left)");
   if (b.dropped_duplicate > 0)
     model.warnings.push_back(file + std::to_string(b.dropped_duplicate) +
                              " duplicated triangles (same three points) were dropped");

@@ -1,7 +1,9 @@
 // PatchComplex::from_soup(): decomposition of an indexed triangle soup into two-manifold,
 // consistently oriented patches (Eq. 7). Steps:
 //   1. check the input (indices, labels, finite positions);
-//   2. drop degenerate and duplicate triangles;
+//   2. split the triangles on the long edge of a zero-area triangle of three distinct
+//      collinear points when dropping it would open a slit (kernel/collinear_split.h),
+//      then drop degenerate and duplicate triangles;
 //   3. join triangles of the same label across edges that exactly two of them share with
 //      opposite directions (edges with 3+ triangles of the label, or a disagreement in
 //      orientation, are cuts);
@@ -16,6 +18,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "kernel/collinear_split.h"
 #include "kernel/errors.h"
 #include "kernel/patch_complex.h"
 #include "kernel/union_find.h"
@@ -79,9 +82,12 @@ PatchComplex ComplexBuilder::build(const MeshSoup& soup, BuildReport& report) {
   std::vector<Tri> tris;
   std::vector<std::int32_t> labels;
   {
+    std::vector<Tri> in_tris = soup.triangles;
+    std::vector<std::int32_t> in_labels = soup.triangle_patch;
+    report.split_collinear = split_collinear_triangles(soup.positions, in_tris, in_labels);
     std::unordered_set<Tri, TriKeyHash> seen;
-    for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-      const Tri& f = soup.triangles[t];
+    for (std::size_t t = 0; t < in_tris.size(); ++t) {
+      const Tri& f = in_tris[t];
       if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
         ++report.dropped_degenerate;
         continue;
@@ -100,7 +106,7 @@ PatchComplex ComplexBuilder::build(const MeshSoup& soup, BuildReport& report) {
         continue;
       }
       tris.push_back(f);
-      labels.push_back(soup.labelled() ? soup.triangle_patch[t] : 0);
+      labels.push_back(soup.labelled() ? in_labels[t] : 0);
     }
   }
   const auto nf = static_cast<std::int32_t>(tris.size());

@@ -20,6 +20,9 @@ namespace whet {
 struct BuildReport {
   std::size_t input_triangles = 0;
   std::size_t dropped_degenerate = 0;  ///< repeated index or zero area (exactly)
+  std::size_t split_collinear = 0;     ///< zero-area triangles of 3 distinct collinear points
+                                       ///< removed by splitting the triangles on their long
+                                       ///< edge (a slit otherwise; kernel/collinear_split.h)
   std::size_t dropped_duplicate = 0;   ///< same three points as an earlier triangle
   std::size_t orientation_cuts = 0;    ///< edges cut because their two triangles disagree
                                        ///< in orientation (faces are never flipped)
@@ -71,7 +74,10 @@ class PatchComplex {
   /// bow-tie vertices and across orientation folds); with labels each label becomes one
   /// patch, itself split where it is not two-manifold (extra pieces are named
   /// "NAME#2", ...). Faces are never flipped (their orientation says which material is
-  /// on which side). Degenerate and duplicate triangles are dropped and counted.
+  /// on which side). A zero-area triangle of three distinct collinear points whose short
+  /// edges are both shared is removed by splitting the triangles on its long edge at its
+  /// middle corner (split_collinear_triangles: no slit); other degenerate and duplicate
+  /// triangles are dropped. All are counted in the report.
   /// Point ids equal the soup's position indices; points no kept triangle uses stay as
   /// PointKind::Unused until garbage_collection().
   /// Throws InvalidInput for out-of-range indices, non-finite positions or bad labels.
