@@ -12,7 +12,16 @@ import sys
 
 
 def main(argv):
-    rows = [json.loads(line) for line in open(argv[1]) if line.strip()]
+    rows, seen = [], {}
+    for line in open(argv[1]):
+        if line.strip():
+            r = json.loads(line)
+            key = (r["model"], r["variant"])
+            if key in seen:  # a repeated run: the last one counts
+                rows[seen[key]] = r
+            else:
+                seen[key] = len(rows)
+                rows.append(r)
     only_summary = "--summary" in argv
     variants = []
     for r in rows:
