@@ -49,15 +49,19 @@ def main(argv):
             topo = o["input"]["topology_kept"]
             f1s.append(o["f1"])
             m = r["model"]
-            lim = 0.6
-            if o["f1"] < 0.8: misses.append("%s f1 %.3f" % (m, o["f1"]))
+            noisy = v.startswith("nz")  # the noise targets
+            lim = 0.35 if noisy else 0.6
+            if o["f1"] < (0.75 if noisy else 0.8): misses.append("%s f1 %.3f" % (m, o["f1"]))
+            if noisy and o["flipped"] > 0.1 * i["flipped"]:
+                misses.append("%s flipped %d of the input's %d (> a tenth; totals)" % (m, o["flipped"], i["flipped"]))
             if nf: misses.append("%s %d new flips" % (m, nf))
             if nsi: misses.append("%s %d new SI" % (m, nsi))
             if not topo: misses.append("%s topology" % m)
             if nerr > lim: misses.append("%s nerr %.2fx" % (m, nerr))
-            if em > 1.0: misses.append("%s e_mean %.3fx" % (m, em))
-            if ha > 1.0: misses.append("%s haus %.2fx" % (m, ha))
-            if abs(vol) > 0.2: misses.append("%s vol %+.2f%%" % (m, vol))
+            if not noisy:  # the noise targets say nothing of distances and volume
+                if em > 1.0: misses.append("%s e_mean %.3fx" % (m, em))
+                if ha > 1.0: misses.append("%s haus %.2fx" % (m, ha))
+                if abs(vol) > 0.2: misses.append("%s vol %+.2f%%" % (m, vol))
             if not only_summary:
                 print("| %s | %s | %.3f | %.4f | %d | %d | %s | %.2f | %.3f | %.2f | %+.3f | %+.3f |" % (
                     v, m, i["f1"], o["f1"], nf, nsi, "kept" if topo else "CHANGED", nerr, em, ha, vol_in, vol))

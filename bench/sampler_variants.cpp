@@ -2,7 +2,7 @@
 // (bench/other_samplers.sh, docs/quality.md "Other samplers and grid placements").
 //
 //   sampler_variants GT.obj OUT_STEM [--res N] [--shift fx,fy,fz] [--rotate ax,ay,az,deg]
-//                    [--method mc|sn] [--rounded] [--field]
+//                    [--method mc|sn] [--rounded] [--noise S [--seed K]] [--field]
 //
 // Reads a ground-truth mesh (labelled OBJ of the bundled models), rotates it about the
 // centre of its bounding box (--rotate: axis and angle in degrees), samples its signed
@@ -10,7 +10,8 @@
 // (fx, fy, fz) cells (--shift, each in [-1, 1]: the bundled inputs put the box centred in
 // the grid, a real sampler does not), and extracts it with our marching cubes (mc) or
 // surface nets (sn), multi-material when the model has several materials (the same path
-// as `whet sample MESH`). Writes
+// as `whet sample MESH`), optionally relaxed in the cells (--rounded) or with Gaussian
+// noise of S mean edges (--noise, isotropic, as `whet sample --noise`). Writes
 //   OUT_STEM_gt.obj       the rotated ground truth (what the result is compared with),
 //   OUT_STEM.obj          the extracted input,
 //   OUT_STEM_field.npy    with --field, single-material models only: the signed distance
@@ -38,6 +39,7 @@
 #include "kernel/marching_cubes.h"
 #include "kernel/measures.h"
 #include "kernel/multi_material.h"
+#include "kernel/noise.h"
 #include "kernel/signed_distance.h"
 #include "kernel/surface_nets.h"
 
@@ -52,6 +54,8 @@ struct Args {
   Vec3 axis = Vec3::UnitZ();
   double angle_deg = 0.0;
   bool rounded = false, field = false;
+  double noise = 0.0;
+  std::uint64_t seed = 1;
 };
 
 std::vector<double> parse_list(const std::string& s, std::size_t n, const char* what) {
@@ -87,6 +91,10 @@ Args parse(int argc, char** argv) {
       if (a.method != "mc" && a.method != "sn") throw InvalidInput("--method: mc or sn");
     } else if (s == "--rounded") a.rounded = true;
     else if (s == "--field") a.field = true;
+    else if (s == "--noise") {
+      a.noise = std::stod(next());
+      if (!(a.noise >= 0.0 && a.noise <= 10.0)) throw InvalidInput("--noise: between 0 and 10 mean edges");
+    } else if (s == "--seed") a.seed = std::stoull(next());
     else if (!s.empty() && s[0] == '-') throw InvalidInput("unknown option " + s);
     else pos.push_back(s);
   }
@@ -177,6 +185,7 @@ int run(const Args& a) {
     out = nets ? surface_nets_multi_label(labels, fields, opt) : extract_multi_material(labels, fields, opt);
   }
   if (out.triangles.empty()) throw InvalidInput(a.gt + ": the sampled surface is empty");
+  if (a.noise > 0.0) add_gaussian_noise(out, NoiseOptions{a.noise, a.seed, false});
   SaveOptions save;
   save.materials = model.materials;
   save_model(a.stem + "_gt.obj", PatchComplex::from_soup(gt), save);

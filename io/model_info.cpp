@@ -128,6 +128,7 @@ nlohmann::json model_info_json(const ModelInfo& info) {
                 {"nonmanifold_vertices", info.build.nonmanifold_vertices},
                 {"dropped_degenerate", info.build.dropped_degenerate},
                 {"dropped_duplicate", info.build.dropped_duplicate},
+                {"split_collinear", info.build.split_collinear},
                 {"orientation_cuts", info.build.orientation_cuts},
                 {"unused_points", info.build.unused_points}};
   if (!info.box.empty())
@@ -177,7 +178,11 @@ std::string model_info_text(const ModelInfo& info) {
        std::to_string(info.weld.merged_points) + ", tolerance " + fmt(info.weld.tolerance_abs) + ")\n";
   o += "triangles: " + std::to_string(info.triangles) + " (input " + std::to_string(info.build.input_triangles) +
        ", dropped " + std::to_string(info.build.dropped_degenerate) + " degenerate and " +
-       std::to_string(info.build.dropped_duplicate) + " duplicate; " + std::to_string(info.build.orientation_cuts) + " orientation cuts" + ")\n";
+       std::to_string(info.build.dropped_duplicate) + " duplicate; " +
+       (info.build.split_collinear > 0
+            ? std::to_string(info.build.split_collinear) + " collinear split (kernel/collinear_split.h); "
+            : std::string()) +
+       std::to_string(info.build.orientation_cuts) + " orientation cuts" + ")\n";
   o += "input union: " + std::to_string(info.build.nonmanifold_edges) + " non-manifold edges, " +
        std::to_string(info.build.nonmanifold_vertices) + " non-manifold vertices\n";
   o += "common vertices: " + std::to_string(info.common_vertices) + "\n";
