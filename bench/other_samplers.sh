@@ -18,13 +18,14 @@
 #   mc64r     model rotated 17 degrees about (1, 2, 3)
 #   sn48      multi-label surface nets at 48
 #   rd48      rounded marching cubes at 48
+#   sn64r rd64r  surface nets / rounded at 64, model rotated as mc64r
 #   nz64r     the rotated mc64 with Gaussian noise of 0.2 mean edges (the noise64 targets)
 #   sk64 sk64r  scikit-image marching_cubes (Lewiner) at 64, centred / rotated (single-material
 #             models only; skipped with a message when python3-skimage is missing)
 # Optional tooling: the build and the tests never need it.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-build="$here/build"; out=/tmp/other_samplers; models=""; variants="mc64,mc48,mc96,mc64s,mc64r,sn48,rd48,nz64r,sk64,sk64r"
+build="$here/build"; out=/tmp/other_samplers; models=""; variants="mc64,mc48,mc96,mc64s,mc64r,sn48,rd48,sn64r,rd64r,nz64r,sk64,sk64r"
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -b) build=$2; shift 2;; -o) out=$2; shift 2;; -m) models=$2; shift 2;; -v) variants=$2; shift 2;;
@@ -53,6 +54,7 @@ for m in "${model_list[@]}"; do
       mc64) args=(--res 64);; mc48) args=(--res 48);; mc96) args=(--res 96);;
       mc64s) args=(--res 64 --shift 0.37,0.21,0.5);; mc64r) args=(--res 64 --rotate 1,2,3,17);;
       sn48) args=(--res 48 --method sn);; rd48) args=(--res 48 --rounded);;
+      sn64r) args=(--res 64 --rotate 1,2,3,17 --method sn);; rd64r) args=(--res 64 --rotate 1,2,3,17 --rounded);;
       nz64r) args=(--res 64 --rotate 1,2,3,17 --noise 0.2 --seed 1);;
       sk64) args=(--res 64 --field);; sk64r) args=(--res 64 --rotate 1,2,3,17 --field);;
       *) echo "other_samplers.sh: unknown variant $v" >&2; exit 2;;
