@@ -114,6 +114,30 @@ std::vector<std::string> soup_materials(const MeshSoup& soup) {
   return out;
 }
 
+// Material priority as the ground truth's interfaces say it: the multi-material
+// extraction puts the earlier material in front of an interface, so a patch front|back
+// between two materials means front before back (the implicit scene's order, which made
+// the bundled ground truths). Otherwise the order of first use. Without this the sampled
+// interfaces face the other way from the ground truth's and every interface triangle
+// reads as flipped in the comparison.
+std::vector<std::string> material_priority(const MeshSoup& soup, std::vector<std::string> mats) {
+  for (std::size_t pass = 0; pass < mats.size(); ++pass) {
+    bool changed = false;
+    for (const auto& p : soup.patches) {
+      if (p.front_material == "outside" || p.back_material == "outside") continue;
+      const auto f = std::find(mats.begin(), mats.end(), p.front_material);
+      const auto b = std::find(mats.begin(), mats.end(), p.back_material);
+      if (f == mats.end() || b == mats.end() || f < b) continue;
+      const std::string front = *f;  // move the front material just before the back one
+      mats.erase(f);
+      mats.insert(std::find(mats.begin(), mats.end(), p.back_material), front);
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  return mats;
+}
+
 // The triangles of `soup` that bound material `m`, oriented with `m` behind them.
 MeshSoup material_part(const MeshSoup& soup, const std::string& m) {
   MeshSoup part;
@@ -140,7 +164,7 @@ int run(const Args& a) {
   GridSpec spec = grid_for_bounds(bb.min, bb.max, a.res, 3);
   spec.origin += a.shift * spec.spacing;
 
-  const std::vector<std::string> mats = soup_materials(gt);
+  const std::vector<std::string> mats = material_priority(gt, soup_materials(gt));
   const bool nets = a.method == "sn";
   MeshSoup out;
   if (mats.size() == 1) {
@@ -159,7 +183,8 @@ int run(const Args& a) {
     if (a.field) write_volume(a.stem + "_field.npy", field);
   } else {
     if (a.field) std::cerr << a.gt << ": several materials, no field written\n";
-    // Per-material fields, priority = order of first use (as `whet sample MESH`).
+    // Per-material fields in priority order (as `whet sample MESH`, which takes the order
+    // of first use).
     LabelGrid labels;
     labels.spec = spec;
     labels.material_names = {"outside"};
