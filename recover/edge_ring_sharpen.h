@@ -68,6 +68,9 @@ struct EdgeRingSharpenReport {
   std::size_t candidates = 0;  ///< keel points in the rings beside a recovered edge
   std::size_t curved = 0;      ///< of those, with a curvature weight > 0 (the movers)
   std::size_t moves = 0, clamped = 0, blocked = 0;  ///< summed over passes, as VertexSharpen's
+  /// Points moved back because their move made two triangles cross (undo_crossing_moves;
+  /// set by recover_sharp_edges(), which runs that check after this step).
+  std::size_t crossings_undone = 0;
 };
 
 /// Moves the points described in the file comment. `field`: the Hermite units of

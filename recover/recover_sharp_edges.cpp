@@ -473,7 +473,12 @@ class Recoverer {
     e.bisection_steps = options_.bisection_steps;
     e.min_area = min_area_;
     e.cos_theta = options_.recognition.cos_theta;
+    const std::vector<Vec3> before = complex_.positions();
     report_.edge_ring = sharpen_edge_ring(complex_, field, state_, input_units_, e);
+    // A keel point beside a junction curve can be pushed through the patch that meets
+    // there (mm_sandwich at 96^3: 6 -> 34 crossing pairs, 4 of which the untangling could
+    // not undo); such moves go back, the others stay.
+    report_.edge_ring.crossings_undone = undo_crossing_moves(complex_, before, options_.threads);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("edge-ring sharpening");
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kernel/bvh.h"
+#include "kernel/errors.h"
 #include "kernel/faces_around.h"
 #include "kernel/mesh_soup.h"
 #include "kernel/parallel.h"
@@ -213,6 +214,30 @@ void undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder& finde
 }
 
 }  // namespace
+
+std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int threads) {
+  const auto n = static_cast<std::size_t>(complex.points_size());
+  if (before.size() != n) throw InvalidInput("undo_crossing_moves: one position per point expected");
+  std::vector<char> moved_flag(n, 0);
+  std::vector<PointId> moved;
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (before[static_cast<std::size_t>(p)] != complex.position(p)) {
+      moved_flag[static_cast<std::size_t>(p)] = 1;
+      moved.push_back(p);
+    }
+  if (moved.empty()) return 0;
+  // The pairs that crossed before the moves are allowed; the finder starts there.
+  MeshSoup soup = soup_by_point_id(complex);
+  for (const PointId p : moved) soup.positions[static_cast<std::size_t>(p)] = before[static_cast<std::size_t>(p)];
+  PairFinder finder(soup, moved_flag, threads);
+  const std::vector<Pair> allowed = finder.all_pairs();
+  std::vector<Pair> pairs = allowed;
+  const std::vector<Vec3> start(before.begin(), before.end());
+  const std::size_t count = moved.size();
+  std::size_t kept = count;
+  undo_new_crossings(complex, soup, finder, allowed, pairs, moved, start, moved_flag, kept);
+  return count - kept;
+}
 
 std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<const Vec3> reference) {
   const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());

@@ -58,6 +58,15 @@ struct UntangleReport {
   UnfoldReport unfold;
 };
 
+/// Moves back to `before` (one position per PointId, the positions before a step that
+/// moved points without changing the connectivity) every point whose move made two
+/// triangles intersect (exact, as count_self_intersections) that did not intersect at
+/// `before`, repeating until no such pair is left; pairs that intersected before stay
+/// allowed. The moves that remain are kept. Returns how many points went back.
+/// Throws InvalidInput when before.size() != complex.points_size(). Pre-condition: the
+/// complex has no garbage. `threads`: for the pair search; the result does not depend on it.
+std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int threads = 1);
+
 /// The reference positions untangling uses, one per PointId: `reference[p]` where it is
 /// finite; for a point without one (made by a split after the references were taken)
 /// its current position shifted by the mean of its neighbours' shifts back to their

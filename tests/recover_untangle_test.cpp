@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "kernel/errors.h"
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
@@ -180,4 +181,53 @@ TEST_CASE("recover: unfold_triangles sends the points of a folded triangle back"
     CHECK(r.moves > 0);
     c.validate();
   }
+}
+
+namespace {
+
+/// The point of c at position x (the flat grids have integer corners; exact match).
+PointId point_at(const PatchComplex& c, const Vec3& x) {
+  for (PointId p = 0; p < c.points_size(); ++p)
+    if (c.position(p) == x) return p;
+  return kInvalid;
+}
+
+}  // namespace
+
+TEST_CASE("recover: undo_crossing_moves puts back a move that makes two sheets cross and keeps the others") {
+  MeshSoup s;
+  add_flat_grid(s, 4, 0.0);
+  add_flat_grid(s, 4, 1.0);
+  PatchComplex c = PatchComplex::from_soup(s);
+  REQUIRE(intersecting_pairs(c) == 0);
+  const std::vector<Vec3> before = c.positions();
+  const PointId through = point_at(c, Vec3(2, 2, 0));  // an inner point of the lower sheet
+  const PointId nudged = point_at(c, Vec3(0, 0, 0));   // a corner far from it
+  REQUIRE(through != kInvalid);
+  REQUIRE(nudged != kInvalid);
+  c.set_position(through, Vec3(2, 2, 1.5));  // through the upper sheet
+  c.set_position(nudged, Vec3(0, 0, 0.1));
+  REQUIRE(intersecting_pairs(c) > 0);
+  CHECK(undo_crossing_moves(c, before) == 1);
+  CHECK(intersecting_pairs(c) == 0);
+  CHECK(c.position(through) == before[static_cast<std::size_t>(through)]);
+  CHECK(c.position(nudged) == Vec3(0, 0, 0.1));
+}
+
+TEST_CASE("recover: undo_crossing_moves keeps a move whose crossings were there before") {
+  MeshSoup s;
+  add_flat_grid(s, 4, 0.0);
+  add_flat_grid(s, 4, 1.0);
+  PatchComplex c = PatchComplex::from_soup(s);
+  const PointId through = point_at(c, Vec3(2, 2, 0));
+  REQUIRE(through != kInvalid);
+  c.set_position(through, Vec3(2, 2, 1.5));
+  const std::size_t crossing = intersecting_pairs(c);
+  REQUIRE(crossing > 0);
+  const std::vector<Vec3> before = c.positions();
+  c.set_position(through, Vec3(2, 2, 1.6));  // the same triangles cross the same ones
+  CHECK(undo_crossing_moves(c, before) == 0);
+  CHECK(c.position(through) == Vec3(2, 2, 1.6));
+  CHECK(intersecting_pairs(c) == crossing);
+  CHECK_THROWS_AS(undo_crossing_moves(c, std::vector<Vec3>(3, Vec3::Zero())), InvalidInput);
 }

@@ -85,7 +85,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                              {"refused_intersection", r.final_slivers.refused_intersection}}}};
   j["edge_ring"] = {{"candidates", r.edge_ring.candidates}, {"curved", r.edge_ring.curved},
                     {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
-                    {"blocked", r.edge_ring.blocked}};
+                    {"blocked", r.edge_ring.blocked},
+                    {"crossings_undone", r.edge_ring.crossings_undone}};
   // EdgeCollapse after the final sliver clean-up, and the clean-up of what it left.
   j["needle_collapse"] = {{"candidates", r.needle_collapse.candidates},
                           {"collapsed", r.needle_collapse.collapsed},
