@@ -478,7 +478,7 @@ class Recoverer {
     // A keel point beside a junction curve can be pushed through the patch that meets
     // there (mm_sandwich at 96^3: 6 -> 34 crossing pairs, 4 of which the untangling could
     // not undo); such moves go back, the others stay.
-    report_.edge_ring.crossings_undone = undo_crossing_moves(complex_, before, options_.threads);
+    report_.edge_ring.crossings_undone = undo_crossing_moves(complex_, before, 4, options_.threads);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("edge-ring sharpening");
   }

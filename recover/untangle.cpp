@@ -215,7 +215,7 @@ void undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder& finde
 
 }  // namespace
 
-std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int threads) {
+std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int halvings, int threads) {
   const auto n = static_cast<std::size_t>(complex.points_size());
   if (before.size() != n) throw InvalidInput("undo_crossing_moves: one position per point expected");
   std::vector<char> moved_flag(n, 0);
@@ -232,11 +232,30 @@ std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> bef
   PairFinder finder(soup, moved_flag, threads);
   const std::vector<Pair> allowed = finder.all_pairs();
   std::vector<Pair> pairs = allowed;
-  const std::vector<Vec3> start(before.begin(), before.end());
-  const std::size_t count = moved.size();
-  std::size_t kept = count;
-  undo_new_crossings(complex, soup, finder, allowed, pairs, moved, start, moved_flag, kept);
-  return count - kept;
+  // A point of a new pair goes half way back, up to `halvings` times, then all the way:
+  // most of a useful move survives when a small part of it made the crossing.
+  std::vector<int> halved(n, 0);
+  std::vector<PointId> changed = moved;
+  while (!changed.empty()) {
+    for (const PointId p : changed) soup.positions[static_cast<std::size_t>(p)] = complex.position(p);
+    pairs = finder.update(changed, pairs);
+    changed.clear();
+    for (const Pair& q : pairs) {
+      if (std::binary_search(allowed.begin(), allowed.end(), q)) continue;
+      for (const FaceId f : {q.first, q.second})
+        for (const PointId p : soup.triangles[static_cast<std::size_t>(f)])
+          if (moved_flag[static_cast<std::size_t>(p)] && complex.position(p) != before[static_cast<std::size_t>(p)])
+            changed.push_back(p);
+    }
+    std::sort(changed.begin(), changed.end());
+    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    for (const PointId p : changed) {
+      const auto k = static_cast<std::size_t>(p);
+      complex.set_position(p, halved[k] < halvings ? Vec3(0.5 * (complex.position(p) + before[k])) : before[k]);
+      ++halved[k];
+    }
+  }
+  return static_cast<std::size_t>(std::count_if(halved.begin(), halved.end(), [](int h) { return h > 0; }));
 }
 
 std::vector<Vec3> complete_references(const PatchComplex& complex, std::span<const Vec3> reference) {

@@ -58,14 +58,16 @@ struct UntangleReport {
   UnfoldReport unfold;
 };
 
-/// Moves back to `before` (one position per PointId, the positions before a step that
-/// moved points without changing the connectivity) every point whose move made two
-/// triangles intersect (exact, as count_self_intersections) that did not intersect at
-/// `before`, repeating until no such pair is left; pairs that intersected before stay
-/// allowed. The moves that remain are kept. Returns how many points went back.
+/// Moves back towards `before` (one position per PointId, the positions before a step
+/// that moved points without changing the connectivity) every point of a pair of
+/// triangles that intersect (exact, as count_self_intersections) and did not intersect
+/// at `before`: half way back, up to `halvings` times (>= 0), then all the way, repeating
+/// until no such pair is left; pairs that intersected before stay allowed, the other
+/// moves are kept. Returns how many points were moved back (part or all of the way).
 /// Throws InvalidInput when before.size() != complex.points_size(). Pre-condition: the
 /// complex has no garbage. `threads`: for the pair search; the result does not depend on it.
-std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int threads = 1);
+std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int halvings = 4,
+                                int threads = 1);
 
 /// The reference positions untangling uses, one per PointId: `reference[p]` where it is
 /// finite; for a point without one (made by a split after the references were taken)

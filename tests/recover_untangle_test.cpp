@@ -208,10 +208,16 @@ TEST_CASE("recover: undo_crossing_moves puts back a move that makes two sheets c
   c.set_position(through, Vec3(2, 2, 1.5));  // through the upper sheet
   c.set_position(nudged, Vec3(0, 0, 0.1));
   REQUIRE(intersecting_pairs(c) > 0);
-  CHECK(undo_crossing_moves(c, before) == 1);
+  PatchComplex halved = c;
+  CHECK(undo_crossing_moves(c, before, 0) == 1);  // no halving: all the way back
   CHECK(intersecting_pairs(c) == 0);
   CHECK(c.position(through) == before[static_cast<std::size_t>(through)]);
   CHECK(c.position(nudged) == Vec3(0, 0, 0.1));
+  // Half way back (z 0.75) already separates the sheets: the rest of the move stays.
+  CHECK(undo_crossing_moves(halved, before) == 1);
+  CHECK(intersecting_pairs(halved) == 0);
+  CHECK(halved.position(through).isApprox(Vec3(2, 2, 0.75)));
+  CHECK(halved.position(nudged) == Vec3(0, 0, 0.1));
 }
 
 TEST_CASE("recover: undo_crossing_moves keeps a move whose crossings were there before") {
