@@ -212,6 +212,11 @@ void CollapseIntersectionGuard::for_each_candidate(const PatchComplex& complex, 
 
 bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex, PointId from,
                                                      PointId to) {
+  return creates_intersection(complex, from, to, complex.position(to));
+}
+
+bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex, PointId from,
+                                                     PointId to, const Vec3& to_position) {
   struct Moved {
     Tri before, after;
     Corners old_c, new_c;
@@ -220,17 +225,33 @@ bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex
   };
   std::vector<FaceRef> changing;
   for_each_face_around(complex, from, [&](FaceRef f, const Tri&) { changing.push_back(f); });
+  const std::size_t around_from = changing.size();
+  // A survivor that moves: the faces around it (except those around `from`, which the
+  // collapse removes or already lists) move with it.
+  const bool to_moves = to_position != complex.position(to);
+  if (to_moves)
+    for_each_face_around(complex, to, [&](FaceRef f, const Tri& t) {
+      if (std::find(t.begin(), t.end(), from) == t.end()) changing.push_back(f);
+    });
+  auto corners_after = [&](const Tri& t) {
+    Corners c = corners_of(complex, t);
+    for (int k = 0; k < 3; ++k)
+      if (t[static_cast<std::size_t>(k)] == to) c[static_cast<std::size_t>(k)] = to_position;
+    return c;
+  };
   std::vector<Moved> moved;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const FaceRef f : changing) {
+  for (std::size_t i = 0; i < changing.size(); ++i) {
+    const FaceRef f = changing[i];
     Moved m;
     m.before = complex.face_points(f);
-    if (std::find(m.before.begin(), m.before.end(), to) != m.before.end()) continue;  // removed
+    if (i < around_from && std::find(m.before.begin(), m.before.end(), to) != m.before.end())
+      continue;  // removed
     m.after = m.before;
     for (PointId& p : m.after)
       if (p == from) p = to;
     m.old_c = corners_of(complex, m.before);
-    m.new_c = corners_of(complex, m.after);
+    m.new_c = corners_after(m.after);
     if (is_degenerate_triangle(m.new_c[0], m.new_c[1], m.new_c[2])) continue;  // the area test's job
     m.old_ok = !is_degenerate_triangle(m.old_c[0], m.old_c[1], m.old_c[2]);
     const Box box = box_of(m.new_c);

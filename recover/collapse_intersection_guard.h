@@ -18,8 +18,8 @@ namespace whet {
 /// nothing; 8 bytes per face, no stored boxes, so that a million faces cost a few
 /// milliseconds rather than a hundred megabytes of fresh pages), and the faces a collapse
 /// has changed since, binned by their current boxes in a small hash grid. Positions must
-/// not change while the guard is in use (collapses keep the surviving point's position),
-/// and no face may be added.
+/// not change while the guard is in use other than by the collapses it was told of
+/// (after_collapse), and no face may be added.
 class CollapseIntersectionGuard {
  public:
   /// `cell` (model units, finite and > 0; the mean edge is a good choice): the grids'
@@ -32,6 +32,14 @@ class CollapseIntersectionGuard {
   /// sharing a point do not count, as in count_self_intersections) a triangle that the
   /// same triangle before the collapse did not intersect.
   bool creates_intersection(const PatchComplex& complex, PointId from, PointId to);
+
+  /// The same for a collapse that also moves `to` to `to_position` (EdgeCollapse's
+  /// midpoint merge): the triangles around `from` and around `to` that survive are tested
+  /// at their new corners against every other triangle, each against the same triangle's
+  /// current corners. After the collapse, call after_collapse (every face around `to` has
+  /// moved; the others have not, so the guard's bins stay valid).
+  bool creates_intersection(const PatchComplex& complex, PointId from, PointId to,
+                            const Vec3& to_position);
 
   /// Re-bins the faces around `to` after a collapse into it (their boxes changed).
   void after_collapse(const PatchComplex& complex, PointId to);

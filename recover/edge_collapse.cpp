@@ -1,5 +1,6 @@
 #include "recover/edge_collapse.h"
 
+#include <optional>
 #include <queue>
 #include <tuple>
 
@@ -61,8 +62,10 @@ bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoverin
 }  // namespace
 
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
-                   PointId b, double min_area, CollapsePlan& plan, bool* topology_refused) {
+                   PointId b, double min_area, CollapsePlan& plan, bool* topology_refused,
+                   CollapseIntersectionGuard* guard, bool* intersection_refused) {
   if (topology_refused) *topology_refused = false;
+  if (intersection_refused) *intersection_refused = false;
   if (!state.is_sharp_point(a) && !state.is_sharp_point(b)) return false;
   const int ra = constraint_rank(complex, state, a);
   const int rb = constraint_rank(complex, state, b);
@@ -76,6 +79,11 @@ bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state
     const Vec3 pos = rf == rt ? Vec3(0.5 * (complex.position(from) + complex.position(to)))
                               : complex.position(to);
     if (!collapse_keeps_orientation(complex, state, from, to, pos, min_area)) continue;
+    if (guard && guard->creates_intersection(complex, from, to, pos)) {
+      if (intersection_refused) *intersection_refused = true;
+      continue;
+    }
+    if (intersection_refused) *intersection_refused = false;
     plan = {from, to, pos};
     return true;
   }
@@ -100,6 +108,8 @@ EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringSta
     if (l <= limit) heap.emplace(l, a, b);
   }
   rep.candidates = heap.size();
+  std::optional<CollapseIntersectionGuard> guard;
+  if (options.guard_cell > 0.0 && !heap.empty()) guard.emplace(complex, options.guard_cell);
   while (!heap.empty()) {
     const auto [l, a, b] = heap.top();
     heap.pop();
@@ -112,10 +122,13 @@ EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringSta
       continue;
     }
     CollapsePlan plan;
-    bool topo = false;
-    if (!plan_collapse(complex, state, a, b, options.min_area, plan, &topo)) {
+    bool topo = false, crossing = false;
+    if (!plan_collapse(complex, state, a, b, options.min_area, plan, &topo,
+                       guard ? &*guard : nullptr, &crossing)) {
       if (topo)
         ++rep.refused_topology;
+      else if (crossing)
+        ++rep.refused_intersection;
       else
         ++rep.refused_flip;
       continue;
@@ -126,6 +139,7 @@ EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringSta
       if (q != plan.to) state.add_sharp_edge(plan.to, q);
     }
     complex.collapse(plan.from, plan.to, plan.position);
+    if (guard) guard->after_collapse(complex, plan.to);
     ++rep.collapsed;
     for (const PointId q : complex.point_neighbours(plan.to)) {
       if (!state.is_sharp_edge(plan.to, q)) continue;

@@ -6,6 +6,7 @@
 // PatchComplex::is_collapse_ok) and flips no adjacent triangle against its recorded
 // normal.
 #include "kernel/patch_complex.h"
+#include "recover/collapse_intersection_guard.h"
 #include "recover/vertex_sharpen.h"
 
 namespace whet {
@@ -14,6 +15,12 @@ namespace whet {
 struct EdgeCollapseOptions {
   double max_length = 0.0;  ///< alpha * sigma_c (the paper: alpha = 0.4)
   double min_area = 0.0;    ///< smallest area a remaining triangle may keep (model units^2)
+  /// > 0 (model units; the mean edge): refuse a collapse that makes a surviving triangle
+  /// intersect one it did not intersect before (CollapseIntersectionGuard, exact
+  /// predicates; the grid's cell width). The orientation test cannot see two sheets of
+  /// different patches a fraction of an edge apart at a junction being pushed through
+  /// each other by a midpoint merge. 0: no such test.
+  double guard_cell = 0.0;
 };
 
 /// What EdgeCollapse did.
@@ -22,6 +29,7 @@ struct EdgeCollapseReport {
   std::size_t collapsed = 0;
   std::size_t refused_topology = 0; ///< link condition / patch rule failed both ways
   std::size_t refused_flip = 0;     ///< the merged position would flip or squash a triangle
+  std::size_t refused_intersection = 0;  ///< every allowed direction would make two triangles cross
 };
 
 /// Where a collapse of {a, b} puts the surviving point, and which point survives.
@@ -36,9 +44,12 @@ struct CollapsePlan {
 /// more patches stays on its boundary/junction/corner); two equally constrained ends
 /// merge at the midpoint (the paper's rule). Returns false when no direction is allowed
 /// by the topology (link condition, patches around `from` a subset of those around `to`)
-/// or when every allowed one would flip a triangle.
+/// or when every allowed one would flip a triangle, or (with a `guard`) make a surviving
+/// triangle intersect one it did not intersect before (then `*intersection_refused`
+/// is set when some direction passed the flip test).
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
-                   PointId b, double min_area, CollapsePlan& plan, bool* topology_refused = nullptr);
+                   PointId b, double min_area, CollapsePlan& plan, bool* topology_refused = nullptr,
+                   CollapseIntersectionGuard* guard = nullptr, bool* intersection_refused = nullptr);
 
 /// Runs EdgeCollapse on the sharp-region edges of `state` (updated: the removed point's
 /// sharp-region edges move to the survivor, which keeps its own sharp/non-sharp mark). Leaves deleted elements in the complex: call garbage_collection() and

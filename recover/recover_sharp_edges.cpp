@@ -298,6 +298,7 @@ class Recoverer {
     EdgeCollapseOptions c;
     c.max_length = options_.alpha * report_.params.sigma_c;
     c.min_area = min_area_;
+    c.guard_cell = report_.mean_edge;
     report_.needle_collapse = collapse_short_edges(complex_, state_, c);
     compact();
     report_.seconds.collapse += seconds_since(t0);
@@ -438,6 +439,7 @@ class Recoverer {
     EdgeCollapseOptions c;
     c.max_length = options_.alpha * report_.params.sigma_c;
     c.min_area = min_area_;
+    c.guard_cell = report_.mean_edge;
     rr.collapse = collapse_short_edges(complex_, state_, c);
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
@@ -524,6 +526,7 @@ class Recoverer {
     EdgeCollapseOptions c;
     c.max_length = options_.alpha * report_.params.sigma_c;
     c.min_area = min_area_;
+    c.guard_cell = report_.mean_edge;
     report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();

@@ -92,6 +92,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                           {"collapsed", r.needle_collapse.collapsed},
                           {"refused_topology", r.needle_collapse.refused_topology},
                           {"refused_flip", r.needle_collapse.refused_flip},
+                          {"refused_intersection", r.needle_collapse.refused_intersection},
                           {"slivers_collapsed", r.needle_slivers.collapsed}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
@@ -124,7 +125,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                       {"collapse", {{"candidates", rr.collapse.candidates},
                                     {"collapsed", rr.collapse.collapsed},
                                     {"refused_topology", rr.collapse.refused_topology},
-                                    {"refused_flip", rr.collapse.refused_flip}}}});
+                                    {"refused_flip", rr.collapse.refused_flip},
+                                    {"refused_intersection", rr.collapse.refused_intersection}}}});
   j["rounds"] = rounds;
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
                         {"blocked", r.final_sharpen.blocked}};
