@@ -182,14 +182,18 @@ Vec3 repair_safe_position(const PatchComplex& complex, const MeshRecoveringState
   return v + lo * (target - v);
 }
 
-// After a round of fold repairs moved `moved` (complex positions; `soup` not yet): the
-// crossing pairs are updated, and while a pair not in `allowed` (sorted) has a point
-// moved this round, those points go back to `start` and are no longer `movable`.
-void undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder& finder, const std::vector<Pair>& allowed,
-                        std::vector<Pair>& pairs, std::vector<PointId>& moved, const std::vector<Vec3>& start,
-                        std::vector<char>& movable, std::size_t& moves) {
+// After a step moved `moved` (complex positions; `soup` not yet): the crossing pairs are
+// updated, and while a pair not in `allowed` (sorted) has a point in `moved` that is
+// `movable`, that point goes half way back to `start`, up to `halvings` times (counted
+// per point in `halved`), then all the way, after which it is no longer movable and
+// leaves `moved`. Returns how many points went all the way back.
+std::size_t undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder& finder,
+                               const std::vector<Pair>& allowed, std::vector<Pair>& pairs,
+                               std::vector<PointId>& moved, std::span<const Vec3> start,
+                               std::vector<char>& movable, int halvings, std::vector<int>& halved) {
   std::sort(moved.begin(), moved.end());
   std::vector<PointId> changed = moved;
+  std::size_t reverted = 0;
   while (!changed.empty()) {
     for (const PointId p : changed) soup.positions[static_cast<std::size_t>(p)] = complex.position(p);
     pairs = finder.update(changed, pairs);
@@ -198,19 +202,28 @@ void undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder& finde
       if (std::binary_search(allowed.begin(), allowed.end(), q)) continue;
       for (const FaceId f : {q.first, q.second})
         for (const PointId p : soup.triangles[static_cast<std::size_t>(f)])
-          if (std::binary_search(moved.begin(), moved.end(), p) && movable[static_cast<std::size_t>(p)]) {
-            complex.set_position(p, start[static_cast<std::size_t>(p)]);
-            movable[static_cast<std::size_t>(p)] = 0;
+          if (std::binary_search(moved.begin(), moved.end(), p) && movable[static_cast<std::size_t>(p)])
             changed.push_back(p);
-          }
     }
     std::sort(changed.begin(), changed.end());
     changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-    moves -= changed.size();
+    std::vector<PointId> back;
+    for (const PointId p : changed) {
+      const auto k = static_cast<std::size_t>(p);
+      if (halved[k]++ < halvings) {
+        complex.set_position(p, Vec3(0.5 * (complex.position(p) + start[k])));
+      } else {
+        complex.set_position(p, start[k]);
+        movable[k] = 0;
+        back.push_back(p);
+      }
+    }
+    reverted += back.size();
     std::vector<PointId> kept;
-    std::set_difference(moved.begin(), moved.end(), changed.begin(), changed.end(), std::back_inserter(kept));
-    if (!changed.empty()) moved = std::move(kept);
+    std::set_difference(moved.begin(), moved.end(), back.begin(), back.end(), std::back_inserter(kept));
+    if (!back.empty()) moved = std::move(kept);
   }
+  return reverted;
 }
 
 }  // namespace
@@ -235,26 +248,7 @@ std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> bef
   // A point of a new pair goes half way back, up to `halvings` times, then all the way:
   // most of a useful move survives when a small part of it made the crossing.
   std::vector<int> halved(n, 0);
-  std::vector<PointId> changed = moved;
-  while (!changed.empty()) {
-    for (const PointId p : changed) soup.positions[static_cast<std::size_t>(p)] = complex.position(p);
-    pairs = finder.update(changed, pairs);
-    changed.clear();
-    for (const Pair& q : pairs) {
-      if (std::binary_search(allowed.begin(), allowed.end(), q)) continue;
-      for (const FaceId f : {q.first, q.second})
-        for (const PointId p : soup.triangles[static_cast<std::size_t>(f)])
-          if (moved_flag[static_cast<std::size_t>(p)] && complex.position(p) != before[static_cast<std::size_t>(p)])
-            changed.push_back(p);
-    }
-    std::sort(changed.begin(), changed.end());
-    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-    for (const PointId p : changed) {
-      const auto k = static_cast<std::size_t>(p);
-      complex.set_position(p, halved[k] < halvings ? Vec3(0.5 * (complex.position(p) + before[k])) : before[k]);
-      ++halved[k];
-    }
-  }
+  undo_new_crossings(complex, soup, finder, allowed, pairs, moved, before, moved_flag, halvings, halved);
   return static_cast<std::size_t>(std::count_if(halved.begin(), halved.end(), [](int h) { return h > 0; }));
 }
 
@@ -380,6 +374,7 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
   // round's move that adds one is undone and that point is not moved again.
   std::vector<char> movable(static_cast<std::size_t>(complex.points_size()), 0);
   std::vector<Vec3> start_of_round(static_cast<std::size_t>(complex.points_size()));
+  std::vector<int> halved(static_cast<std::size_t>(complex.points_size()), 0);  // no halving here
   MeshSoup soup;
   std::unique_ptr<PairFinder> finder;
   std::vector<Pair> allowed, pairs;
@@ -434,7 +429,8 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
       moved_now.push_back(p);
     }
     if (moved_now.empty()) break;
-    undo_new_crossings(complex, soup, *finder, allowed, pairs, moved_now, start_of_round, movable, rep.moves);
+    rep.moves -= undo_new_crossings(complex, soup, *finder, allowed, pairs, moved_now, start_of_round, movable,
+                                    0, halved);
     if (moved_now.empty()) break;
     // Only the faces around moved points can have changed (the input units are fixed).
     std::vector<FaceRef> touched;
