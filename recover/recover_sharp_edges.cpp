@@ -295,11 +295,7 @@ class Recoverer {
   void needles_after_slivers() {
     if (report_.final_slivers.collapsed == 0) return;
     auto t0 = Clock::now();
-    EdgeCollapseOptions c;
-    c.max_length = options_.alpha * report_.params.sigma_c;
-    c.min_area = min_area_;
-    c.guard_cell = report_.mean_edge;
-    report_.needle_collapse = collapse_short_edges(complex_, state_, c);
+    report_.needle_collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
     compact();
     report_.seconds.collapse += seconds_since(t0);
     checkpoint("EdgeCollapse after the sliver clean-up");
@@ -436,17 +432,23 @@ class Recoverer {
     checkpoint("MeshSlicing (round " + std::to_string(r + 1) + ")");
 
     t0 = Clock::now();
-    EdgeCollapseOptions c;
-    c.max_length = options_.alpha * report_.params.sigma_c;
-    c.min_area = min_area_;
-    c.guard_cell = report_.mean_edge;
-    rr.collapse = collapse_short_edges(complex_, state_, c);
+    rr.collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
     compact();
     report_.seconds.compaction += seconds_since(t0);
     checkpoint("EdgeCollapse (round " + std::to_string(r + 1) + ")");
     report_.rounds.push_back(rr);
+  }
+
+  // EdgeCollapse's options, the same in the rounds, the final clean-up and after the
+  // sliver clean-up: alpha * sigma_c, the smallest area, the intersection guard's cell.
+  EdgeCollapseOptions edge_collapse_options() const {
+    EdgeCollapseOptions c;
+    c.max_length = options_.alpha * report_.params.sigma_c;
+    c.min_area = min_area_;
+    c.guard_cell = report_.mean_edge;
+    return c;
   }
 
   // The keel points beside a recovered edge whose input surface bends at the filter's
@@ -523,11 +525,7 @@ class Recoverer {
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("final MeshSlicing");
     t0 = Clock::now();
-    EdgeCollapseOptions c;
-    c.max_length = options_.alpha * report_.params.sigma_c;
-    c.min_area = min_area_;
-    c.guard_cell = report_.mean_edge;
-    report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
+    report_.cleanup.collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
     compact();
