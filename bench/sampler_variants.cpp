@@ -37,6 +37,7 @@
 #include "kernel/grid.h"
 #include "kernel/implicit.h"
 #include "kernel/marching_cubes.h"
+#include "kernel/material_fields.h"
 #include "kernel/measures.h"
 #include "kernel/multi_material.h"
 #include "kernel/noise.h"
@@ -138,20 +139,6 @@ std::vector<std::string> material_priority(const MeshSoup& soup, std::vector<std
   return mats;
 }
 
-// The triangles of `soup` that bound material `m`, oriented with `m` behind them.
-MeshSoup material_part(const MeshSoup& soup, const std::string& m) {
-  MeshSoup part;
-  part.positions = soup.positions;
-  for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-    const PatchInfo& info = soup.patches[std::size_t(soup.triangle_patch[t])];
-    const Tri& tri = soup.triangles[t];
-    if (info.back_material == m && info.front_material != m) part.triangles.push_back(tri);
-    else if (info.front_material == m && info.back_material != m) part.triangles.push_back(Tri{tri[0], tri[2], tri[1]});
-  }
-  if (part.triangles.empty()) throw InvalidInput("material '" + m + "' has no triangles");
-  return part;
-}
-
 int run(const Args& a) {
   LoadedModel model = load_model(a.gt);
   MeshSoup gt = model.complex.to_soup();
@@ -168,7 +155,7 @@ int run(const Args& a) {
   const bool nets = a.method == "sn";
   MeshSoup out;
   if (mats.size() == 1) {
-    const ScalarGrid field = signed_distance_grid(material_part(gt, mats[0]), spec);
+    const ScalarGrid field = signed_distance_grid(material_boundary(gt, mats[0]), spec);
     const PatchInfo patch{"outside|" + mats[0], "outside", mats[0]};
     if (nets) {
       SurfaceNetsOptions sn;
@@ -185,29 +172,10 @@ int run(const Args& a) {
     if (a.field) std::cerr << a.gt << ": several materials, no field written\n";
     // Per-material fields in priority order (as `whet sample MESH`, which takes the order
     // of first use).
-    LabelGrid labels;
-    labels.spec = spec;
-    labels.material_names = {"outside"};
-    labels.material_names.insert(labels.material_names.end(), mats.begin(), mats.end());
-    labels.labels.assign(spec.num_nodes(), 0);
-    std::vector<ScalarGrid> fields(mats.size() + 1);
-    std::vector<double> earlier(spec.num_nodes(), std::numeric_limits<double>::infinity());
-    for (std::size_t m = 0; m < mats.size(); ++m) {
-      const ScalarGrid d = signed_distance_grid(material_part(gt, mats[m]), spec);
-      fields[m + 1].spec = spec;
-      fields[m + 1].values.resize(spec.num_nodes());
-      for (std::size_t i = 0; i < spec.num_nodes(); ++i) {
-        fields[m + 1].values[i] = std::max(d.values[i], -earlier[i]);
-        if (labels.labels[i] == 0 && d.values[i] < 0.0) labels.labels[i] = static_cast<std::int32_t>(m + 1);
-        earlier[i] = std::min(earlier[i], d.values[i]);
-      }
-    }
-    fields[0].spec = spec;
-    fields[0].values.resize(spec.num_nodes());
-    for (std::size_t i = 0; i < spec.num_nodes(); ++i) fields[0].values[i] = -earlier[i];
+    const MaterialFields f = material_distance_fields(gt, mats, spec);
     MultiMaterialOptions opt;
     opt.rounded = a.rounded;
-    out = nets ? surface_nets_multi_label(labels, fields, opt) : extract_multi_material(labels, fields, opt);
+    out = nets ? surface_nets_multi_label(f.labels, f.fields, opt) : extract_multi_material(f.labels, f.fields, opt);
   }
   if (out.triangles.empty()) throw InvalidInput(a.gt + ": the sampled surface is empty");
   if (a.noise > 0.0) add_gaussian_noise(out, NoiseOptions{a.noise, a.seed, false});

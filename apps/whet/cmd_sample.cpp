@@ -17,6 +17,7 @@
 #include "kernel/errors.h"
 #include "kernel/implicit.h"
 #include "kernel/marching_cubes.h"
+#include "kernel/material_fields.h"
 #include "kernel/measures.h"
 #include "kernel/multi_material.h"
 #include "kernel/noise.h"
@@ -50,40 +51,11 @@ std::vector<std::string> soup_materials(const whet::MeshSoup& soup) {
 // Material priority = order of `materials`.
 whet::MeshSoup sample_mesh_materials(const whet::MeshSoup& soup, const std::vector<std::string>& materials,
                                      const whet::GridSpec& spec, bool rounded, bool surface_nets) {
-  whet::LabelGrid labels;
-  labels.spec = spec;
-  labels.material_names = {"outside"};
-  labels.material_names.insert(labels.material_names.end(), materials.begin(), materials.end());
-  std::vector<whet::ScalarGrid> fields(materials.size() + 1);
-  std::vector<double> earlier(spec.num_nodes(), std::numeric_limits<double>::infinity());
-  labels.labels.assign(spec.num_nodes(), 0);
-  for (std::size_t m = 0; m < materials.size(); ++m) {
-    whet::MeshSoup part;
-    part.positions = soup.positions;
-    for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
-      const auto& info = soup.patches[std::size_t(soup.triangle_patch[t])];
-      const whet::Tri& tri = soup.triangles[t];
-      if (info.back_material == materials[m] && info.front_material != materials[m]) part.triangles.push_back(tri);
-      else if (info.front_material == materials[m] && info.back_material != materials[m])
-        part.triangles.push_back(whet::Tri{tri[0], tri[2], tri[1]});
-    }
-    if (part.triangles.empty()) throw whet::InvalidInput("material '" + materials[m] + "' has no triangles");
-    whet::ScalarGrid d = whet::signed_distance_grid(part, spec);
-    fields[m + 1].spec = spec;
-    fields[m + 1].values.resize(spec.num_nodes());
-    for (std::size_t i = 0; i < spec.num_nodes(); ++i) {
-      fields[m + 1].values[i] = std::max(d.values[i], -earlier[i]);
-      if (labels.labels[i] == 0 && d.values[i] < 0.0) labels.labels[i] = static_cast<std::int32_t>(m + 1);
-      earlier[i] = std::min(earlier[i], d.values[i]);
-    }
-  }
-  fields[0].spec = spec;
-  fields[0].values.resize(spec.num_nodes());
-  for (std::size_t i = 0; i < spec.num_nodes(); ++i) fields[0].values[i] = -earlier[i];
+  const whet::MaterialFields f = whet::material_distance_fields(soup, materials, spec);
   whet::MultiMaterialOptions opt;
   opt.rounded = rounded;
-  return surface_nets ? whet::surface_nets_multi_label(labels, fields, opt)
-                      : whet::extract_multi_material(labels, fields, opt);
+  return surface_nets ? whet::surface_nets_multi_label(f.labels, f.fields, opt)
+                      : whet::extract_multi_material(f.labels, f.fields, opt);
 }
 
 const bool registered = whet::app::register_command("sample", [](CLI::App& root) {
