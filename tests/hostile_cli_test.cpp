@@ -44,11 +44,13 @@ TEST_CASE("hostile: whet recover warns about a single triangle and far-off tiny 
     const auto j = nlohmann::json::parse(slurp(report));
     CHECK(j.at("warnings").is_array());
     // Counts of every step after the last VertexSharpen are in the report too.
-    for (const char* step : {"edge_ring", "keel_collapse", "needle_collapse", "slivers", "recognition"}) {
+    for (const char* step : {"edge_ring", "keel_collapse", "needle_collapse", "cleanup", "slivers", "recognition"}) {
       CAPTURE(step);
       CHECK(j.contains(step));
     }
     CHECK(j.at("needle_collapse").at("collapsed").is_number_unsigned());
+    CHECK(j.at("cleanup").at("collapse").at("refused_intersection").is_number_unsigned());
+    CHECK(j.at("cleanup").at("slicing").at("sliced").is_number_unsigned());
     CHECK(fs::exists(out));
     CHECK(run_whet("compare --samples 2000 " + out.string() + " " + in.string(), log) == 0);
   }

@@ -37,6 +37,15 @@ nlohmann::json topology_json(const std::vector<whet::PatchTopology>& t) {
   return a;
 }
 
+// One EdgeCollapse's counts (the rounds, the final clean-up and the needle collapse).
+nlohmann::json collapse_json(const whet::EdgeCollapseReport& c) {
+  return {{"candidates", c.candidates},
+          {"collapsed", c.collapsed},
+          {"refused_topology", c.refused_topology},
+          {"refused_flip", c.refused_flip},
+          {"refused_intersection", c.refused_intersection}};
+}
+
 nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r,
                            const whet::LoadedModel& model) {
   const auto& o = args.options;
@@ -88,12 +97,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                     {"blocked", r.edge_ring.blocked},
                     {"crossings_undone", r.edge_ring.crossings_undone}};
   // EdgeCollapse after the final sliver clean-up, and the clean-up of what it left.
-  j["needle_collapse"] = {{"candidates", r.needle_collapse.candidates},
-                          {"collapsed", r.needle_collapse.collapsed},
-                          {"refused_topology", r.needle_collapse.refused_topology},
-                          {"refused_flip", r.needle_collapse.refused_flip},
-                          {"refused_intersection", r.needle_collapse.refused_intersection},
-                          {"slivers_collapsed", r.needle_slivers.collapsed}};
+  j["needle_collapse"] = collapse_json(r.needle_collapse);
+  j["needle_collapse"]["slivers_collapsed"] = r.needle_slivers.collapsed;
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
@@ -122,12 +127,11 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                                    {"blocked", rr.sharpen.blocked},
                                    {"last_max_step", rr.sharpen.last_max_step}}},
                       {"slicing", {{"caps", rr.slicing.caps}, {"sliced", rr.slicing.sliced}}},
-                      {"collapse", {{"candidates", rr.collapse.candidates},
-                                    {"collapsed", rr.collapse.collapsed},
-                                    {"refused_topology", rr.collapse.refused_topology},
-                                    {"refused_flip", rr.collapse.refused_flip},
-                                    {"refused_intersection", rr.collapse.refused_intersection}}}});
+                      {"collapse", collapse_json(rr.collapse)}});
   j["rounds"] = rounds;
+  // The MeshSlicing and EdgeCollapse after the final VertexSharpen.
+  j["cleanup"] = {{"slicing", {{"caps", r.cleanup.slicing.caps}, {"sliced", r.cleanup.slicing.sliced}}},
+                  {"collapse", collapse_json(r.cleanup.collapse)}};
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
                         {"blocked", r.final_sharpen.blocked}};
   j["untangle"] = {{"pairs_before", r.untangle.pairs_before},
