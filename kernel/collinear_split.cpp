@@ -18,18 +18,18 @@ bool collinear_distinct(const std::vector<Vec3>& p, const Tri& f) {
 
 }  // namespace
 
+bool has_collinear_triangles(const std::vector<Vec3>& positions, const std::vector<Tri>& tris) {
+  for (const Tri& f : tris)
+    if (collinear_distinct(positions, f)) return true;
+  return false;
+}
+
 std::size_t split_collinear_triangles(const std::vector<Vec3>& positions, std::vector<Tri>& tris,
                                       std::vector<std::int32_t>& labels, int max_passes) {
   const bool labelled = !labels.empty();
   std::size_t removed = 0;
   for (int pass = 0; pass < max_passes; ++pass) {
-    bool any = false;
-    for (const Tri& f : tris)
-      if (collinear_distinct(positions, f)) {
-        any = true;
-        break;
-      }
-    if (!any) break;
+    if (!has_collinear_triangles(positions, tris)) break;
     std::unordered_map<std::uint64_t, std::vector<std::int32_t>> edge_tris;
     edge_tris.reserve(tris.size() * 2);
     for (std::size_t t = 0; t < tris.size(); ++t)

@@ -15,6 +15,10 @@
 
 namespace whet {
 
+/// Whether `tris` holds a triangle of three distinct, exactly collinear points (what
+/// split_collinear_triangles() works on). Pre-condition: indices in range of `positions`.
+bool has_collinear_triangles(const std::vector<Vec3>& positions, const std::vector<Tri>& tris);
+
 /// Resolves the exactly-zero-area triangles of `tris` whose corners are three distinct
 /// points and whose two short edges each have another triangle: every other triangle on
 /// the long edge (a, b) is replaced by its two halves through the middle corner c (same

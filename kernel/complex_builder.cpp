@@ -82,9 +82,21 @@ PatchComplex ComplexBuilder::build(const MeshSoup& soup, BuildReport& report) {
   std::vector<Tri> tris;
   std::vector<std::int32_t> labels;
   {
-    std::vector<Tri> in_tris = soup.triangles;
-    std::vector<std::int32_t> in_labels = soup.triangle_patch;
-    report.split_collinear = split_collinear_triangles(soup.positions, in_tris, in_labels);
+    // The soup is copied only when it has collinear triangles to split (rare: other
+    // samplers' corners on grid nodes); otherwise its own arrays are read.
+    std::vector<Tri> split_tris;
+    std::vector<std::int32_t> split_labels;
+    const std::vector<Tri>* tris_in = &soup.triangles;
+    const std::vector<std::int32_t>* labels_in = &soup.triangle_patch;
+    if (has_collinear_triangles(soup.positions, soup.triangles)) {
+      split_tris = soup.triangles;
+      split_labels = soup.triangle_patch;
+      report.split_collinear = split_collinear_triangles(soup.positions, split_tris, split_labels);
+      tris_in = &split_tris;
+      labels_in = &split_labels;
+    }
+    const std::vector<Tri>& in_tris = *tris_in;
+    const std::vector<std::int32_t>& in_labels = *labels_in;
     std::unordered_set<Tri, TriKeyHash> seen;
     for (std::size_t t = 0; t < in_tris.size(); ++t) {
       const Tri& f = in_tris[t];

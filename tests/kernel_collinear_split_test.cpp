@@ -96,3 +96,14 @@ TEST_CASE("kernel: split_collinear_triangles repeats through a collinear neighbo
   CHECK(patch_topology(c, 0).euler_characteristic == 2);
   CHECK(signed_volume(c.to_soup()) == doctest::Approx(1.0).epsilon(1e-12));
 }
+
+TEST_CASE("kernel: has_collinear_triangles finds three distinct collinear corners only") {
+  const std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(0, 1, 0)};
+  CHECK_FALSE(has_collinear_triangles(p, {Tri{0, 1, 3}}));
+  CHECK_FALSE(has_collinear_triangles(p, {Tri{0, 0, 2}}));  // a repeated index is not collinear-distinct
+  CHECK(has_collinear_triangles(p, {Tri{0, 1, 3}, Tri{0, 1, 2}}));
+  const MeshSoup with = cube_with_collinear(3, 2, false);
+  CHECK(has_collinear_triangles(with.positions, with.triangles));
+  const MeshSoup without = test::cube_soup(3);
+  CHECK_FALSE(has_collinear_triangles(without.positions, without.triangles));
+}
