@@ -106,39 +106,6 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-// The materials of a labelled soup other than "outside", in order of first use.
-std::vector<std::string> soup_materials(const MeshSoup& soup) {
-  std::vector<std::string> out;
-  for (const auto& p : soup.patches)
-    for (const auto& m : {p.back_material, p.front_material})
-      if (m != "outside" && std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
-  return out;
-}
-
-// Material priority as the ground truth's interfaces say it: the multi-material
-// extraction puts the earlier material in front of an interface, so a patch front|back
-// between two materials means front before back (the implicit scene's order, which made
-// the bundled ground truths). Otherwise the order of first use. Without this the sampled
-// interfaces face the other way from the ground truth's and every interface triangle
-// reads as flipped in the comparison.
-std::vector<std::string> material_priority(const MeshSoup& soup, std::vector<std::string> mats) {
-  for (std::size_t pass = 0; pass < mats.size(); ++pass) {
-    bool changed = false;
-    for (const auto& p : soup.patches) {
-      if (p.front_material == "outside" || p.back_material == "outside") continue;
-      const auto f = std::find(mats.begin(), mats.end(), p.front_material);
-      const auto b = std::find(mats.begin(), mats.end(), p.back_material);
-      if (f == mats.end() || b == mats.end() || f < b) continue;
-      const std::string front = *f;  // move the front material just before the back one
-      mats.erase(f);
-      mats.insert(std::find(mats.begin(), mats.end(), p.back_material), front);
-      changed = true;
-    }
-    if (!changed) break;
-  }
-  return mats;
-}
-
 int run(const Args& a) {
   LoadedModel model = load_model(a.gt);
   MeshSoup gt = model.complex.to_soup();
@@ -151,7 +118,7 @@ int run(const Args& a) {
   GridSpec spec = grid_for_bounds(bb.min, bb.max, a.res, 3);
   spec.origin += a.shift * spec.spacing;
 
-  const std::vector<std::string> mats = material_priority(gt, soup_materials(gt));
+  const std::vector<std::string> mats = material_priority(gt);
   const bool nets = a.method == "sn";
   MeshSoup out;
   if (mats.size() == 1) {

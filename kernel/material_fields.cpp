@@ -23,6 +23,28 @@ MeshSoup material_boundary(const MeshSoup& soup, const std::string& material) {
   return part;
 }
 
+std::vector<std::string> material_priority(const MeshSoup& soup) {
+  std::vector<std::string> mats;
+  for (const PatchInfo& p : soup.patches)
+    for (const std::string& m : {p.back_material, p.front_material})
+      if (m != "outside" && std::find(mats.begin(), mats.end(), m) == mats.end()) mats.push_back(m);
+  for (std::size_t pass = 0; pass < mats.size(); ++pass) {
+    bool changed = false;
+    for (const PatchInfo& p : soup.patches) {
+      if (p.front_material == "outside" || p.back_material == "outside") continue;
+      const auto f = std::find(mats.begin(), mats.end(), p.front_material);
+      const auto b = std::find(mats.begin(), mats.end(), p.back_material);
+      if (f == mats.end() || b == mats.end() || f < b) continue;
+      const std::string front = *f;  // move the front material just before the back one
+      mats.erase(f);
+      mats.insert(std::find(mats.begin(), mats.end(), p.back_material), front);
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  return mats;
+}
+
 MaterialFields material_distance_fields(const MeshSoup& soup, const std::vector<std::string>& materials,
                                         const GridSpec& spec) {
   MaterialFields out;

@@ -18,6 +18,15 @@ namespace whet {
 /// Throws InvalidInput when no triangle bounds the material.
 MeshSoup material_boundary(const MeshSoup& soup, const std::string& material);
 
+/// The materials of a labelled soup other than "outside", in the priority order that gives
+/// its interfaces back with their own orientation: the multi-material extractors put the
+/// earlier material in front of an interface (label a < b: front = a), so for every patch
+/// front|back between two materials the front one is moved before the back one; otherwise
+/// the order of first use (patch order, back material first). Cyclic interface
+/// orientations (a|b, b|c, c|a) cannot all be kept: the order then stops after
+/// materials.size() passes. Empty for an unlabelled soup.
+std::vector<std::string> material_priority(const MeshSoup& soup);
+
 /// Node labels and one field per label for the extractors' field overloads.
 struct MaterialFields {
   LabelGrid labels;               ///< label 0 = "outside", label m + 1 = materials[m]

@@ -107,3 +107,15 @@ TEST_CASE("material_distance_fields: the earlier material wins where two overlap
     CHECK(in_overlap > 0);
   }
 }
+
+TEST_CASE("material_priority: interfaces keep their orientation (front material first)") {
+  MeshSoup soup;
+  soup.patches = {PatchInfo{"outside|steel", "outside", "steel"}, PatchInfo{"outside|aluminium", "outside", "aluminium"},
+                  PatchInfo{"aluminium|steel", "aluminium", "steel"}, PatchInfo{"outside|copper", "outside", "copper"},
+                  PatchInfo{"steel|copper", "steel", "copper"}};
+  // first use: steel, aluminium, copper; the interfaces want aluminium before steel before copper
+  CHECK(material_priority(soup) == std::vector<std::string>{"aluminium", "steel", "copper"});
+  soup.patches[2] = PatchInfo{"steel|aluminium", "steel", "aluminium"};
+  CHECK(material_priority(soup) == std::vector<std::string>{"steel", "aluminium", "copper"});
+  CHECK(material_priority(MeshSoup{}).empty());
+}

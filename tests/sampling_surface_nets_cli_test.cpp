@@ -106,3 +106,20 @@ TEST_CASE("sampling: surface nets in a batch job's sample step") {
   CHECK(test::run_whet("batch " + (s.dir / "bad.json").string(), s.dir / "log") != 0);
   CHECK(test::slurp(s.dir / "log").find("/jobs/0/options/sample/method") != std::string::npos);
 }
+
+TEST_CASE("sampling: whet sample of a labelled multi-material mesh keeps its interfaces' names and orientation") {
+  // default.obj lists outside|steel first, so the order of first use would be steel, aluminium,
+  // bar and the bar's interfaces would come out as steel|bar (every triangle facing the other
+  // way); material_priority puts bar first, as the file's bar|steel says.
+  SnScratch s;
+  const std::string gt = std::string(WHET_SOURCE_DIR) + "/models/gt/default.obj";
+  const fs::path out = s.dir / "default_mc.obj";
+  REQUIRE(test::run_whet("sample " + gt + " --res 24 -q -o " + out.string(), s.dir / "log") == 0);
+  const MeshSoup in = read_mesh(gt), res = read_mesh(out);
+  for (const std::string& name : patch_names(res)) {
+    CAPTURE(name);
+    CHECK(patch_names(in).count(name) == 1);
+  }
+  CHECK(patch_names(res).count("bar|steel") == 1);
+  CHECK(material_closure(res).closed());
+}

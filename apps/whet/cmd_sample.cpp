@@ -38,15 +38,6 @@ struct SampleArgs {
   bool quiet = false;
 };
 
-// The materials of a labelled soup other than "outside", in order of first use.
-std::vector<std::string> soup_materials(const whet::MeshSoup& soup) {
-  std::vector<std::string> out;
-  for (const auto& p : soup.patches)
-    for (const auto& m : {p.back_material, p.front_material})
-      if (m != "outside" && std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
-  return out;
-}
-
 // Per-material signed distance fields of a labelled mesh, then multi-material extraction.
 // Material priority = order of `materials`.
 whet::MeshSoup sample_mesh_materials(const whet::MeshSoup& soup, const std::vector<std::string>& materials,
@@ -126,7 +117,7 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
       const whet::MeshSoup in = model.complex.to_soup();
       const whet::BoundingBox bb = whet::bounding_box(in);
       spec = whet::grid_for_bounds(bb.min, bb.max, args->res, args->margin);
-      const std::vector<std::string> mats = soup_materials(in);
+      const std::vector<std::string> mats = whet::material_priority(in);
       progress.status("signed distance");
       if (mats.size() <= 1) {
         whet::MeshSoup all = in;
