@@ -1,6 +1,7 @@
-// `whet make-models -o DIR [--set bundled|unseen] [--only NAME] [--stats RES ...]`
+// `whet make-models -o DIR [--set bundled|unseen|random] [--count N --seed S] [--only NAME] [--stats RES ...]`
 // (maintenance, hidden from the help list): regenerates the bundled models (or, with
-// --set unseen, the models the bundled set lacks, for bench/models_unseen/): DIR/NAME.json (scene with the implicit
+// --set unseen, the models the bundled set lacks, for bench/models_unseen/; with --set
+// random, N random polyhedra and assemblies for robustness sweeps): DIR/NAME.json (scene with the implicit
 // description), DIR/gt/NAME.obj (exact ground truth) and DIR/inputs/default_64.obj (the
 // default model sampled at 64^3). --stats samples every model at the given resolutions
 // and prints triangle counts and times (the table of docs/models.md).
@@ -19,6 +20,7 @@
 #include "kernel/errors.h"
 #include "kernel/multi_material.h"
 #include "kernel/shape_generators.h"
+#include "kernel/shape_generators_random.h"
 #include "kernel/shape_generators_unseen.h"
 
 namespace {
@@ -28,6 +30,8 @@ struct MakeModelsArgs {
   std::string only;
   std::string set = "bundled";
   std::vector<int> stats;
+  int count = 12;          // --set random
+  std::uint64_t seed = 1;  // --set random
 };
 
 const std::array<std::array<double, 3>, 6> kPalette{{{0.62, 0.64, 0.68}, {0.85, 0.55, 0.25}, {0.30, 0.55, 0.85},
@@ -50,17 +54,24 @@ const bool registered = whet::app::register_command("make-models", [](CLI::App& 
   sub->group("");  // hidden
   whet::app::add_output_option(sub, args->output);
   sub->add_option("--only", args->only, "Only this model");
-  sub->add_option("--set", args->set, "Which models: bundled (models/) or unseen (bench/models_unseen/)")
-      ->check(CLI::IsMember({"bundled", "unseen"}));
+  sub->add_option("--set", args->set,
+                  "Which models: bundled (models/), unseen (bench/models_unseen/) or random (--count, --seed)")
+      ->check(CLI::IsMember({"bundled", "unseen", "random"}));
+  sub->add_option("--count", args->count, "--set random: how many models")->check(CLI::Range(1, 1000));
+  sub->add_option("--seed", args->seed, "--set random: the seed (the same seed gives the same models)");
   sub->add_option("--stats", args->stats, "Also sample every model at these resolutions and print counts/times");
   sub->callback([args] {
     namespace fs = std::filesystem;
     const fs::path dir = args->output;
     fs::create_directories(dir / "gt");
-    const bool unseen = args->set == "unseen";
-    if (!unseen) fs::create_directories(dir / "inputs");
+    const bool bundled = args->set == "bundled";
+    if (bundled) fs::create_directories(dir / "inputs");
+    std::vector<whet::BundledModel> models;
+    if (bundled) models = whet::bundled_models();
+    else if (args->set == "unseen") models = whet::unseen_models();
+    else models = whet::random_models(whet::RandomModelOptions{args->count, args->seed});
     bool found = false;
-    for (const whet::BundledModel& m : unseen ? whet::unseen_models() : whet::bundled_models()) {
+    for (const whet::BundledModel& m : models) {
       if (!args->only.empty() && m.name != args->only) continue;
       found = true;
       nlohmann::json mats = nlohmann::json::array();
@@ -76,7 +87,7 @@ const bool registered = whet::app::register_command("make-models", [](CLI::App& 
       whet::write_file_atomically(dir / (m.name + ".json"), scene.dump(2) + "\n");
       whet::write_mesh(dir / "gt" / (m.name + ".obj"), m.ground_truth);
       std::cout << m.name << ": ground truth " << m.ground_truth.triangles.size() << " triangles";
-      if (!unseen && m.name == "default") {
+      if (bundled && m.name == "default") {
         const whet::MeshSoup in = sample(m.scene, 64, nullptr);
         whet::write_mesh(dir / "inputs" / "default_64.obj", in);
         std::cout << ", inputs/default_64.obj " << in.triangles.size() << " triangles";
