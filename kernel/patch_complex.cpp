@@ -3,6 +3,7 @@
 #include "kernel/patch_complex.h"
 
 #include <algorithm>
+#include <bit>
 #include <string>
 #include <unordered_set>
 
@@ -142,7 +143,58 @@ bool PatchComplex::is_collapse_ok(PointId from, PointId to) const {
         });
     });
   }
-  return !lands;
+  if (lands) return false;
+  return pt.size() == 1 || !shares_new_edge(from, to);
+}
+
+bool PatchComplex::shares_new_edge(PointId from, PointId to) const {
+  // Patches meet only along their boundaries (Eq. 7): an edge held by several patches is
+  // a junction edge. The collapse turns every edge {from, x} into {to, x}; the patches
+  // holding {to, x} afterwards must be the ones that held {from, x} or {to, x} before,
+  // else two patches would newly share an edge that is interior to one of them (an inner
+  // point collapsing into a junction point next to another patch's chord), and a later
+  // split of that edge would make a point common to patches it is interior to.
+  struct Holders {
+    PointId x;
+    std::uint64_t from_mask, to_mask;  // bit per patch index among patches_around(to)
+  };
+  const auto pt = patches_around(to);
+  if (pt.size() > 64) return false;  // never on a sampled model; skip the rule
+  const auto bit = [&](PatchId i) {
+    return std::uint64_t{1} << std::size_t(std::lower_bound(pt.begin(), pt.end(), i) - pt.begin());
+  };
+  std::vector<Holders> holders;
+  const auto add = [&](PointId x, std::uint64_t Holders::*mask, std::uint64_t b) {
+    for (Holders& h : holders)
+      if (h.x == x) {
+        h.*mask |= b;
+        return;
+      }
+    Holders h{x, 0, 0};
+    h.*mask = b;
+    holders.push_back(h);
+  };
+  for (const VertexRef& r : users_[to]) {
+    const PatchMesh& m = patches_[r.patch];
+    const std::uint64_t b = bit(r.patch);
+    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+      const PointId x = m.point(m.to_vertex(h));
+      if (x != from) add(x, &Holders::to_mask, b);
+    });
+  }
+  for (const VertexRef& r : users_[from]) {
+    const PatchMesh& m = patches_[r.patch];
+    const std::uint64_t b = bit(r.patch);
+    m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+      const PointId x = m.point(m.to_vertex(h));
+      if (x != to) add(x, &Holders::from_mask, b);
+    });
+  }
+  for (const Holders& h : holders) {
+    const std::uint64_t after = h.from_mask | h.to_mask;
+    if (std::popcount(after) > 1 && after != h.from_mask && after != h.to_mask) return true;
+  }
+  return false;
 }
 
 void PatchComplex::collapse(PointId from, PointId to, const Vec3& position) {

@@ -129,7 +129,13 @@ class PatchComplex {
   /// vertex only slides along its junction), pmp's link condition holds in each, and no
   /// surviving face ends up with the three points of a face of another patch (two
   /// patches would share a triangle: a material region of zero volume).
+  /// Nor may two patches newly share an edge: the patches holding each edge {to, x} after
+  /// the collapse must be those that held {from, x} or {to, x} before (shares_new_edge()).
   bool is_collapse_ok(PointId from, PointId to) const;
+  /// True when collapsing `from` into `to` would make an edge {to, x} held by a set of
+  /// patches (two or more) that held neither {from, x} nor {to, x}: patches would then
+  /// touch along an edge interior to one of them. Part of is_collapse_ok().
+  bool shares_new_edge(PointId from, PointId to) const;
   /// Collapses `from` into `to` in every patch and moves `to` to `position`.
   /// Throws TopologyError when !is_collapse_ok(from, to); nothing changes then.
   void collapse(PointId from, PointId to, const Vec3& position);
