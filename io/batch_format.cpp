@@ -76,6 +76,8 @@ const std::map<std::string, Section>& option_table() {
                     {"geometry_slide_cone_deg", number(0.0, 180.0, false, true)},
                     {"geometry_slide_keel_full_deg", number(0.0, 180.0)},
                     {"geometry_slide_keel_free_deg", number(0.0, 180.0)},
+                    {"geometry_hold_turn_full_deg", number(0.0, 180.0)},
+                    {"geometry_hold_turn_free_deg", number(0.0, 180.0)},
                     {"keel_collapse_rel", number()},
                     {"keel_collapse_bent_rel", number(0.0)},
                     {"edge_ring_passes", integer(-1e9)},

@@ -11,6 +11,7 @@
 #include "kernel/measures.h"
 #include "kernel/parallel.h"
 #include "kernel/spatial_grid.h"
+#include "recover/sharp_region_profile.h"
 
 namespace whet {
 
@@ -45,6 +46,11 @@ void check_side_lock(const GeometryRecoveringOptions& o, const std::string& owne
       !(o.slide_keel_full_deg >= 0.0 && o.slide_keel_free_deg > o.slide_keel_full_deg && o.slide_keel_free_deg <= 180.0))
     throw InvalidInput(owner + ": slide_keel_full_deg and slide_keel_free_deg must satisfy 0 <= full < free <= 180, got " +
                        std::to_string(o.slide_keel_full_deg) + " and " + std::to_string(o.slide_keel_free_deg));
+  if (!(o.hold_turn_full_deg >= 0.0) ||
+      (o.hold_turn_full_deg > 0.0 && !(o.hold_turn_free_deg > o.hold_turn_full_deg && o.hold_turn_free_deg <= 180.0)))
+    throw InvalidInput(owner + ": hold_turn_full_deg and hold_turn_free_deg must satisfy 0 < full < free <= 180 "
+                       "(full = 0: no region hold), got " + std::to_string(o.hold_turn_full_deg) + " and " +
+                       std::to_string(o.hold_turn_free_deg));
 }
 
 namespace {
@@ -182,6 +188,33 @@ std::vector<double> slide_weights(const PatchComplex& complex, std::span<const c
   return out;
 }
 
+/// The passes each filtered point takes part in under the region hold
+/// (GeometryRecoveringOptions::hold_turn_full_deg): `passes` everywhere when it is off.
+/// Counts the points held out of some passes in `held`.
+std::vector<int> region_passes(const PatchComplex& complex, std::span<const char> move,
+                               const BilateralParams& params, const GeometryRecoveringOptions& options,
+                               std::size_t& held) {
+  std::vector<int> out(move.size(), options.passes);
+  held = 0;
+  if (!(options.hold_turn_full_deg > 0.0)) return out;
+  const SharpRegionProfile prof = sharp_region_profile(complex, move, params.sigma_c);
+  std::vector<int> keep(prof.regions.size(), options.passes);
+  for (std::size_t r = 0; r < keep.size(); ++r) {
+    const double t = prof.regions[r].turn_deg;
+    const double h = t <= options.hold_turn_full_deg   ? 1.0
+                     : t >= options.hold_turn_free_deg ? 0.0
+                                                       : (options.hold_turn_free_deg - t) /
+                                                             (options.hold_turn_free_deg - options.hold_turn_full_deg);
+    keep[r] = static_cast<int>(std::lround(options.passes * (1.0 - h)));
+  }
+  for (std::size_t p = 0; p < out.size(); ++p) {
+    if (!move[p] || prof.region_of[p] < 0) continue;
+    out[p] = keep[static_cast<std::size_t>(prof.region_of[p])];
+    if (out[p] < options.passes) ++held;
+  }
+  return out;
+}
+
 }  // namespace
 
 double one_sided_curvature(const HermiteCollection& units, const Vec3& v, const Vec3& n, double radius,
@@ -232,8 +265,22 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
       share = slide_weights(complex, move, params, options, rep.sliding_points);
       pass.slide_weight = share;
     }
-    if (locks.empty() && !slide) {
+    // the region hold: before pass i, only the points whose region takes more than i
+    // passes move
+    const std::vector<int> passes_of = region_passes(complex, move, params, options, rep.held_points);
+    std::vector<char> active = move;
+    auto hold_before = [&](int i) {
+      if (rep.held_points == 0) return;
+      for (std::size_t p = 0; p < active.size(); ++p) active[p] = move[p] && passes_of[p] > i;
+      pass.move_mask = active;
+    };
+    if (locks.empty() && !slide && rep.held_points == 0) {
       bilateral_passes(complex, params, options.passes, pass);
+    } else if (locks.empty() && !slide) {
+      for (int i = 0; i < options.passes; ++i) {
+        hold_before(i);
+        bilateral_pass(complex, params, pass);
+      }
     } else {
       // Each pass: the filter moves every point (Jacobi); then a locked point gives back
       // `weight` times the part of its step that the faces across the cone (another face
@@ -275,13 +322,15 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
         give_back[static_cast<std::size_t>(slot)] = total > 0.0 ? lock.weight * across / total : 0.0;
       };
       for (int i = 0; i < options.passes; ++i) {
+        hold_before(i);
         if (slide) {
           own_normals(complex, move, own);
           pass.own_normal = own;
         }
         bilateral_pass(complex, params, pass);
         for (std::size_t k = 0; k < locks.size(); ++k)
-          complex.set_position(locks[k].point,
+          if (active[static_cast<std::size_t>(locks[k].point)])  // a held point did not move
+            complex.set_position(locks[k].point,
                                complex.position(locks[k].point) - give_back[k] * locks[k].normal);
       }
     }

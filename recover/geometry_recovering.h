@@ -58,6 +58,20 @@ struct GeometryRecoveringOptions {
   /// triangle in the support (a wall thinner than the support): no slide.
   double slide_keel_full_deg = 5.0;
   double slide_keel_free_deg = 10.0;
+
+  // frf10 (freeform's obtuse creases): per-region hold of the filter passes.
+  /// Region hold (ours, docs/recover.md "Per-region decisions for freeform's obtuse
+  /// creases"): the filtered points are split into connected sharp regions (sharp_region_profile, at the
+  /// input positions, support sigma_c), and a region whose median turn t is obtuse takes
+  /// part in fewer passes: h = 1 for t <= hold_turn_full_deg, 0 for t >= hold_turn_free_deg,
+  /// linear between; the region's points move in the first round(passes * (1 - h)) passes
+  /// only (h = 1: its units are the input's faces). At a crease turning by less than 90
+  /// degrees the passes run the points of a curved side onto the other face's extension
+  /// (docs/recover.md, Known limits) and the sampler's chamfer there is shallow; but rounded
+  /// sampling's blends need those passes, so this is for inputs sampled as creases
+  /// (marching cubes, surface nets). hold_turn_full_deg = 0: off (the default).
+  double hold_turn_full_deg = 0.0;
+  double hold_turn_free_deg = 85.0;
 };
 
 /// What geometry recovering did.
@@ -68,12 +82,14 @@ struct GeometryRecoveringReport {
   double mean_displacement = 0.0;   ///< over the filtered points (model units)
   std::size_t locked_points = 0;    ///< filtered points with a side lock (any weight > 0)
   std::size_t sliding_points = 0;   ///< filtered points with an other-face slide (any weight > 0)
+  std::size_t held_points = 0;      ///< filtered points the region hold kept out of some passes
 };
 
 /// Throws InvalidInput (the message starts with `owner`) unless the side lock's limits
 /// satisfy 0 <= side_lock_full < side_lock_free (or side_lock_free = 0, no lock), with
 /// a lock 0 < side_lock_cone_deg <= 90, 0 <= thin_wall_lock <= 1, 0 <= slide_cone_deg < 180 and, with a slide,
-/// 0 <= slide_keel_full_deg < slide_keel_free_deg <= 180.
+/// 0 <= slide_keel_full_deg < slide_keel_free_deg <= 180, and, with a region hold,
+/// 0 < hold_turn_full_deg < hold_turn_free_deg <= 180.
 void check_side_lock(const GeometryRecoveringOptions& options, const std::string& owner);
 
 /// One-sided curvature at v (radians per model unit): the area- and distance-weighted

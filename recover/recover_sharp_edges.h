@@ -178,6 +178,18 @@ struct RecoverOptions {
   /// Called after each step with its name and the fraction of the job done, for
   /// progress output. May be empty.
   std::function<void(const std::string& step, double fraction)> progress;
+
+  // frf10 (freeform's obtuse creases): the region hold of geometry recovering.
+  /// Geometry recovering's region hold (ours; GeometryRecoveringOptions::hold_turn_full_deg):
+  /// a connected sharp region whose median turn (within sigma_c of its points) is at most
+  /// geometry_hold_turn_full_deg keeps its input faces as units (no filter passes), none
+  /// held from geometry_hold_turn_free_deg on, fewer passes between. 0 = off (the default:
+  /// for inputs sampled as creases, marching cubes and surface nets; at 70 it takes freeform
+  /// mc64 f1 0.955 -> 0.986 and sn64 0.608 -> 0.993, but rounded sampling's obtuse blends
+  /// need the passes: rounded64 freeform 0.495 -> 0.094, docs/recover.md "Per-region
+  /// decisions for freeform's obtuse creases").
+  double geometry_hold_turn_full_deg = 0.0;
+  double geometry_hold_turn_free_deg = 85.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -60,6 +60,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"geometry_slide_cone_deg", o.geometry_slide_cone_deg},
       {"geometry_slide_keel_full_deg", o.geometry_slide_keel_full_deg},
       {"geometry_slide_keel_free_deg", o.geometry_slide_keel_free_deg},
+      {"geometry_hold_turn_full_deg", o.geometry_hold_turn_full_deg},
+      {"geometry_hold_turn_free_deg", o.geometry_hold_turn_free_deg},
       {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
       {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
@@ -112,6 +114,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                               {"filtered_points", r.geometry.filtered_points},
                               {"locked_points", r.geometry.locked_points},
                               {"sliding_points", r.geometry.sliding_points},
+                              {"held_points", r.geometry.held_points},
                               {"max_displacement", r.geometry.max_displacement},
                               {"mean_displacement", r.geometry.mean_displacement}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
@@ -259,6 +262,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "normal pull it along its own tangent plane only, where its input normal is within "
                   "5-10 degrees of a keel triangle's (default 0 = off, the paper's step)")
       ->check(CLI::Range(0.0, 179.0));
+  sub->add_option("--geometry-hold", o.geometry_hold_turn_full_deg,
+                  "Geometry recovering: a sharp region whose turn is at most this (degrees) keeps its "
+                  "input faces as units, fewer passes up to 85 degrees; for inputs sampled as creases "
+                  "(default 0 = off)")
+      ->check(CLI::Range(0.0, 84.0));
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")
