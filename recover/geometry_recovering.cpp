@@ -331,7 +331,7 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
         for (std::size_t k = 0; k < locks.size(); ++k)
           if (active[static_cast<std::size_t>(locks[k].point)])  // a held point did not move
             complex.set_position(locks[k].point,
-                               complex.position(locks[k].point) - give_back[k] * locks[k].normal);
+                                 complex.position(locks[k].point) - give_back[k] * locks[k].normal);
       }
     }
     rep.passes = options.passes;
