@@ -9,6 +9,8 @@
 #include <numbers>
 #include <string>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 #include "kernel/errors.h"
 #include "kernel/faces_around.h"
@@ -220,6 +222,7 @@ class Recoverer {
       checkpoint("final VertexSharpen");
     }
     edge_ring(field);
+    rim_far_planes();
     keel_collapse();
     if (options_.final_cleanup) cleanup();
     final_slivers();
@@ -485,6 +488,34 @@ class Recoverer {
     report_.edge_ring.crossings_undone = undo_crossing_moves(complex_, before, 4, options_.threads);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("edge-ring sharpening");
+  }
+
+  // Recovered rims onto the far keel's planes (recover/rim_far_planes.h); not on noisy input.
+  void rim_far_planes() {
+    RimFarPlaneOptions r;
+    bool on = options_.rim_far_planes;
+    r.band = options_.rim_far_planes_band;
+    auto env = [](const char* n, double& v) { if (const char* s = std::getenv(n)) v = std::atof(s); };
+    double on_d = on ? 1 : 0, band_d = r.band ? 1 : 0;
+    env("WHET_RFP", on_d); env("WHET_RFP_BAND", band_d);
+    env("WHET_RFP_NEAR", r.near_rel); env("WHET_RFP_FAR", r.far_rel); env("WHET_RFP_FLAT", r.flat_deg);
+    env("WHET_RFP_MAX", r.max_move_rel); env("WHET_RFP_STRIP", r.strip_rel); env("WHET_RFP_CONE", r.cone_deg);
+    on = on_d > 0; r.band = band_d > 0;
+    if (!on || report_.noisy || !(report_.mean_edge > 0.0)) return;
+    const auto t0 = Clock::now();
+    r.mean_edge = report_.mean_edge;
+    r.cos_theta = options_.recognition.cos_theta;
+    r.bisection_steps = options_.bisection_steps;
+    r.min_area = min_area_;
+    report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
+    if (std::getenv("WHET_RFP_DEBUG"))
+      std::fprintf(stderr, "rfp: edge %zu fitted %zu band %zu moves %zu clamped %zu blocked %zu mean %.3f\n",
+                   report_.rim_far_planes.edge_points, report_.rim_far_planes.fitted,
+                   report_.rim_far_planes.band_points, report_.rim_far_planes.moves,
+                   report_.rim_far_planes.clamped, report_.rim_far_planes.blocked,
+                   report_.rim_far_planes.mean_move);
+    report_.seconds.sharpen += seconds_since(t0);
+    checkpoint("far-keel rim planes");
   }
 
   // The short edges between the recovered edges and the points beside them go (the

@@ -21,6 +21,7 @@
 #include "recover/parameters.h"
 #include "recover/post_filter.h"
 #include "recover/recognition.h"
+#include "recover/rim_far_planes.h"
 #include "recover/sliver_cleanup.h"
 #include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
@@ -178,6 +179,11 @@ struct RecoverOptions {
   /// Called after each step with its name and the fraction of the job done, for
   /// progress output. May be empty.
   std::function<void(const std::string& step, double fraction)> progress;
+  // ---- task rnd10 (session 10): far-keel planes at recovered rims ----
+  /// After the edge-ring sharpening, points of recovered edges go to the line where
+  /// planes fitted to the keel 3-6 ||e|| beside the edge meet (recover/rim_far_planes.h).
+  bool rim_far_planes = false;
+  bool rim_far_planes_band = false;  ///< also the band's sharp points onto their side's plane
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -211,6 +217,7 @@ struct RecoverReport {
   SliverCleanupReport final_slivers;  ///< after the last operator
   EdgeRingSharpenReport edge_ring;    ///< after the final VertexSharpen
   KeelCollapseReport keel_collapse;   ///< after the edge-ring sharpening
+  RimFarPlaneReport rim_far_planes;   ///< between the edge-ring sharpening and the keel collapse (rnd10)
   UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;

@@ -1,0 +1,235 @@
+#include "recover/rim_far_planes.h"
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "kernel/errors.h"
+#include "kernel/faces_around.h"
+#include "kernel/measures.h"
+#include "recover/edge_collapse_keel.h"
+#include "recover/hermite.h"
+
+namespace whet {
+
+namespace {
+
+void check_options(const RimFarPlaneOptions& o) {
+  auto fail = [](const std::string& what) { throw InvalidInput("move_rims_to_far_planes: " + what); };
+  if (!(o.mean_edge > 0.0) || !std::isfinite(o.mean_edge)) fail("mean_edge must be finite and > 0");
+  if (!(o.near_rel >= 0.0) || !(o.far_rel > o.near_rel) || !std::isfinite(o.far_rel))
+    fail("near_rel and far_rel must satisfy 0 <= near < far");
+  if (!(o.strip_rel > 0.0) || !std::isfinite(o.strip_rel)) fail("strip_rel must be > 0");
+  if (!(o.cone_deg > 0.0 && o.cone_deg < 90.0)) fail("cone_deg must be in (0, 90)");
+  if (!(o.flat_deg > 0.0 && o.flat_deg < 90.0)) fail("flat_deg must be in (0, 90)");
+  if (!(o.max_move_rel > 0.0) || !std::isfinite(o.max_move_rel)) fail("max_move_rel must be > 0");
+  if (!(o.min_area_rel >= 0.0) || !std::isfinite(o.min_area_rel)) fail("min_area_rel must be >= 0");
+  if (o.passes < 0 || o.bisection_steps < 0) fail("passes and bisection_steps must be >= 0");
+  if (!(o.min_area >= 0.0) || !std::isfinite(o.min_area)) fail("min_area must be >= 0");
+}
+
+struct Plane {
+  Vec3 normal = Vec3::Zero();
+  double offset = 0.0;  // normal.x = offset
+};
+
+struct Side {
+  Vec3 n = Vec3::Zero();  // current normal of the side's face at the edge
+  Vec3 u = Vec3::Zero();  // in the side, away from the edge
+  Plane plane;
+};
+
+struct Rim {
+  PointId point = kInvalid;
+  Vec3 t = Vec3::Zero();
+  Side side[2];
+};
+
+Vec3 face_normal(const PatchComplex& complex, const PatchMesh& m, FaceId f) {
+  const Tri t = m.face_points(f);
+  return triangle_normal(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+}
+
+Vec3 face_centroid(const PatchComplex& complex, const PatchMesh& m, FaceId f) {
+  const Tri t = m.face_points(f);
+  return triangle_centroid(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+}
+
+}  // namespace
+
+RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecoveringState& state,
+                                          const RimFarPlaneOptions& o) {
+  check_options(o);
+  RimFarPlaneReport rep;
+  const double e = o.mean_edge;
+  const std::size_t n_points = static_cast<std::size_t>(complex.points_size());
+  // The keel: faces with no sharp corner, at their current positions.
+  std::vector<HermiteUnit> keel_units;
+  for (PatchId i = 0; i < complex.num_patches(); ++i) {
+    const PatchMesh& m = complex.patch(i);
+    for (FaceId f = 0; f < m.faces_size(); ++f) {
+      if (m.is_deleted_face(f)) continue;
+      const Tri t = m.face_points(f);
+      if (state.is_sharp_point(t[0]) || state.is_sharp_point(t[1]) || state.is_sharp_point(t[2])) continue;
+      HermiteUnit u = make_hermite_unit(complex, FaceRef{i, f});
+      if (u.area > 0.0) keel_units.push_back(u);
+    }
+  }
+  const double reach = std::hypot(o.far_rel, o.strip_rel) * e;
+  const HermiteCollection keel(std::move(keel_units), reach);
+  const std::span<const HermiteUnit> units = keel.units();
+  const double cone = std::cos(o.cone_deg * std::numbers::pi / 180.0);
+  const double flat = std::cos(o.flat_deg * std::numbers::pi / 180.0);
+
+  std::vector<char> edge_point(n_points, 0);
+  for (PointId p = 0; p < complex.points_size(); ++p)
+    if (complex.kind(p) == PointKind::Inner)
+      edge_point[static_cast<std::size_t>(p)] = on_recovered_sharp_edge(complex, state, p, o.cos_theta);
+
+  // Side s's far plane for a rim point at v, or nothing when a gate fails.
+  std::vector<std::int32_t> near;
+  auto fit_side = [&](const Vec3& v, const Vec3& t, Side& s, PatchId patch) -> bool {
+    near.clear();
+    const PatchId only[1] = {patch};
+    keel.gather_indices(v, reach, std::span<const PatchId>(only, 1), near);
+    Vec3 sum_n = Vec3::Zero(), half_n[2] = {Vec3::Zero(), Vec3::Zero()};
+    double sum_a = 0.0;
+    const double mid = 0.5 * (o.near_rel + o.far_rel) * e;
+    std::vector<std::int32_t> used;
+    for (const std::int32_t i : near) {
+      const HermiteUnit& u = units[static_cast<std::size_t>(i)];
+      const Vec3 d = u.center - v;
+      const double along = d.dot(t), away = d.dot(s.u), height = d.dot(s.n);
+      if (std::abs(along) > o.strip_rel * e || away < o.near_rel * e || away > o.far_rel * e) continue;
+      if (std::abs(height) > o.far_rel * e || u.normal.dot(s.n) < cone) continue;
+      sum_n += u.area * u.normal;
+      sum_a += u.area;
+      half_n[away < mid ? 0 : 1] += u.area * u.normal;
+      used.push_back(i);
+    }
+    if (!(sum_a >= o.min_area_rel * e * e) || !(sum_a > 0.0)) return false;
+    if (!(half_n[0].norm() > 0.0 && half_n[1].norm() > 0.0)) return false;
+    if (half_n[0].normalized().dot(half_n[1].normalized()) < flat) return false;
+    const Vec3 n = sum_n.normalized();
+    double off = 0.0;
+    for (const std::int32_t i : used) {
+      const HermiteUnit& u = units[static_cast<std::size_t>(i)];
+      off += u.area * n.dot(u.center);
+    }
+    s.plane.normal = n;
+    s.plane.offset = off / sum_a;
+    return true;
+  };
+
+  std::vector<Rim> rims;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (!edge_point[static_cast<std::size_t>(p)]) continue;
+    std::vector<PointId> along;
+    for (const PointId q : complex.point_neighbours(p))
+      if (state.is_sharp_point(q) && is_recovered_sharp_edge(complex, p, q, o.cos_theta)) along.push_back(q);
+    if (along.size() != 2) continue;
+    ++rep.edge_points;
+    const Vec3 v = complex.position(p);
+    const Vec3 d0 = complex.position(along[0]) - v, d1 = complex.position(along[1]) - v;
+    if (!(d0.norm() > 0.0 && d1.norm() > 0.0)) continue;
+    const Vec3 tt = d0.normalized() - d1.normalized();
+    if (!(tt.norm() > 1e-6)) continue;
+    Rim rim;
+    rim.point = p;
+    rim.t = tt.normalized();
+    const std::vector<HalfedgeRef> copies = complex.edge_copies(p, along[0]);
+    if (copies.size() != 1) continue;
+    const PatchMesh& m = complex.patch(copies[0].patch);
+    const FaceId fa = m.face(copies[0].halfedge), fb = m.face(PatchMesh::opposite(copies[0].halfedge));
+    if (fa == kInvalid || fb == kInvalid) continue;
+    bool ok = true;
+    const FaceId faces[2] = {fa, fb};
+    for (int k = 0; k < 2 && ok; ++k) {
+      Side& s = rim.side[k];
+      s.n = face_normal(complex, m, faces[k]);
+      Vec3 u = rim.t.cross(s.n);
+      if (!(u.norm() > 1e-9)) { ok = false; break; }
+      u.normalize();
+      if ((face_centroid(complex, m, faces[k]) - v).dot(u) < 0.0) u = -u;
+      s.u = u;
+      ok = fit_side(v, rim.t, s, copies[0].patch);
+    }
+    if (!ok) continue;
+    if (!(rim.side[0].plane.normal.dot(rim.side[1].plane.normal) < o.cos_theta)) continue;
+    rims.push_back(rim);
+  }
+  rep.fitted = rims.size();
+
+  // Targets: the point of the two planes' line nearest the point (edge points), or the
+  // foot on the side's plane (band points).
+  struct Move {
+    PointId point;
+    Vec3 target;
+  };
+  std::vector<Move> moves;
+  double sum_move = 0.0;
+  std::vector<char> planned(n_points, 0);
+  for (const Rim& r : rims) {
+    const Vec3 v = complex.position(r.point);
+    const Plane& a = r.side[0].plane;
+    const Plane& b = r.side[1].plane;
+    const double c = a.normal.dot(b.normal);
+    const double ra = a.offset - a.normal.dot(v), rb = b.offset - b.normal.dot(v);
+    const double det = 1.0 - c * c;
+    if (!(det > 1e-6)) continue;
+    const double alpha = (ra - c * rb) / det, beta = (rb - c * ra) / det;
+    const Vec3 x = v + alpha * a.normal + beta * b.normal;
+    if (!((x - v).norm() <= o.max_move_rel * e)) continue;
+    moves.push_back(Move{r.point, x});
+    planned[static_cast<std::size_t>(r.point)] = 1;
+    sum_move += (x - v).norm() / e;
+  }
+  rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
+  if (o.band && !rims.empty()) {
+    std::vector<Vec3> rim_pos;
+    for (const Rim& r : rims) rim_pos.push_back(complex.position(r.point));
+    const PointGrid grid(rim_pos, o.near_rel * e);
+    std::vector<std::int32_t> found;
+    for (PointId p = 0; p < complex.points_size(); ++p) {
+      if (complex.kind(p) != PointKind::Inner || !state.is_sharp_point(p) || edge_point[static_cast<std::size_t>(p)])
+        continue;
+      const Vec3 v = complex.position(p);
+      found.clear();
+      grid.points_within(v, o.near_rel * e, found);
+      std::optional<std::size_t> best;
+      double best_d = 0.0;
+      for (const std::int32_t i : found) {
+        const double d = (rim_pos[static_cast<std::size_t>(i)] - v).squaredNorm();
+        if (!best || d < best_d) best = static_cast<std::size_t>(i), best_d = d;
+      }
+      if (!best) continue;
+      const Rim& r = rims[*best];
+      const Vec3 d = v - rim_pos[*best];
+      const int k = d.dot(r.side[0].u) >= d.dot(r.side[1].u) ? 0 : 1;
+      if (d.dot(r.side[k].u) < 0.3 * e) continue;
+      const Plane& pl = r.side[k].plane;
+      const Vec3 x = v - (pl.normal.dot(v) - pl.offset) * pl.normal;
+      if (!((x - v).norm() <= o.max_move_rel * e)) continue;
+      moves.push_back(Move{p, x});
+      ++rep.band_points;
+    }
+  }
+  for (int pass = 0; pass < o.passes; ++pass)
+    for (const Move& mv : moves) {
+      const Vec3 v = complex.position(mv.point);
+      if (v == mv.target) continue;
+      const Vec3 x = flip_safe_position(complex, state, mv.point, mv.target, o.min_area, o.bisection_steps);
+      if (x == mv.target)
+        ++rep.moves;
+      else if (x == v)
+        ++rep.blocked;
+      else
+        ++rep.clamped;
+      complex.set_position(mv.point, x);
+    }
+  return rep;
+}
+
+}  // namespace whet
