@@ -9,8 +9,6 @@
 #include <numbers>
 #include <string>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 #include "kernel/errors.h"
 #include "kernel/faces_around.h"
@@ -97,6 +95,9 @@ void check_options(const RecoverOptions& o) {
   if (!(o.keel_collapse_bent_rel >= 0.0) || !std::isfinite(o.keel_collapse_bent_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_bent_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.keel_collapse_bent_rel));
+  if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
+    throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
+                       std::to_string(o.rim_far_planes_move_rel));
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
@@ -202,7 +203,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 13.0 + options_.rounds * 3.0;
+    total_steps_ = 14.0 + options_.rounds * 3.0;
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -490,30 +491,19 @@ class Recoverer {
     checkpoint("edge-ring sharpening");
   }
 
-  // Recovered rims onto the far keel's planes (recover/rim_far_planes.h); not on noisy input.
+  // Recovered rims onto the far keel's planes (recover/rim_far_planes.h). Not on noisy
+  // input: the keel's planes there carry the noise, and the post-filter (Sec. 4.3) moves
+  // the whole region anyway.
   void rim_far_planes() {
-    RimFarPlaneOptions r;
-    bool on = options_.rim_far_planes;
-    r.band = options_.rim_far_planes_band;
-    auto env = [](const char* n, double& v) { if (const char* s = std::getenv(n)) v = std::atof(s); };
-    double on_d = on ? 1 : 0, band_d = r.band ? 1 : 0;
-    env("WHET_RFP", on_d); env("WHET_RFP_BAND", band_d);
-    env("WHET_RFP_NEAR", r.near_rel); env("WHET_RFP_FAR", r.far_rel); env("WHET_RFP_FLAT", r.flat_deg);
-    env("WHET_RFP_MAX", r.max_move_rel); env("WHET_RFP_STRIP", r.strip_rel); env("WHET_RFP_CONE", r.cone_deg);
-    on = on_d > 0; r.band = band_d > 0;
-    if (!on || report_.noisy || !(report_.mean_edge > 0.0)) return;
+    if (!(options_.rim_far_planes_move_rel > 0.0) || report_.noisy || !(report_.mean_edge > 0.0)) return;
     const auto t0 = Clock::now();
+    RimFarPlaneOptions r;
     r.mean_edge = report_.mean_edge;
+    r.max_move_rel = options_.rim_far_planes_move_rel;
     r.cos_theta = options_.recognition.cos_theta;
     r.bisection_steps = options_.bisection_steps;
     r.min_area = min_area_;
     report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
-    if (std::getenv("WHET_RFP_DEBUG"))
-      std::fprintf(stderr, "rfp: edge %zu fitted %zu band %zu moves %zu clamped %zu blocked %zu mean %.3f\n",
-                   report_.rim_far_planes.edge_points, report_.rim_far_planes.fitted,
-                   report_.rim_far_planes.band_points, report_.rim_far_planes.moves,
-                   report_.rim_far_planes.clamped, report_.rim_far_planes.blocked,
-                   report_.rim_far_planes.mean_move);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("far-keel rim planes");
   }

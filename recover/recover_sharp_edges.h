@@ -180,10 +180,12 @@ struct RecoverOptions {
   /// progress output. May be empty.
   std::function<void(const std::string& step, double fraction)> progress;
   // ---- task rnd10 (session 10): far-keel planes at recovered rims ----
-  /// After the edge-ring sharpening, points of recovered edges go to the line where
-  /// planes fitted to the keel 3-6 ||e|| beside the edge meet (recover/rim_far_planes.h).
-  bool rim_far_planes = false;
-  bool rim_far_planes_band = false;  ///< also the band's sharp points onto their side's plane
+  /// After the edge-ring sharpening, before the keel-sliver collapse (ours, issue 7;
+  /// recover/rim_far_planes.h): a point of a recovered edge moves to the line where the
+  /// planes of the keel 3-6 ||e|| beside the edge meet (rounded sampling's rims lie
+  /// 0.26-0.36 ||e|| inside), at most this far (x ||e||); 0 = off. Skipped on noisy input
+  /// (the keel planes there are the noise's; the post-filter moves the region anyway).
+  double rim_far_planes_move_rel = 1.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <optional>
 #include <string>
 
 #include "kernel/errors.h"
@@ -26,6 +25,8 @@ void check_options(const RimFarPlaneOptions& o) {
   if (!(o.flat_deg > 0.0 && o.flat_deg < 90.0)) fail("flat_deg must be in (0, 90)");
   if (!(o.max_move_rel > 0.0) || !std::isfinite(o.max_move_rel)) fail("max_move_rel must be > 0");
   if (!(o.min_area_rel >= 0.0) || !std::isfinite(o.min_area_rel)) fail("min_area_rel must be >= 0");
+  if (!(o.corner_rel >= 0.0) || !std::isfinite(o.corner_rel)) fail("corner_rel must be >= 0");
+  if (!(o.max_turn_deg > 0.0 && o.max_turn_deg <= 180.0)) fail("max_turn_deg must be in (0, 180]");
   if (o.passes < 0 || o.bisection_steps < 0) fail("passes and bisection_steps must be >= 0");
   if (!(o.min_area >= 0.0) || !std::isfinite(o.min_area)) fail("min_area must be >= 0");
 }
@@ -123,13 +124,32 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     return true;
   };
 
+  // Points of recovered edges with their neighbours along recovered edges; the ends of
+  // chains (corners, junction meetings, spurs: not two such neighbours) keep everything
+  // within corner_rel ||e|| where it is.
+  std::vector<std::vector<PointId>> along_of(n_points);
+  std::vector<Vec3> ends;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (complex.kind(p) == PointKind::Unused || !state.is_sharp_point(p)) continue;
+    if (!edge_point[static_cast<std::size_t>(p)] && !on_recovered_sharp_edge(complex, state, p, o.cos_theta)) continue;
+    std::vector<PointId>& along = along_of[static_cast<std::size_t>(p)];
+    for (const PointId q : complex.point_neighbours(p))
+      if (state.is_sharp_point(q) && is_recovered_sharp_edge(complex, p, q, o.cos_theta)) along.push_back(q);
+    if (along.size() != 2 || !edge_point[static_cast<std::size_t>(p)]) ends.push_back(complex.position(p));
+  }
+  const double corner_r = o.corner_rel * e;
+  const PointGrid end_grid(ends, corner_r > 0.0 ? corner_r : e);
+  std::vector<std::int32_t> found_end;
   std::vector<Rim> rims;
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!edge_point[static_cast<std::size_t>(p)]) continue;
-    std::vector<PointId> along;
-    for (const PointId q : complex.point_neighbours(p))
-      if (state.is_sharp_point(q) && is_recovered_sharp_edge(complex, p, q, o.cos_theta)) along.push_back(q);
+    const std::vector<PointId>& along = along_of[static_cast<std::size_t>(p)];
     if (along.size() != 2) continue;
+    if (corner_r > 0.0) {
+      found_end.clear();
+      end_grid.points_within(complex.position(p), corner_r, found_end);
+      if (!found_end.empty()) continue;
+    }
     ++rep.edge_points;
     const Vec3 v = complex.position(p);
     const Vec3 d0 = complex.position(along[0]) - v, d1 = complex.position(along[1]) - v;
@@ -162,8 +182,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   }
   rep.fitted = rims.size();
 
-  // Targets: the point of the two planes' line nearest the point (edge points), or the
-  // foot on the side's plane (band points).
+  // Targets: the point of the two planes' line nearest the point.
   struct Move {
     PointId point;
     Vec3 target;
@@ -186,41 +205,58 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     planned[static_cast<std::size_t>(r.point)] = 1;
     sum_move += (x - v).norm() / e;
   }
-  rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
-  if (o.band && !rims.empty()) {
-    std::vector<Vec3> rim_pos;
-    for (const Rim& r : rims) rim_pos.push_back(complex.position(r.point));
-    const PointGrid grid(rim_pos, o.near_rel * e);
-    std::vector<std::int32_t> found;
-    for (PointId p = 0; p < complex.points_size(); ++p) {
-      if (complex.kind(p) != PointKind::Inner || !state.is_sharp_point(p) || edge_point[static_cast<std::size_t>(p)])
-        continue;
-      const Vec3 v = complex.position(p);
-      found.clear();
-      grid.points_within(v, o.near_rel * e, found);
-      std::optional<std::size_t> best;
-      double best_d = 0.0;
-      for (const std::int32_t i : found) {
-        const double d = (rim_pos[static_cast<std::size_t>(i)] - v).squaredNorm();
-        if (!best || d < best_d) best = static_cast<std::size_t>(i), best_d = d;
-      }
-      if (!best) continue;
-      const Rim& r = rims[*best];
-      const Vec3 d = v - rim_pos[*best];
-      const int k = d.dot(r.side[0].u) >= d.dot(r.side[1].u) ? 0 : 1;
-      if (d.dot(r.side[k].u) < 0.3 * e) continue;
-      const Plane& pl = r.side[k].plane;
-      const Vec3 x = v - (pl.normal.dot(v) - pl.offset) * pl.normal;
-      if (!((x - v).norm() <= o.max_move_rel * e)) continue;
-      moves.push_back(Move{p, x});
-      ++rep.band_points;
+  // Along a chain: a point whose two neighbours both move goes the whole way, one with a
+  // single moving neighbour half-way, an isolated one stays (it would make a kink, and
+  // the triangles along the edge between it and its unmoved neighbours caps or fins).
+  if (o.chain_taper) {
+    std::vector<Move> kept;
+    for (const Move& mv : moves) {
+      int moving = 0;
+      for (const PointId q : along_of[static_cast<std::size_t>(mv.point)]) moving += planned[static_cast<std::size_t>(q)];
+      if (moving == 0) continue;
+      const Vec3 v = complex.position(mv.point);
+      kept.push_back(Move{mv.point, moving == 2 ? mv.target : Vec3(v + 0.5 * (mv.target - v))});
     }
+    moves.swap(kept);
   }
+  rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
+  // The flip guard of VertexSharpen, and no triangle around the point turning by more
+  // than max_turn_deg from its normal before the move (a short move that turns a
+  // triangle that much is folding a small one, not straightening it).
+  const double turn_cos = std::cos(o.max_turn_deg * std::numbers::pi / 180.0);
+  auto safe = [&](PointId p, const Vec3& x) {
+    if (!move_keeps_orientation(complex, state, p, x, o.min_area)) return false;
+    if (!(o.max_turn_deg < 180.0)) return true;
+    bool ok = true;
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      if (!ok) return;
+      Vec3 a = complex.position(t[0]), b = complex.position(t[1]), c = complex.position(t[2]);
+      const Vec3 before = triangle_cross(a, b, c);
+      (t[0] == p ? a : t[1] == p ? b : c) = x;
+      const Vec3 after = triangle_cross(a, b, c);
+      if (!(before.norm() > 0.0 && after.norm() > 0.0)) return;
+      ok = before.normalized().dot(after.normalized()) >= turn_cos;
+    });
+    return ok;
+  };
+  auto safe_position = [&](PointId p, const Vec3& target) {
+    if (safe(p, target)) return target;
+    const Vec3 v = complex.position(p);
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < o.bisection_steps; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      if (safe(p, v + mid * (target - v)))
+        lo = mid;
+      else
+        hi = mid;
+    }
+    return Vec3(v + lo * (target - v));
+  };
   for (int pass = 0; pass < o.passes; ++pass)
     for (const Move& mv : moves) {
       const Vec3 v = complex.position(mv.point);
       if (v == mv.target) continue;
-      const Vec3 x = flip_safe_position(complex, state, mv.point, mv.target, o.min_area, o.bisection_steps);
+      const Vec3 x = safe_position(mv.point, mv.target);
       if (x == mv.target)
         ++rep.moves;
       else if (x == v)

@@ -1,28 +1,37 @@
 #pragma once
-// Far-keel planes at recovered rims (ours, session 10, issue 7, task rnd10): after the
-// final VertexSharpen, a point of a recovered sharp edge goes to the line where the
-// planes of the keel far beside the edge meet, and optionally the sharp points of the
-// band beside the edge onto their side's far plane.
+// Far-keel planes at recovered rims (ours, session 10, issue 7): after the final
+// VertexSharpen and the edge-ring sharpening, a point of a recovered sharp edge moves to
+// the line where the planes of the keel far beside the edge meet.
 //
 // Why: on input whose sampler rounds every edge, the band 2-4 ||e|| beside an edge is
-// bent inwards (0.04-0.11 ||e|| at 2-4 ||e||, 0.3 at 0-2), so the Hermite units of Sec.
-// 4.1-4.2 (and the held keel next to the sharp region) meet inside the true corner and
-// the rims are rebuilt 0.26-0.36 ||e|| inside along the bisector (docs/recover.md,
-// "Rounded rims sit inside the true ones"). The keel 3-6 ||e|| from the edge is beyond
-// the bent band; planes fitted there meet on the true edge.
+// bent inwards (0.04-0.11 ||e|| at 2-4 ||e||, more nearer), so the Hermite units of Sec.
+// 4.1-4.2 and the held keel beside the sharp region meet inside the true corner and the
+// rims are rebuilt 0.26-0.36 ||e|| inside along the bisector (docs/recover.md, "Rounded
+// rims sit inside the true ones"; 0.5-0.8 ||e|| at acute edges). The keel 3-6 ||e|| from
+// the edge is beyond the bent band: planes fitted there meet on the true edge. On input
+// whose faces reach the edge (marching cubes, surface nets) they are the faces' own
+// planes, and the move is the small correction the units leave.
 //
-// Per point p of a recovered edge (an inner point with exactly two neighbours along
-// recovered sharp edges, so not at a corner or a junction): t the edge's direction, the
-// two sides' current normals n_a, n_b from the two faces of one of its edges, u_s the
-// direction in side s away from the edge. The keel units (faces with no sharp corner, of
-// p's patch) whose centre lies in the strip |(c - p).t| <= strip_rel ||e||, (c - p).u_s in
-// [near_rel, far_rel] ||e||, within `cone_deg` of n_s and within far_rel ||e|| of side s's
-// plane through p, give side s's plane (area-weighted mean normal and offset). It is
-// used only when the side is flat across the strip (the mean normals of its near and
-// far halves within `flat_deg`: a curved profile such as a fillet or a bulge is not
-// extrapolated), the two planes turn by more than acos(cos_theta) (a sharp edge), and
-// the move is at most max_move_rel ||e||. The move is VertexSharpen's flip-safe binary
-// search (no triangle turns against its recorded or input normal).
+// Per point p of a recovered edge (an inner sharp point with exactly two neighbours along
+// recovered sharp edges, none of the chain ends -- corners, junction meetings, spurs --
+// within corner_rel ||e||): t the edge's direction, the two sides' current normals n_a,
+// n_b from the two faces of one of its edges, u_s the direction in side s away from the
+// edge. The keel units (faces with no sharp corner, of p's patch, at their current
+// positions) whose centre lies in the strip |(c - p).t| <= strip_rel ||e||, (c - p).u_s in
+// [near_rel, far_rel] ||e||, within cone_deg of n_s and within far_rel ||e|| of p along
+// n_s, give side s's plane (area-weighted mean normal and offset; a least-squares
+// plane of the units' centres with their normals as its orientation). A side is used only
+// with at least min_area_rel ||e||^2 of such units and when it is flat across the strip
+// (the mean normals of its near and far halves within flat_deg: a curved profile, a
+// fillet or a bulge, is not extrapolated; a side curved only along the edge, a cylinder's
+// side at a rim, is). The target, the point of the two planes' line nearest p, is used
+// when the planes turn by more than acos(cos_theta) (still a sharp edge) and it is at
+// most max_move_rel ||e|| away. Along a chain a point moves the whole way when both its
+// neighbours have a target, half-way when one has, not at all when none has (an isolated
+// move makes a kink whose triangles along the edge become caps or fins). Every move is
+// shortened by a binary search until no triangle around the point turns against its
+// recorded or input normal (VertexSharpen's guard, move_keeps_orientation), keeps
+// min_area, and no triangle around it turns by more than max_turn_deg.
 #include <cstddef>
 #include <vector>
 
@@ -42,7 +51,9 @@ struct RimFarPlaneOptions {
   double max_move_rel = 1.0;  ///< largest move (x ||e||); a longer one is not made
   double min_area_rel = 1.0;  ///< least keel area per side (x ||e||^2)
   double cos_theta = 0.75;    ///< a recovered sharp edge: dihedral cosine below this
-  bool band = false;          ///< also project the sharp points beside the edge onto their plane
+  double corner_rel = 3.0;    ///< no move within this of a chain end (corner, junction meeting) (x ||e||)
+  double max_turn_deg = 45.0; ///< no triangle around a moved point turns by more (180: off)
+  bool chain_taper = true;    ///< half a move beside an unmoved chain neighbour, none when isolated
   int passes = 2;             ///< Gauss-Seidel passes of the flip-safe moves
   int bisection_steps = 12;   ///< halvings of the flip-preventing binary search
   double min_area = 0.0;      ///< smallest area a moved triangle may keep (model units^2)
@@ -52,7 +63,6 @@ struct RimFarPlaneOptions {
 struct RimFarPlaneReport {
   std::size_t edge_points = 0;  ///< chain points of recovered edges (two edge neighbours)
   std::size_t fitted = 0;       ///< of those, with both far planes accepted
-  std::size_t band_points = 0;  ///< band sharp points with a plane (when band is on)
   std::size_t moves = 0, clamped = 0, blocked = 0;  ///< summed over passes
   double mean_move = 0.0;       ///< mean length of the planned edge-point moves (x ||e||)
 };

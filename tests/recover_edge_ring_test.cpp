@@ -160,6 +160,9 @@ TEST_CASE("recover: no new flipped triangle on the cylinder at rounded 64^3 (edg
     // The keel-sliver collapse's longer limit on bent input removes these flips too
     // (recover_keel_collapse_test.cpp): off here, so that this checks the edge-ring rule.
     o.keel_collapse_bent_rel = 0.0;
+    // The far-keel rim planes (rnd10) move the rims onto the side as well, so without the
+    // edge ring the flips no longer appear: off here for the same reason.
+    o.rim_far_planes_move_rel = 0.0;
     rep = recover_sharp_edges(c, o);
     return compare_quality(c.to_soup(), truth, q, &input);
   };

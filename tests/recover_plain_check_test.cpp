@@ -37,8 +37,14 @@ TEST_CASE("recover: the plain check puts a clean cylinder's rims where they belo
   const PatchComplex input = sampled_cylinder(64, 0.0);
   const MeshSoup input_soup = input.to_soup();
   PatchComplex checked = input, unchecked = input;
-  const RecoverReport with = recover_sharp_edges(checked);
+  // The far-keel rim planes (rnd10, recover/rim_far_planes.h) put the rims back on their
+  // planes with or without the check (f1 1.000 without, 0.997 with): off in both runs so
+  // that this compares the check alone.
+  RecoverOptions checked_options;
+  checked_options.rim_far_planes_move_rel = 0.0;
+  const RecoverReport with = recover_sharp_edges(checked, checked_options);
   RecoverOptions paper;
+  paper.rim_far_planes_move_rel = 0.0;
   paper.recognition.plain_check_passes = 0;
   const RecoverReport without = recover_sharp_edges(unchecked, paper);
   CHECK_FALSE(with.noisy);

@@ -69,6 +69,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"edge_ring_passes", whet::edge_ring_passes(o)}, {"edge_ring_rings", o.edge_ring_rings},
       {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
+      {"rim_far_planes_move_rel", o.rim_far_planes_move_rel},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
@@ -94,6 +95,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                           {"refused_flip", r.needle_collapse.refused_flip},
                           {"refused_intersection", r.needle_collapse.refused_intersection},
                           {"slivers_collapsed", r.needle_slivers.collapsed}};
+  j["rim_far_planes"] = {{"edge_points", r.rim_far_planes.edge_points}, {"fitted", r.rim_far_planes.fitted},
+                         {"moves", r.rim_far_planes.moves}, {"clamped", r.rim_far_planes.clamped},
+                         {"blocked", r.rim_far_planes.blocked}, {"mean_move_rel", r.rim_far_planes.mean_move}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
@@ -254,6 +258,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "solid thinner than 2 sigma_c (two opposite faces, perpendicular to its normal, with "
                   "the solid between them) (default 0.25; 0 = off)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--rim-far-planes", o.rim_far_planes_move_rel,
+                  "After the edge-ring sharpening: a point of a recovered edge moves to where the planes "
+                  "of the keel 3-6 mean edges beside the edge meet, at most this far (x mean edge; "
+                  "default 1; 0 = off; not on noisy input)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
