@@ -205,17 +205,22 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     planned[static_cast<std::size_t>(r.point)] = 1;
     sum_move += (x - v).norm() / e;
   }
-  // Along a chain: a point whose two neighbours both move goes the whole way, one with a
-  // single moving neighbour half-way, an isolated one stays (it would make a kink, and
-  // the triangles along the edge between it and its unmoved neighbours caps or fins).
-  if (o.chain_taper) {
+  // Along a chain the moves are smoothed 1-2-1 (a neighbour without a target counts as
+  // not moving), and a point none of whose chain neighbours has a target stays: an
+  // isolated move makes a kink, whose triangles along the edge become caps or fins, and
+  // two neighbours fitted to slightly different planes make a zig-zag.
+  if (o.chain_smooth) {
+    std::vector<Vec3> disp(n_points, Vec3::Zero());
+    for (const Move& mv : moves) disp[static_cast<std::size_t>(mv.point)] = mv.target - complex.position(mv.point);
     std::vector<Move> kept;
     for (const Move& mv : moves) {
+      const std::vector<PointId>& along = along_of[static_cast<std::size_t>(mv.point)];
       int moving = 0;
-      for (const PointId q : along_of[static_cast<std::size_t>(mv.point)]) moving += planned[static_cast<std::size_t>(q)];
+      for (const PointId q : along) moving += planned[static_cast<std::size_t>(q)];
       if (moving == 0) continue;
-      const Vec3 v = complex.position(mv.point);
-      kept.push_back(Move{mv.point, moving == 2 ? mv.target : Vec3(v + 0.5 * (mv.target - v))});
+      Vec3 d = 2.0 * disp[static_cast<std::size_t>(mv.point)];
+      for (const PointId q : along) d += disp[static_cast<std::size_t>(q)];
+      kept.push_back(Move{mv.point, Vec3(complex.position(mv.point) + 0.25 * d)});
     }
     moves.swap(kept);
   }

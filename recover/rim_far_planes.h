@@ -14,7 +14,7 @@
 //
 // Per point p of a recovered edge (an inner sharp point with exactly two neighbours along
 // recovered sharp edges, none of the chain ends -- corners, junction meetings, spurs --
-// within corner_rel ||e||): t the edge's direction, the two sides' current normals n_a,
+// within corner_rel ||e||, 3): t the edge's direction, the two sides' current normals n_a,
 // n_b from the two faces of one of its edges, u_s the direction in side s away from the
 // edge. The keel units (faces with no sharp corner, of p's patch, at their current
 // positions) whose centre lies in the strip |(c - p).t| <= strip_rel ||e||, (c - p).u_s in
@@ -26,9 +26,10 @@
 // fillet or a bulge, is not extrapolated; a side curved only along the edge, a cylinder's
 // side at a rim, is). The target, the point of the two planes' line nearest p, is used
 // when the planes turn by more than acos(cos_theta) (still a sharp edge) and it is at
-// most max_move_rel ||e|| away. Along a chain a point moves the whole way when both its
-// neighbours have a target, half-way when one has, not at all when none has (an isolated
-// move makes a kink whose triangles along the edge become caps or fins). Every move is
+// most max_move_rel ||e|| away. Along a chain the moves are smoothed 1-2-1 (a neighbour
+// without a target counts as not moving) and a point none of whose neighbours has a
+// target does not move (an isolated move makes a kink whose triangles along the edge
+// become caps or fins; two neighbours fitted to slightly different planes a zig-zag). Every move is
 // shortened by a binary search until no triangle around the point turns against its
 // recorded or input normal (VertexSharpen's guard, move_keeps_orientation), keeps
 // min_area, and no triangle around it turns by more than max_turn_deg.
@@ -53,7 +54,9 @@ struct RimFarPlaneOptions {
   double cos_theta = 0.75;    ///< a recovered sharp edge: dihedral cosine below this
   double corner_rel = 3.0;    ///< no move within this of a chain end (corner, junction meeting) (x ||e||)
   double max_turn_deg = 45.0; ///< no triangle around a moved point turns by more (180: off)
-  bool chain_taper = true;    ///< half a move beside an unmoved chain neighbour, none when isolated
+  /// Moves smoothed 1-2-1 along the chain (a neighbour without a target counts as 0), no
+  /// move for a point none of whose chain neighbours has a target.
+  bool chain_smooth = true;
   int passes = 2;             ///< Gauss-Seidel passes of the flip-safe moves
   int bisection_steps = 12;   ///< halvings of the flip-preventing binary search
   double min_area = 0.0;      ///< smallest area a moved triangle may keep (model units^2)

@@ -61,7 +61,7 @@ TEST_CASE("recover: far-keel planes put the rounded pyramid's acute rims back on
   CHECK(off_rep.rim_far_planes.edge_points == 0);  // off: not run
   CHECK(on_rep.rim_far_planes.fitted > 0);
   CHECK(on_rep.rim_far_planes.moves > 0);
-  // Measured: f1 0.619 -> 0.883, normal error 1.55 -> 1.19 degrees.
+  // Measured: f1 0.619 -> 0.890, normal error 1.55 -> 1.21 degrees.
   CHECK(on.f1 > off.f1 + 0.15);
   CHECK(on.normal_err_deg < off.normal_err_deg);
   CHECK(on.e_mean < off.e_mean);
@@ -79,7 +79,7 @@ TEST_CASE("recover: far-keel planes leave marching cubes' pyramid as good or bet
   REQUIRE(on.input.has_value());
   CHECK(on_rep.rim_far_planes.fitted > 0);
   CHECK(on.f1 >= off.f1 - 0.002);
-  CHECK(on.normal_err_deg <= off.normal_err_deg);  // measured 0.47 -> 0.18 degrees
+  CHECK(on.normal_err_deg <= off.normal_err_deg);  // measured 0.47 -> 0.20 degrees
   CHECK(on.input->new_flipped == 0);
   CHECK(on.input->new_self_intersections == 0);
   CHECK(on_rep.topology_unchanged);
