@@ -97,6 +97,9 @@ void check_options(const RecoverOptions& o) {
   if (!(o.keel_collapse_bent_rel >= 0.0) || !std::isfinite(o.keel_collapse_bent_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_bent_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.keel_collapse_bent_rel));
+  if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
+    throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
+                       std::to_string(o.rim_far_planes_move_rel));
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
@@ -202,7 +205,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 13.0 + options_.rounds * 3.0;
+    total_steps_ = 14.0 + options_.rounds * 3.0;
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -222,6 +225,7 @@ class Recoverer {
       checkpoint("final VertexSharpen");
     }
     edge_ring(field);
+    rim_far_planes();
     keel_collapse();
     if (options_.final_cleanup) cleanup();
     final_slivers();
@@ -487,6 +491,23 @@ class Recoverer {
     report_.edge_ring.crossings_undone = undo_crossing_moves(complex_, before, 4, options_.threads);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("edge-ring sharpening");
+  }
+
+  // Recovered rims onto the far keel's planes (recover/rim_far_planes.h). Not on noisy
+  // input: the keel's planes there carry the noise, and the post-filter (Sec. 4.3) moves
+  // the whole region anyway.
+  void rim_far_planes() {
+    if (!(options_.rim_far_planes_move_rel > 0.0) || report_.noisy || !(report_.mean_edge > 0.0)) return;
+    const auto t0 = Clock::now();
+    RimFarPlaneOptions r;
+    r.mean_edge = report_.mean_edge;
+    r.max_move_rel = options_.rim_far_planes_move_rel;
+    r.cos_theta = options_.recognition.cos_theta;
+    r.bisection_steps = options_.bisection_steps;
+    r.min_area = min_area_;
+    report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
+    report_.seconds.sharpen += seconds_since(t0);
+    checkpoint("far-keel rim planes");
   }
 
   // The short edges between the recovered edges and the points beside them go (the

@@ -21,6 +21,7 @@
 #include "recover/parameters.h"
 #include "recover/post_filter.h"
 #include "recover/recognition.h"
+#include "recover/rim_far_planes.h"
 #include "recover/sliver_cleanup.h"
 #include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
@@ -190,6 +191,14 @@ struct RecoverOptions {
   /// decisions for freeform's obtuse creases").
   double geometry_hold_turn_full_deg = 0.0;
   double geometry_hold_turn_free_deg = 85.0;
+
+  // ---- task rnd10 (session 10): far-keel planes at recovered rims ----
+  /// After the edge-ring sharpening, before the keel-sliver collapse (ours, issue 7;
+  /// recover/rim_far_planes.h): a point of a recovered edge moves to the line where the
+  /// planes of the keel 3-6 ||e|| beside the edge meet (rounded sampling's rims lie
+  /// 0.26-0.36 ||e|| inside), at most this far (x ||e||); 0 = off. Skipped on noisy input
+  /// (the keel planes there are the noise's; the post-filter moves the region anyway).
+  double rim_far_planes_move_rel = 1.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -223,6 +232,7 @@ struct RecoverReport {
   SliverCleanupReport final_slivers;  ///< after the last operator
   EdgeRingSharpenReport edge_ring;    ///< after the final VertexSharpen
   KeelCollapseReport keel_collapse;   ///< after the edge-ring sharpening
+  RimFarPlaneReport rim_far_planes;   ///< between the edge-ring sharpening and the keel collapse (rnd10)
   UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;

@@ -1,0 +1,79 @@
+#pragma once
+// Far-keel planes at recovered rims (ours, session 10, issue 7): after the final
+// VertexSharpen and the edge-ring sharpening, a point of a recovered sharp edge moves to
+// the line where the planes of the keel far beside the edge meet.
+//
+// Why: on input whose sampler rounds every edge, the band 2-4 ||e|| beside an edge is
+// bent inwards (0.04-0.11 ||e|| at 2-4 ||e||, more nearer), so the Hermite units of Sec.
+// 4.1-4.2 and the held keel beside the sharp region meet inside the true corner and the
+// rims are rebuilt 0.26-0.36 ||e|| inside along the bisector (docs/recover.md, "Rounded
+// rims sit inside the true ones"; 0.5-0.8 ||e|| at acute edges). The keel 3-6 ||e|| from
+// the edge is beyond the bent band: planes fitted there meet on the true edge. On input
+// whose faces reach the edge (marching cubes, surface nets) they are the faces' own
+// planes, and the move is the small correction the units leave.
+//
+// Per point p of a recovered edge (an inner sharp point with exactly two neighbours along
+// recovered sharp edges, none of the chain ends -- corners, junction meetings, spurs --
+// within corner_rel ||e||, 3): t the edge's direction, the two sides' current normals n_a,
+// n_b from the two faces of one of its edges, u_s the direction in side s away from the
+// edge. The keel units (faces with no sharp corner, of p's patch, at their current
+// positions) whose centre lies in the strip |(c - p).t| <= strip_rel ||e||, (c - p).u_s in
+// [near_rel, far_rel] ||e||, within cone_deg of n_s and within far_rel ||e|| of p along
+// n_s, give side s's plane (area-weighted mean normal and offset; a least-squares
+// plane of the units' centres with their normals as its orientation). A side is used only
+// with at least min_area_rel ||e||^2 of such units and when it is flat across the strip
+// (the mean normals of its near and far halves within flat_deg: a curved profile, a
+// fillet or a bulge, is not extrapolated; a side curved only along the edge, a cylinder's
+// side at a rim, is). The target, the point of the two planes' line nearest p, is used
+// when the planes turn by more than acos(cos_theta) (still a sharp edge) and it is at
+// most max_move_rel ||e|| away. Along a chain the moves are smoothed 1-2-1 (a neighbour
+// without a target counts as not moving) and a point none of whose neighbours has a
+// target does not move (an isolated move makes a kink whose triangles along the edge
+// become caps or fins; two neighbours fitted to slightly different planes a zig-zag). Every move is
+// shortened by a binary search until no triangle around the point turns against its
+// recorded or input normal (VertexSharpen's guard, move_keeps_orientation), keeps
+// min_area, and no triangle around it turns by more than max_turn_deg.
+#include <cstddef>
+#include <vector>
+
+#include "kernel/patch_complex.h"
+#include "recover/vertex_sharpen.h"
+
+namespace whet {
+
+/// Options of move_rims_to_far_planes(). Lengths relative to `mean_edge` (||e||).
+struct RimFarPlaneOptions {
+  double mean_edge = 0.0;     ///< ||e|| of the complex (model units, > 0)
+  double near_rel = 3.0;      ///< keel units from this distance beside the edge (x ||e||)
+  double far_rel = 6.0;       ///< up to this distance (x ||e||), > near_rel
+  double strip_rel = 1.5;     ///< half-width of the strip along the edge (x ||e||)
+  double cone_deg = 30.0;     ///< a unit of side s: normal within this of n_s
+  double flat_deg = 3.0;      ///< near and far halves of a side: mean normals within this
+  double max_move_rel = 1.0;  ///< largest move (x ||e||); a longer one is not made
+  double min_area_rel = 1.0;  ///< least keel area per side (x ||e||^2)
+  double cos_theta = 0.75;    ///< a recovered sharp edge: dihedral cosine below this
+  double corner_rel = 3.0;    ///< no move within this of a chain end (corner, junction meeting) (x ||e||)
+  double max_turn_deg = 45.0; ///< no triangle around a moved point turns by more (180: off)
+  /// Moves smoothed 1-2-1 along the chain (a neighbour without a target counts as 0), no
+  /// move for a point none of whose chain neighbours has a target.
+  bool chain_smooth = true;
+  int passes = 2;             ///< Gauss-Seidel passes of the flip-safe moves
+  int bisection_steps = 12;   ///< halvings of the flip-preventing binary search
+  double min_area = 0.0;      ///< smallest area a moved triangle may keep (model units^2)
+};
+
+/// What move_rims_to_far_planes() did.
+struct RimFarPlaneReport {
+  std::size_t edge_points = 0;  ///< chain points of recovered edges (two edge neighbours)
+  std::size_t fitted = 0;       ///< of those, with both far planes accepted
+  std::size_t moves = 0, clamped = 0, blocked = 0;  ///< summed over passes
+  double mean_move = 0.0;       ///< mean length of the planned edge-point moves (x ||e||)
+};
+
+/// Moves the points described in the file comment. Pre-condition: `state` is aligned with
+/// the complex (sharp points, recorded and input normals). Only sharp points move.
+/// Throws InvalidInput for bad options.
+RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecoveringState& state,
+                                          const RimFarPlaneOptions& options);
+
+}  // namespace whet
