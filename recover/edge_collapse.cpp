@@ -1,8 +1,11 @@
 #include "recover/edge_collapse.h"
 
+#include <algorithm>
 #include <optional>
 #include <queue>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "kernel/measures.h"
 
@@ -59,17 +62,92 @@ bool collapse_keeps_orientation(const PatchComplex& complex, const MeshRecoverin
   return true;
 }
 
+// The area-weighted squared distances of x from the planes of the triangles around a and
+// b at their current positions (Garland and Heckbert's quadric of the two ends), and the
+// total area of those triangles.
+struct QuadricError {
+  double error = 0.0;
+  double area = 0.0;
+};
+
+QuadricError quadric_error(const PatchComplex& complex, PointId a, PointId b, const Vec3& x) {
+  const auto& pos = complex.positions();
+  QuadricError q;
+  std::vector<std::pair<PatchId, FaceId>> seen;  // a face around both ends counts once
+  for (const PointId p : {a, b})
+    for (const VertexRef& r : complex.users(p)) {
+      const PatchMesh& m = complex.patch(r.patch);
+      m.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+        const FaceId f = m.face(h);
+        if (f == kInvalid) return;
+        const std::pair<PatchId, FaceId> key{r.patch, f};
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) return;
+        seen.push_back(key);
+        const Tri t = m.face_points(f);
+        const Vec3& p0 = pos[static_cast<std::size_t>(t[0])];
+        const Vec3 cr = triangle_cross(p0, pos[static_cast<std::size_t>(t[1])], pos[static_cast<std::size_t>(t[2])]);
+        const double twice_area = cr.norm();
+        if (!(twice_area > 0.0)) return;
+        const double d = cr.dot(x - p0) / twice_area;
+        q.error += 0.5 * twice_area * d * d;
+        q.area += 0.5 * twice_area;
+      });
+    }
+  return q;
+}
+
+// An end is kept in place only when its quadric error is below this share of the
+// midpoint's: it lies on the planes around both ends (a rebuilt corner beside a point of
+// one of its creases: 0 against 1/4 of the crease point's), not merely a little closer
+// to them. Measured (session 10, docs/recover.md): with 1 or 0.1 instead, the bundled
+// models got new flipped triangles or mc64 mm_stepped_shaft's e_mean went above the
+// input's.
+constexpr double kQuadricKeepShare = 0.01;
+
+// With EdgeCollapseOptions::quadric_placement: the end that stays in place when two
+// equally constrained ends a and b collapse, or kInvalid for the paper's midpoint (also
+// when both ends fit equally, e.g. two points of one straight crease: all errors 0 up to
+// rounding, 1e-9 of the area times the squared length).
+PointId quadric_survivor(const PatchComplex& complex, PointId a, PointId b) {
+  const Vec3 pa = complex.position(a), pb = complex.position(b);
+  const QuadricError qa = quadric_error(complex, a, b, pa), qb = quadric_error(complex, a, b, pb),
+                     qm = quadric_error(complex, a, b, 0.5 * (pa + pb));
+  const double eps = 1e-9 * qm.area * (pa - pb).squaredNorm();
+  if (qa.error + eps < kQuadricKeepShare * qm.error && qa.error + eps < qb.error) return a;
+  if (qb.error + eps < kQuadricKeepShare * qm.error && qb.error + eps < qa.error) return b;
+  return kInvalid;
+}
+
 }  // namespace
 
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
                    PointId b, double min_area, CollapsePlan& plan, bool* topology_refused,
-                   CollapseIntersectionGuard* guard, bool* intersection_refused) {
+                   CollapseIntersectionGuard* guard, bool* intersection_refused, bool quadric_placement) {
   if (topology_refused) *topology_refused = false;
   if (intersection_refused) *intersection_refused = false;
   if (!state.is_sharp_point(a) && !state.is_sharp_point(b)) return false;
   const int ra = constraint_rank(complex, state, a);
   const int rb = constraint_rank(complex, state, b);
   bool any_topology_ok = false;
+  // Two equally constrained ends: the one whose position fits the planes around both
+  // (a rebuilt corner beside a crease point) is tried first, in place; then the paper's
+  // midpoint, both ways.
+  if (quadric_placement && ra == rb) {
+    const PointId to = quadric_survivor(complex, a, b);
+    const PointId from = to == a ? b : a;
+    if (to != kInvalid && complex.is_collapse_ok(from, to)) {
+      any_topology_ok = true;
+      const Vec3 pos = complex.position(to);
+      if (collapse_keeps_orientation(complex, state, from, to, pos, min_area)) {
+        if (!(guard && guard->creates_intersection(complex, from, to, pos))) {
+          if (intersection_refused) *intersection_refused = false;
+          plan = {from, to, pos};
+          return true;
+        }
+        if (intersection_refused) *intersection_refused = true;
+      }
+    }
+  }
   for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
     const int rf = from == a ? ra : rb;
     const int rt = from == a ? rb : ra;
@@ -124,7 +202,7 @@ EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringSta
     CollapsePlan plan;
     bool topo = false, crossing = false;
     if (!plan_collapse(complex, state, a, b, options.min_area, plan, &topo,
-                       guard ? &*guard : nullptr, &crossing)) {
+                       guard ? &*guard : nullptr, &crossing, options.quadric_placement)) {
       if (topo)
         ++rep.refused_topology;
       else if (crossing)

@@ -21,6 +21,17 @@ struct EdgeCollapseOptions {
   /// different patches a fraction of an edge apart at a junction being pushed through
   /// each other by a midpoint merge. 0: no such test.
   double guard_cell = 0.0;
+  // flp10 (session 10, issue 7: new flipped triangles outside the bundled models):
+  /// Two equally constrained ends (both sharp, the same patches and boundary kind): when
+  /// the position of one of them lies on the planes of the triangles around both ends
+  /// (area-weighted squared distances, Garland and Heckbert's quadric, below 1/100 of
+  /// the midpoint's and below the other end's), that end stays in place; otherwise the
+  /// paper's midpoint. Keeps a rebuilt corner from moving half an edge along a crease
+  /// onto a face (thin_rib at surface nets 64^3: the rib's end corner merged with a
+  /// point of the end face's rim 0.44 ||e|| away, and a side triangle then reached past
+  /// the end face). false: the paper's midpoint always. recover_sharp_edges sets it in
+  /// the rounds only.
+  bool quadric_placement = false;
 };
 
 /// What EdgeCollapse did.
@@ -42,14 +53,17 @@ struct CollapsePlan {
 /// Plans the collapse of the edge {a, b}: the more constrained end survives at its own
 /// position (a non-sharp point is the keel; a point on an open boundary or shared by
 /// more patches stays on its boundary/junction/corner); two equally constrained ends
-/// merge at the midpoint (the paper's rule). Returns false when no direction is allowed
-/// by the topology (link condition, patches around `from` a subset of those around `to`)
+/// merge at the midpoint (the paper's rule), or with `quadric_placement` at the end that
+/// lies on the planes around both ends (EdgeCollapseOptions::quadric_placement, tried
+/// first; the midpoint when that end is refused). Returns false when no direction is
+/// allowed by the topology (link condition, patches around `from` a subset of those around `to`)
 /// or when every allowed one would flip a triangle, or (with a `guard`) make a surviving
 /// triangle intersect one it did not intersect before (then `*intersection_refused`
 /// is set when some direction passed the flip test).
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
                    PointId b, double min_area, CollapsePlan& plan, bool* topology_refused = nullptr,
-                   CollapseIntersectionGuard* guard = nullptr, bool* intersection_refused = nullptr);
+                   CollapseIntersectionGuard* guard = nullptr, bool* intersection_refused = nullptr,
+                   bool quadric_placement = false);
 
 /// Runs EdgeCollapse on the sharp-region edges of `state` (updated: the removed point's
 /// sharp-region edges move to the survivor, which keeps its own sharp/non-sharp mark). Leaves deleted elements in the complex: call garbage_collection() and

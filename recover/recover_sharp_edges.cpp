@@ -432,7 +432,14 @@ class Recoverer {
     checkpoint("MeshSlicing (round " + std::to_string(r + 1) + ")");
 
     t0 = Clock::now();
-    rr.collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
+    {
+      // In the rounds a rebuilt corner stays on its corner when it merges with a point of
+      // one of its creases (EdgeCollapseOptions::quadric_placement, session 10); the
+      // final clean-ups keep the paper's midpoint (measured: docs/recover.md).
+      EdgeCollapseOptions c = edge_collapse_options();
+      c.quadric_placement = options_.collapse_keeps_corners;
+      rr.collapse = collapse_short_edges(complex_, state_, c);
+    }
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
     compact();

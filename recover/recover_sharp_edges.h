@@ -178,6 +178,12 @@ struct RecoverOptions {
   /// Called after each step with its name and the fraction of the job done, for
   /// progress output. May be empty.
   std::function<void(const std::string& step, double fraction)> progress;
+  // flp10 (session 10, issue 7: new flipped triangles outside the bundled models):
+  /// EdgeCollapse in the rounds keeps a rebuilt corner in place when it merges it with a
+  /// point of one of its creases (EdgeCollapseOptions::quadric_placement: an end that
+  /// lies on the planes of the triangles around both ends stays, instead of the paper's
+  /// midpoint). false: the paper's midpoint (docs/recover.md, session 10).
+  bool collapse_keeps_corners = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -33,8 +33,11 @@ TEST_CASE("recover: no new flipped needle on two_grooves at surface nets 64^3 (E
   PatchComplex c = PatchComplex::from_soup(input);
   // The thin-wall lock (on by default since session 9) keeps the rib's top from drifting,
   // and the needle does not arise; the case is kept for the mechanism without it.
+  // The same for EdgeCollapse keeping corners in the rounds (session 10): with it the
+  // needle does not arise either.
   RecoverOptions o;
   o.thin_wall_lock = 0.0;
+  o.collapse_keeps_corners = false;
   const RecoverReport rep = recover_sharp_edges(c, o);
   CHECK(rep.topology_unchanged);
   // Before the extra EdgeCollapse: one needle (edges 1.62 / 0.13 / 1.62 ||e||) between

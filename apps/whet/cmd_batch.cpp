@@ -64,6 +64,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "edge_ring_curved_full", r.edge_ring_curved_full);
   take(o, "edge_ring_curved_free", r.edge_ring_curved_free);
   take(o, "edge_ring_cone_deg", r.edge_ring_cone_deg);
+  take(o, "collapse_keeps_corners", r.collapse_keeps_corners);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

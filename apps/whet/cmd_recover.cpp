@@ -70,7 +70,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
-      {"tau_min_agreeing", o.recognition.tau_min_agreeing}};
+      {"tau_min_agreeing", o.recognition.tau_min_agreeing},
+      {"collapse_keeps_corners", o.collapse_keeps_corners}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -254,6 +255,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "solid thinner than 2 sigma_c (two opposite faces, perpendicular to its normal, with "
                   "the solid between them) (default 0.25; 0 = off)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--collapse-keeps-corners", o.collapse_keeps_corners,
+                  "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around "
+                  "both ends (a rebuilt corner beside a point of its crease) instead of merging at the "
+                  "midpoint (default true; false = the paper's midpoint)");
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "

@@ -1,0 +1,108 @@
+// EdgeCollapse's placement of two equally constrained ends (EdgeCollapseOptions::
+// quadric_placement, session 10, issue 7's no-new-flip guarantee outside the bundled
+// models): the paper merges them at the midpoint, which moves a rebuilt corner half an
+// edge along a crease; with the quadric placement the end whose position lies on the
+// planes of the triangles around both ends (Garland-Heckbert's quadric, area-weighted)
+// stays where it is, and the midpoint is kept when it fits them best.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "kernel/multi_material.h"
+#include "kernel/patch_complex.h"
+#include "kernel/quality_metrics.h"
+#include "kernel/shape_generators_unseen.h"
+#include "kernel/surface_nets.h"
+#include "recover/edge_collapse.h"
+#include "recover/recover_sharp_edges.h"
+#include "tests/test_shapes.h"
+
+using namespace whet;
+
+namespace {
+
+PointId point_at(const PatchComplex& c, const Vec3& x) {
+  for (PointId p = 0; p < c.points_size(); ++p)
+    if (!c.users(p).empty() && (c.position(p) - x).norm() < 1e-12) return p;
+  return kInvalid;
+}
+
+struct Run {
+  EdgeCollapseReport report;
+  PatchComplex complex;
+};
+
+// EdgeCollapse on the one sharp-region edge {a, b} of the unit cube with 3 x 3 squares a
+// face (both ends sharp, one patch: equally constrained).
+Run collapse_one_edge(const Vec3& a_at, const Vec3& b_at, bool quadric) {
+  Run run;
+  run.complex = PatchComplex::from_soup(test::cube_soup(3));
+  PatchComplex& c = run.complex;
+  const PointId a = point_at(c, a_at), b = point_at(c, b_at);
+  REQUIRE(a != kInvalid);
+  REQUIRE(b != kInvalid);
+  MeshRecoveringState state;
+  state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 0);
+  state.sharp_point[static_cast<std::size_t>(a)] = 1;
+  state.sharp_point[static_cast<std::size_t>(b)] = 1;
+  state.add_sharp_edge(a, b);
+  state.record_normals(c);
+  state.record_input_normals(c);
+  EdgeCollapseOptions o;
+  o.max_length = 0.5;
+  o.quadric_placement = quadric;
+  run.report = collapse_short_edges(c, state, o);
+  c.garbage_collection();
+  CHECK_NOTHROW(c.validate());
+  return run;
+}
+
+}  // namespace
+
+TEST_CASE("recover: EdgeCollapse keeps a corner in place when it merges it with a crease point") {
+  const Vec3 corner(0, 0, 0), crease(1.0 / 3.0, 0, 0);
+  // The paper's rule: the midpoint, so the cube's corner moves onto the crease.
+  const Run paper = collapse_one_edge(corner, crease, false);
+  REQUIRE(paper.report.collapsed == 1);
+  CHECK(point_at(paper.complex, corner) == kInvalid);
+  CHECK(point_at(paper.complex, 0.5 * (corner + crease)) != kInvalid);
+  // The quadric placement: every plane around both ends passes through the corner.
+  const Run quadric = collapse_one_edge(corner, crease, true);
+  REQUIRE(quadric.report.collapsed == 1);
+  CHECK(point_at(quadric.complex, corner) != kInvalid);
+  CHECK(point_at(quadric.complex, crease) == kInvalid);
+}
+
+TEST_CASE("recover: EdgeCollapse's quadric placement keeps the midpoint on a crease") {
+  // Two points of one crease: every position on the segment lies on all the planes; the
+  // ends do not fit better than the midpoint, which stays the paper's choice.
+  const Vec3 a(1.0 / 3.0, 0, 0), b(2.0 / 3.0, 0, 0);
+  const Run quadric = collapse_one_edge(a, b, true);
+  REQUIRE(quadric.report.collapsed == 1);
+  CHECK(point_at(quadric.complex, 0.5 * (a + b)) != kInvalid);
+}
+
+TEST_CASE("recover: thin_rib at surface nets 64^3: no new flipped triangle at the rib's end corner") {
+  // The case the rule was made for (docs/recover.md, session 10): with the paper's midpoint
+  // in the rounds, the corner where the rib's side wall, end face and the plate meet was
+  // merged 0.44 ||e|| along the end face's rim, and a side triangle then lay nearer the
+  // end face (94.8 degrees against the GT).
+  const auto models = unseen_models();
+  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "thin_rib"; });
+  REQUIRE(it != models.end());
+  const ImplicitScene& scene = it->scene;
+  const Bounds b = scene_bounds(scene);
+  MultiMaterialOptions opt;
+  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
+  const MeshSoup input = surface_nets_multi_label(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+  PatchComplex pc = PatchComplex::from_soup(input);
+  auto flipped = [&](const MeshSoup& s) {
+    const std::vector<char> f = flipped_triangles(weld_exact(s), weld_exact(it->ground_truth));
+    return std::count(f.begin(), f.end(), 1);
+  };
+  REQUIRE(flipped(pc.to_soup()) == 0);
+  const RecoverReport rep = recover_sharp_edges(pc);
+  CHECK(rep.valid);
+  CHECK(rep.topology_unchanged);
+  CHECK(flipped(pc.to_soup()) == 0);
+}
