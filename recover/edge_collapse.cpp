@@ -185,6 +185,23 @@ EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringSta
     const double l = length(a, b);
     if (l <= limit) heap.emplace(l, a, b);
   }
+  // Short edges between two sharp points that recognition did not mark (an input edge
+  // whose ends VertexSharpen brought together): sharp-region edges from now on.
+  if (options.pseudo_sharp_max_length > 0.0)
+    for (PatchId i = 0; i < complex.num_patches(); ++i) {
+      const PatchMesh& m = complex.patch(i);
+      for (EdgeId e = 0; e < m.edges_size(); ++e) {
+        if (m.is_deleted_edge(e)) continue;
+        const HalfedgeId h = PatchMesh::edge_halfedge(e, 0);
+        const PointId a = m.point(m.from_vertex(h)), b = m.point(m.to_vertex(h));
+        if (!state.is_sharp_point(a) || !state.is_sharp_point(b) || state.is_sharp_edge(a, b)) continue;
+        const double l = length(a, b);
+        if (l <= options.pseudo_sharp_max_length && l <= limit) {
+          state.add_sharp_edge(a, b);
+          heap.emplace(l, a, b);
+        }
+      }
+    }
   rep.candidates = heap.size();
   std::optional<CollapseIntersectionGuard> guard;
   if (options.guard_cell > 0.0 && !heap.empty()) guard.emplace(complex, options.guard_cell);

@@ -32,6 +32,14 @@ struct EdgeCollapseOptions {
   /// the end face). false: the paper's midpoint always. recover_sharp_edges sets it in
   /// the rounds only.
   bool quadric_placement = false;
+  /// > 0 (model units): also every edge between two sharp points no longer than this
+  /// (and than max_length), a pseudo-sharp edge as MeshSlicing's pseudo-sharp triangles;
+  /// it then joins the sharp-region edges. The final clean-ups set it: VertexSharpen can
+  /// bring the two sharp ends of an input edge that recognition did not mark within
+  /// 0.05-0.07 ||e|| of each other, a needle no collapse would otherwise take
+  /// (forming_plate at surface nets 48^3, two counted as new flipped). 0: sharp-region
+  /// edges only (the paper).
+  double pseudo_sharp_max_length = 0.0;
 };
 
 /// What EdgeCollapse did.

@@ -95,6 +95,9 @@ void check_options(const RecoverOptions& o) {
   if (!(o.keel_collapse_bent_rel >= 0.0) || !std::isfinite(o.keel_collapse_bent_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_bent_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.keel_collapse_bent_rel));
+  if (!(o.collapse_pseudo_sharp_rel >= 0.0) || !std::isfinite(o.collapse_pseudo_sharp_rel))
+    throw InvalidInput("RecoverOptions.collapse_pseudo_sharp_rel must be finite and >= 0 (0 = off), got " +
+                       std::to_string(o.collapse_pseudo_sharp_rel));
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
@@ -295,7 +298,11 @@ class Recoverer {
   void needles_after_slivers() {
     if (report_.final_slivers.collapsed == 0) return;
     auto t0 = Clock::now();
-    report_.needle_collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
+    {
+      EdgeCollapseOptions c = edge_collapse_options();
+      c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      report_.needle_collapse = collapse_short_edges(complex_, state_, c);
+    }
     compact();
     report_.seconds.collapse += seconds_since(t0);
     checkpoint("EdgeCollapse after the sliver clean-up");
@@ -532,7 +539,11 @@ class Recoverer {
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("final MeshSlicing");
     t0 = Clock::now();
-    report_.cleanup.collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
+    {
+      EdgeCollapseOptions c = edge_collapse_options();
+      c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
+    }
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
     compact();

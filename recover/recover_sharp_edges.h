@@ -184,6 +184,13 @@ struct RecoverOptions {
   /// lies on the planes of the triangles around both ends stays, instead of the paper's
   /// midpoint). false: the paper's midpoint (docs/recover.md, session 10).
   bool collapse_keeps_corners = true;
+  /// The final clean-up's EdgeCollapse (and the one after the sliver clean-up) also
+  /// takes every edge between two sharp points no longer than this many mean edges, not
+  /// only the sharp-region edges (EdgeCollapseOptions::pseudo_sharp_max_length): a needle
+  /// whose short edge recognition did not mark. 0: sharp-region edges only (the paper).
+  /// 0.1: measured (docs/recover.md, session 10; at alpha sigma_c = 0.6 mc64
+  /// mm_stepped_shaft's e_mean went above the input's).
+  double collapse_pseudo_sharp_rel = 0.1;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "kernel/errors.h"
 #include "kernel/multi_material.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
@@ -105,4 +106,35 @@ TEST_CASE("recover: thin_rib at surface nets 64^3: no new flipped triangle at th
   CHECK(rep.valid);
   CHECK(rep.topology_unchanged);
   CHECK(flipped(pc.to_soup()) == 0);
+}
+
+TEST_CASE("recover: EdgeCollapse takes a short edge between two sharp points only with pseudo_sharp_max_length") {
+  // Two sharp points joined by an edge that is not a sharp-region edge (recognition did
+  // not mark it): the paper's EdgeCollapse never sees it; the final clean-ups' does.
+  for (const bool pseudo : {false, true}) {
+    PatchComplex c = PatchComplex::from_soup(test::cube_soup(3));
+    const PointId a = point_at(c, Vec3(1.0 / 3.0, 0, 0)), b = point_at(c, Vec3(2.0 / 3.0, 0, 0));
+    REQUIRE(a != kInvalid);
+    REQUIRE(b != kInvalid);
+    MeshRecoveringState state;
+    state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 0);
+    state.sharp_point[static_cast<std::size_t>(a)] = 1;
+    state.sharp_point[static_cast<std::size_t>(b)] = 1;
+    state.record_normals(c);
+    state.record_input_normals(c);
+    EdgeCollapseOptions o;
+    o.max_length = 0.5;
+    o.pseudo_sharp_max_length = pseudo ? 0.4 : 0.0;
+    const EdgeCollapseReport r = collapse_short_edges(c, state, o);
+    CHECK(r.collapsed == (pseudo ? 1u : 0u));
+    c.garbage_collection();
+    CHECK_NOTHROW(c.validate());
+  }
+}
+
+TEST_CASE("recover: collapse_pseudo_sharp_rel must be finite and >= 0") {
+  PatchComplex c = PatchComplex::from_soup(test::cube_soup(2));
+  RecoverOptions o;
+  o.collapse_pseudo_sharp_rel = -0.1;
+  CHECK_THROWS_AS(recover_sharp_edges(c, o), InvalidInput);
 }

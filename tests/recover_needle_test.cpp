@@ -33,11 +33,13 @@ TEST_CASE("recover: no new flipped needle on two_grooves at surface nets 64^3 (E
   PatchComplex c = PatchComplex::from_soup(input);
   // The thin-wall lock (on by default since session 9) keeps the rib's top from drifting,
   // and the needle does not arise; the case is kept for the mechanism without it.
-  // The same for EdgeCollapse keeping corners in the rounds (session 10): with it the
-  // needle does not arise either.
+  // The same for EdgeCollapse keeping corners in the rounds and taking short edges
+  // between two sharp points in the final clean-up (session 10): with either the needle
+  // does not arise or goes earlier.
   RecoverOptions o;
   o.thin_wall_lock = 0.0;
   o.collapse_keeps_corners = false;
+  o.collapse_pseudo_sharp_rel = 0.0;
   const RecoverReport rep = recover_sharp_edges(c, o);
   CHECK(rep.topology_unchanged);
   // Before the extra EdgeCollapse: one needle (edges 1.62 / 0.13 / 1.62 ||e||) between

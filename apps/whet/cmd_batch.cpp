@@ -65,6 +65,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "edge_ring_curved_free", r.edge_ring_curved_free);
   take(o, "edge_ring_cone_deg", r.edge_ring_cone_deg);
   take(o, "collapse_keeps_corners", r.collapse_keeps_corners);
+  take(o, "collapse_pseudo_sharp_rel", r.collapse_pseudo_sharp_rel);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

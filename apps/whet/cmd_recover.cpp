@@ -71,7 +71,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing},
-      {"collapse_keeps_corners", o.collapse_keeps_corners}};
+      {"collapse_keeps_corners", o.collapse_keeps_corners},
+      {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -259,6 +260,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around "
                   "both ends (a rebuilt corner beside a point of its crease) instead of merging at the "
                   "midpoint (default true; false = the paper's midpoint)");
+  sub->add_option("--collapse-pseudo-sharp", o.collapse_pseudo_sharp_rel,
+                  "The final clean-up's EdgeCollapse also takes edges between two sharp points that "
+                  "recognition did not mark, up to this many mean edges (default 0.1; 0 = sharp-region "
+                  "edges only, the paper)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
