@@ -100,6 +100,9 @@ void check_options(const RecoverOptions& o) {
   if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
     throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.rim_far_planes_move_rel));
+  if (!(o.collapse_pseudo_sharp_rel >= 0.0) || !std::isfinite(o.collapse_pseudo_sharp_rel))
+    throw InvalidInput("RecoverOptions.collapse_pseudo_sharp_rel must be finite and >= 0 (0 = off), got " +
+                       std::to_string(o.collapse_pseudo_sharp_rel));
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
 }
@@ -301,7 +304,11 @@ class Recoverer {
   void needles_after_slivers() {
     if (report_.final_slivers.collapsed == 0) return;
     auto t0 = Clock::now();
-    report_.needle_collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
+    {
+      EdgeCollapseOptions c = edge_collapse_options();
+      c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      report_.needle_collapse = collapse_short_edges(complex_, state_, c);
+    }
     compact();
     report_.seconds.collapse += seconds_since(t0);
     checkpoint("EdgeCollapse after the sliver clean-up");
@@ -438,7 +445,14 @@ class Recoverer {
     checkpoint("MeshSlicing (round " + std::to_string(r + 1) + ")");
 
     t0 = Clock::now();
-    rr.collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
+    {
+      // In the rounds a rebuilt corner stays on its corner when it merges with a point of
+      // one of its creases (EdgeCollapseOptions::quadric_placement, session 10); the
+      // final clean-ups keep the paper's midpoint (measured: docs/recover.md).
+      EdgeCollapseOptions c = edge_collapse_options();
+      c.quadric_placement = options_.collapse_keeps_corners;
+      rr.collapse = collapse_short_edges(complex_, state_, c);
+    }
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
     compact();
@@ -548,7 +562,11 @@ class Recoverer {
     report_.seconds.slicing += seconds_since(t0);
     checkpoint("final MeshSlicing");
     t0 = Clock::now();
-    report_.cleanup.collapse = collapse_short_edges(complex_, state_, edge_collapse_options());
+    {
+      EdgeCollapseOptions c = edge_collapse_options();
+      c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
+    }
     report_.seconds.collapse += seconds_since(t0);
     t0 = Clock::now();
     compact();
