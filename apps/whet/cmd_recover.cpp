@@ -271,6 +271,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After the edge-ring sharpening: a point of a recovered edge moves to where the planes "
                   "of the keel 3-6 mean edges beside the edge meet, at most this far (x mean edge; "
                   "default 1; 0 = off; not on noisy input)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--collapse-keeps-corners", o.collapse_keeps_corners,
                   "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around "
                   "both ends (a rebuilt corner beside a point of its crease) instead of merging at the "
