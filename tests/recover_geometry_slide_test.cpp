@@ -23,28 +23,15 @@
 #include "recover/geometry_recovering.h"
 #include "recover/parameters.h"
 #include "recover/recover_sharp_edges.h"
+#include "cut_sphere.h"
 #include "sampled_fields.h"
 
 namespace {
 using namespace whet;
 
-constexpr double kTurnDeg = 57.0;  // freeform's creases turn by 57 degrees
-
-/// A unit sphere cut by the plane z = cos(57 deg): the crease circle turns by 57 degrees
-/// between the curved side and the flat top. Marching cubes at 24 cells.
-PatchComplex cut_sphere(double& z0) {
-  z0 = std::cos(kTurnDeg * std::numbers::pi / 180.0);
-  const GridSpec spec = grid_for_bounds(Vec3::Constant(-1.0), Vec3(1.0, 1.0, z0), 24);
-  const ScalarGrid g = test::sample_field(spec, [&](const Vec3& p) {
-    return std::max(test::sd_sphere(p, Vec3::Zero(), 1.0), p.z() - z0);
-  });
-  return PatchComplex::from_soup(marching_cubes(g, 0.0));
-}
-
-double crease_distance(const Vec3& p, double z0) {
-  const double rho = std::sqrt(1.0 - z0 * z0);
-  return std::hypot(std::hypot(p.x(), p.y()) - rho, p.z() - z0);
-}
+constexpr double kTurnDeg = test::kCutSphereTurnDeg;
+using test::crease_distance;
+using test::cut_sphere;
 
 /// Mean angle (degrees) between the units on the sphere side within `band` of the crease
 /// and the sphere's normal at their centre.
