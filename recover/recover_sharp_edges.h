@@ -204,8 +204,11 @@ struct RecoverOptions {
   /// EdgeCollapse in the rounds keeps a rebuilt corner in place when it merges it with a
   /// point of one of its creases (EdgeCollapseOptions::quadric_placement: an end that
   /// lies on the planes of the triangles around both ends stays, instead of the paper's
-  /// midpoint). false: the paper's midpoint (docs/recover.md, session 10).
-  bool collapse_keeps_corners = true;
+  /// midpoint). false (the default): the paper's midpoint. Off by default since the
+  /// merge with the far-keel rim planes: together they left 2 new flipped triangles on
+  /// the bundled rounded64 cylinder, while the rule alone fixes unseen thin_rib and
+  /// shallow_prism at sn64 (1 each; docs/decisions.md, session 10).
+  bool collapse_keeps_corners = false;
   /// The final clean-up's EdgeCollapse (and the one after the sliver clean-up) also
   /// takes every edge between two sharp points no longer than this many mean edges, not
   /// only the sharp-region edges (EdgeCollapseOptions::pseudo_sharp_max_length): a needle

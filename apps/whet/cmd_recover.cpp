@@ -275,7 +275,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--collapse-keeps-corners", o.collapse_keeps_corners,
                   "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around "
                   "both ends (a rebuilt corner beside a point of its crease) instead of merging at the "
-                  "midpoint (default true; false = the paper's midpoint)");
+                  "midpoint (default false = the paper's midpoint)");
   sub->add_option("--collapse-pseudo-sharp", o.collapse_pseudo_sharp_rel,
                   "The final clean-up's EdgeCollapse also takes edges between two sharp points that "
                   "recognition did not mark, up to this many mean edges (default 0.1; 0 = sharp-region "
