@@ -24,6 +24,7 @@
 #include "recover/parameters.h"
 #include "recover/recover_sharp_edges.h"
 #include "cut_sphere.h"
+#include "scene_sampling.h"
 #include "sampled_fields.h"
 
 namespace {
@@ -107,13 +108,7 @@ TEST_CASE("recover: the geometry slide keeps a curved side beside a 57-degree cr
 
 TEST_CASE("recover: the geometry slide puts freeform's 57-degree creases back on their true line") {
   const auto models = bundled_models();
-  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "freeform"; });
-  REQUIRE(it != models.end());
-  const Bounds b = scene_bounds(it->scene);
-  MultiMaterialOptions mm;
-  mm.label_function = [&](const Vec3& p) { return it->scene.label_at(p); };
-  const PatchComplex input = PatchComplex::from_soup(
-      extract_multi_material(sample_scene_labels(it->scene, grid_for_bounds(b.min, b.max, 64, 2)), mm));
+  const PatchComplex input = PatchComplex::from_soup(test::sample_scene_mc(test::model_named(models, "freeform").scene, 64));
   const MeshSoup input_soup = input.to_soup();
   const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/freeform.obj");
   QualityOptions q;
