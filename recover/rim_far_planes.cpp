@@ -90,7 +90,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
       edge_point[static_cast<std::size_t>(p)] = on_recovered_sharp_edge(complex, state, p, o.cos_theta);
 
   // Side s's far plane for a rim point at v, or nothing when a gate fails.
-  std::vector<std::int32_t> near;
+  std::vector<std::int32_t> near, used;  // reused by every fit (one per rim point and side)
   auto fit_side = [&](const Vec3& v, const Vec3& t, Side& s, PatchId patch) -> bool {
     near.clear();
     const PatchId only[1] = {patch};
@@ -98,7 +98,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     Vec3 sum_n = Vec3::Zero(), half_n[2] = {Vec3::Zero(), Vec3::Zero()};
     double sum_a = 0.0;
     const double mid = 0.5 * (o.near_rel + o.far_rel) * e;
-    std::vector<std::int32_t> used;
+    used.clear();
     for (const std::int32_t i : near) {
       const HermiteUnit& u = units[static_cast<std::size_t>(i)];
       const Vec3 d = u.center - v;
