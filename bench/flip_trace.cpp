@@ -1,7 +1,7 @@
 // Stage-by-stage trace of the triangles flipped against the ground truth during
 // recover_sharp_edges (issue 7's no-new-flip guarantee; docs/recover.md, session 10).
 //
-//   flip_trace INPUT GT [--at x,y,z,r] [--si]
+//   flip_trace INPUT GT [--at x,y,z,r] [--si] [--corners on|off]
 //
 // Runs recover_sharp_edges with the default options on INPUT (a mesh file, welded on
 // exact coordinates as the harness does) and, after every step of the pipeline (the
@@ -10,7 +10,8 @@
 // and, with --si, of self-intersecting pairs (slow on large meshes). With --at, also
 // every triangle whose centroid lies within r (model units) of (x, y, z): its angle to
 // the nearest GT triangle, centroid, distance from GT and edge lengths in mean edges,
-// area in mean edges squared, and the points there. At the end, the flipped triangles of
+// area in mean edges squared, and the points there. --corners on|off sets
+// RecoverOptions::collapse_keeps_corners (session 11; default: the option's default). At the end, the flipped triangles of
 // the result with the same details and whether their corners are sharp points.
 // Session 10 (docs/recover.md, "Session 10: new flips outside the bundled harness").
 #include <algorithm>
@@ -54,13 +55,14 @@ double angle_to_gt(const Gt& gt, const Vec3& a, const Vec3& b, const Vec3& c, Ve
 
 int run(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "flip_trace INPUT GT [--at x,y,z,r] [--si]\n";
+    std::cerr << "flip_trace INPUT GT [--at x,y,z,r] [--si] [--corners on|off]\n";
     return 2;
   }
   bool at = false;
   Vec3 at_p = Vec3::Zero();
   double at_r = 0.0;
   bool with_si = false;
+  int corners = -1;  // --corners on|off: RecoverOptions::collapse_keeps_corners (default: the default)
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--at" && i + 1 < argc) {
@@ -68,6 +70,8 @@ int run(int argc, char** argv) {
       std::sscanf(argv[++i], "%lf,%lf,%lf,%lf", &at_p.x(), &at_p.y(), &at_p.z(), &at_r);
     } else if (a == "--si") {
       with_si = true;
+    } else if (a == "--corners" && i + 1 < argc) {
+      corners = std::string(argv[++i]) == "on" ? 1 : 0;
     } else {
       std::cerr << "flip_trace: unknown argument " << a << "\n";
       return 2;
@@ -89,6 +93,7 @@ int run(int argc, char** argv) {
   };
   std::printf("mean edge %.6g, input flipped %zu\n", me, count());
   whet::RecoverOptions o;
+  if (corners >= 0) o.collapse_keeps_corners = corners == 1;
   auto describe = [&](whet::PatchId i, whet::FaceId f) {
     const whet::PatchMesh& m = complex.patch(i);
     const whet::Tri t = m.face_points(f);
