@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "kernel/measures.h"
 
 namespace whet {
@@ -104,25 +106,59 @@ QuadricError quadric_error(const PatchComplex& complex, PointId a, PointId b, co
 // input's.
 constexpr double kQuadricKeepShare = 0.01;
 
+// How much the point p is a corner (flpa11, session 11): the smallest over the largest
+// eigenvalue of the area-weighted normal tensor sum a_f n_f n_f^T of the triangles around
+// p (the quadric's own matrix): 0 on a face, about 0 on a crease (a line of positions
+// fits every plane: on the rounded cylinder's rims at most 0.02), clearly above at a
+// corner of three faces (thin_rib's rebuilt corners 0.12-0.55, the cube's 1/3 and more).
+double corner_share(const PatchComplex& complex, PointId p) {
+  const auto& pos = complex.positions();
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  for (const VertexRef& r : complex.users(p)) {
+    const PatchMesh& pm = complex.patch(r.patch);
+    pm.for_each_outgoing(r.vertex, [&](HalfedgeId h) {
+      const FaceId f = pm.face(h);
+      if (f == kInvalid) return;
+      const Tri t = pm.face_points(f);
+      const Vec3 cr = triangle_cross(pos[static_cast<std::size_t>(t[0])], pos[static_cast<std::size_t>(t[1])],
+                                     pos[static_cast<std::size_t>(t[2])]);
+      const double twice_area = cr.norm();
+      if (!(twice_area > 0.0)) return;
+      const Vec3 n = cr / twice_area;
+      m += 0.5 * twice_area * (n * n.transpose());
+    });
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d ev = es.eigenvalues();  // ascending
+  return ev(2) > 0.0 ? std::max(0.0, ev(0)) / ev(2) : 0.0;
+}
+
 // With EdgeCollapseOptions::quadric_placement: the end that stays in place when two
 // equally constrained ends a and b collapse, or kInvalid for the paper's midpoint (also
 // when both ends fit equally, e.g. two points of one straight crease: all errors 0 up to
 // rounding, 1e-9 of the area times the squared length).
-PointId quadric_survivor(const PatchComplex& complex, PointId a, PointId b) {
+PointId quadric_survivor(const PatchComplex& complex, PointId a, PointId b, double corner_min_share) {
   const Vec3 pa = complex.position(a), pb = complex.position(b);
   const QuadricError qa = quadric_error(complex, a, b, pa), qb = quadric_error(complex, a, b, pb),
                      qm = quadric_error(complex, a, b, 0.5 * (pa + pb));
   const double eps = 1e-9 * qm.area * (pa - pb).squaredNorm();
-  if (qa.error + eps < kQuadricKeepShare * qm.error && qa.error + eps < qb.error) return a;
-  if (qb.error + eps < kQuadricKeepShare * qm.error && qb.error + eps < qa.error) return b;
-  return kInvalid;
+  PointId keep = kInvalid;
+  if (qa.error + eps < kQuadricKeepShare * qm.error && qa.error + eps < qb.error) keep = a;
+  else if (qb.error + eps < kQuadricKeepShare * qm.error && qb.error + eps < qa.error) keep = b;
+  // Only a corner stays in place (EdgeCollapseOptions::corner_min_share): a crease point
+  // beside a point off its crease fits the planes as well, and keeping it there changed
+  // which rim points of the rounded cylinder the far-keel planes later fit.
+  if (keep != kInvalid && corner_min_share > 0.0 && !(corner_share(complex, keep) >= corner_min_share))
+    return kInvalid;
+  return keep;
 }
 
 }  // namespace
 
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
                    PointId b, double min_area, CollapsePlan& plan, bool* topology_refused,
-                   CollapseIntersectionGuard* guard, bool* intersection_refused, bool quadric_placement) {
+                   CollapseIntersectionGuard* guard, bool* intersection_refused, bool quadric_placement,
+                   double corner_min_share) {
   if (topology_refused) *topology_refused = false;
   if (intersection_refused) *intersection_refused = false;
   if (!state.is_sharp_point(a) && !state.is_sharp_point(b)) return false;
@@ -133,7 +169,7 @@ bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state
   // (a rebuilt corner beside a crease point) is tried first, in place; then the paper's
   // midpoint, both ways.
   if (quadric_placement && ra == rb) {
-    const PointId to = quadric_survivor(complex, a, b);
+    const PointId to = quadric_survivor(complex, a, b, corner_min_share);
     const PointId from = to == a ? b : a;
     if (to != kInvalid && complex.is_collapse_ok(from, to)) {
       any_topology_ok = true;
@@ -219,7 +255,8 @@ EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringSta
     CollapsePlan plan;
     bool topo = false, crossing = false;
     if (!plan_collapse(complex, state, a, b, options.min_area, plan, &topo,
-                       guard ? &*guard : nullptr, &crossing, options.quadric_placement)) {
+                       guard ? &*guard : nullptr, &crossing, options.quadric_placement,
+                       options.corner_min_share)) {
       if (topo)
         ++rep.refused_topology;
       else if (crossing)

@@ -40,6 +40,14 @@ struct EdgeCollapseOptions {
   /// (forming_plate at surface nets 48^3, two counted as new flipped). 0: sharp-region
   /// edges only (the paper).
   double pseudo_sharp_max_length = 0.0;
+  // flpa11 (session 11, issue 7: the corner rule beside the far-keel rim planes):
+  /// With quadric_placement: the end kept in place must be a corner, the smallest over the
+  /// largest eigenvalue of the area-weighted normal tensor (sum a_f n_f n_f^T, the
+  /// quadric's matrix) of its triangles at least this (dimensionless, 0..1; 0 on a face,
+  /// about 0 on a crease, 1/3 and more at a cube's corner); otherwise the paper's
+  /// midpoint. 0: any end that fits the planes (session 10's rule, which also kept crease
+  /// points beside band points: on the rounded cylinder 192 times, every one below 0.03).
+  double corner_min_share = 0.0;
 };
 
 /// What EdgeCollapse did.
@@ -63,7 +71,8 @@ struct CollapsePlan {
 /// more patches stays on its boundary/junction/corner); two equally constrained ends
 /// merge at the midpoint (the paper's rule), or with `quadric_placement` at the end that
 /// lies on the planes around both ends (EdgeCollapseOptions::quadric_placement, tried
-/// first; the midpoint when that end is refused). Returns false when no direction is
+/// first; the midpoint when that end is refused), and with `corner_min_share` > 0 only
+/// when that end is a corner (EdgeCollapseOptions::corner_min_share). Returns false when no direction is
 /// allowed by the topology (link condition, patches around `from` a subset of those around `to`)
 /// or when every allowed one would flip a triangle, or (with a `guard`) make a surviving
 /// triangle intersect one it did not intersect before (then `*intersection_refused`
@@ -71,7 +80,7 @@ struct CollapsePlan {
 bool plan_collapse(const PatchComplex& complex, const MeshRecoveringState& state, PointId a,
                    PointId b, double min_area, CollapsePlan& plan, bool* topology_refused = nullptr,
                    CollapseIntersectionGuard* guard = nullptr, bool* intersection_refused = nullptr,
-                   bool quadric_placement = false);
+                   bool quadric_placement = false, double corner_min_share = 0.0);
 
 /// Runs EdgeCollapse on the sharp-region edges of `state` (updated: the removed point's
 /// sharp-region edges move to the survivor, which keeps its own sharp/non-sharp mark). Leaves deleted elements in the complex: call garbage_collection() and
