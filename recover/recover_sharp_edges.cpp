@@ -105,6 +105,9 @@ void check_options(const RecoverOptions& o) {
                        std::to_string(o.collapse_pseudo_sharp_rel));
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
+  if (!(o.collapse_corner_share >= 0.0 && o.collapse_corner_share <= 1.0))
+    throw InvalidInput("RecoverOptions.collapse_corner_share must be in [0, 1], got " +
+                       std::to_string(o.collapse_corner_share));
 }
 
 }  // namespace
@@ -451,6 +454,7 @@ class Recoverer {
       // final clean-ups keep the paper's midpoint (measured: docs/recover.md).
       EdgeCollapseOptions c = edge_collapse_options();
       c.quadric_placement = options_.collapse_keeps_corners;
+      c.corner_min_share = options_.collapse_corner_share;  // only a corner (flpa11)
       rr.collapse = collapse_short_edges(complex_, state_, c);
     }
     report_.seconds.collapse += seconds_since(t0);

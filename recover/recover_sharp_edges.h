@@ -204,11 +204,13 @@ struct RecoverOptions {
   /// EdgeCollapse in the rounds keeps a rebuilt corner in place when it merges it with a
   /// point of one of its creases (EdgeCollapseOptions::quadric_placement: an end that
   /// lies on the planes of the triangles around both ends stays, instead of the paper's
-  /// midpoint). false (the default): the paper's midpoint. Off by default since the
-  /// merge with the far-keel rim planes: together they left 2 new flipped triangles on
-  /// the bundled rounded64 cylinder, while the rule alone fixes unseen thin_rib and
-  /// shallow_prism at sn64 (1 each; docs/decisions.md, session 10).
-  bool collapse_keeps_corners = false;
+  /// midpoint), when that end is a corner (collapse_corner_share). false: the paper's
+  /// midpoint. On by default again since session 11 (flpa11): off in session 10, when
+  /// together with the far-keel rim planes it left 2 new flipped triangles on the bundled
+  /// rounded64 cylinder; the cause was the rule keeping crease points there (a rim point
+  /// beside a band point), not corners, and collapse_corner_share restricts it to corners.
+  /// Fixes unseen thin_rib at sn64 (docs/recover.md, session 11).
+  bool collapse_keeps_corners = true;
   /// The final clean-up's EdgeCollapse (and the one after the sliver clean-up) also
   /// takes every edge between two sharp points no longer than this many mean edges, not
   /// only the sharp-region edges (EdgeCollapseOptions::pseudo_sharp_max_length): a needle
@@ -216,6 +218,15 @@ struct RecoverOptions {
   /// 0.1: measured (docs/recover.md, session 10; at alpha sigma_c = 0.6 mc64
   /// mm_stepped_shaft's e_mean went above the input's).
   double collapse_pseudo_sharp_rel = 0.1;
+
+  // ---- task flpa11 (session 11): the corner rule only at corners ----
+  /// With collapse_keeps_corners: the end kept in place must be a corner, the smallest
+  /// over the largest eigenvalue of the area-weighted normal tensor of its triangles at
+  /// least this (EdgeCollapseOptions::corner_min_share; dimensionless, in [0, 1]; crease
+  /// points stay below 0.03, thin_rib's rebuilt corners 0.12-0.55). 0: session 10's rule
+  /// (any end that fits the planes). 0.1 measured (docs/recover.md, session 11: 0.05 took
+  /// unseen sn64 pyramid's hausdorff above the input's; 0.1 and 0.2 clean).
+  double collapse_corner_share = 0.1;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -102,15 +102,15 @@ TEST_CASE("recover: thin_rib at surface nets 64^3: no new flipped triangle at th
     return std::count(f.begin(), f.end(), 1);
   };
   REQUIRE(flipped(pc.to_soup()) == 0);
-  RecoverOptions o;
-  o.collapse_keeps_corners = true;  // off by default (docs/decisions.md, session 10)
-  const RecoverReport rep = recover_sharp_edges(pc, o);
+  const RecoverReport rep = recover_sharp_edges(pc);  // the rule is on by default (session 11)
   CHECK(rep.valid);
   CHECK(rep.topology_unchanged);
   CHECK(flipped(pc.to_soup()) == 0);
-  // With the paper's midpoint (the default) the corner goes and the side triangle flips.
+  // With the paper's midpoint the corner goes and the side triangle flips.
   PatchComplex paper = PatchComplex::from_soup(input);
-  recover_sharp_edges(paper);
+  RecoverOptions midpoint;
+  midpoint.collapse_keeps_corners = false;
+  recover_sharp_edges(paper, midpoint);
   CHECK(flipped(paper.to_soup()) > 0);
 }
 

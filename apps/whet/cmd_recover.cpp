@@ -84,7 +84,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing},
       {"collapse_keeps_corners", o.collapse_keeps_corners},
-      {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel}};
+      {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel},
+      {"collapse_corner_share", o.collapse_corner_share}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -275,7 +276,13 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--collapse-keeps-corners", o.collapse_keeps_corners,
                   "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around "
                   "both ends (a rebuilt corner beside a point of its crease) instead of merging at the "
-                  "midpoint (default false = the paper's midpoint)");
+                  "midpoint, when that end is a corner (--collapse-corner-share) (default true; false = "
+                  "the paper's midpoint)");
+  sub->add_option("--collapse-corner-share", o.collapse_corner_share,
+                  "--collapse-keeps-corners keeps only a corner: the smallest over the largest "
+                  "eigenvalue of the area-weighted normal tensor of its triangles at least this "
+                  "(default 0.1; 0 = any end that fits the planes)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--collapse-pseudo-sharp", o.collapse_pseudo_sharp_rel,
                   "The final clean-up's EdgeCollapse also takes edges between two sharp points that "
                   "recognition did not mark, up to this many mean edges (default 0.1; 0 = sharp-region "
