@@ -109,8 +109,8 @@ constexpr double kQuadricKeepShare = 0.01;
 // How much the point p is a corner (flpa11, session 11): the smallest over the largest
 // eigenvalue of the area-weighted normal tensor sum a_f n_f n_f^T of the triangles around
 // p (the quadric's own matrix): 0 on a face, about 0 on a crease (a line of positions
-// fits every plane: on the rounded cylinder's rims at most 0.02), clearly above at a
-// corner of three faces (thin_rib's rebuilt corners 0.12-0.55, the cube's 1/3 and more).
+// fits every plane: on the rounded cylinder's rims below 0.03), clearly above at a
+// corner of three faces (thin_rib's rebuilt corners 0.12-0.55, the cube's above 0.3).
 double corner_share(const PatchComplex& complex, PointId p) {
   const auto& pos = complex.positions();
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();

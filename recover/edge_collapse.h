@@ -44,7 +44,7 @@ struct EdgeCollapseOptions {
   /// With quadric_placement: the end kept in place must be a corner, the smallest over the
   /// largest eigenvalue of the area-weighted normal tensor (sum a_f n_f n_f^T, the
   /// quadric's matrix) of its triangles at least this (dimensionless, 0..1; 0 on a face,
-  /// about 0 on a crease, 1/3 and more at a cube's corner); otherwise the paper's
+  /// about 0 on a crease, above 0.3 at a cube's corner); otherwise the paper's
   /// midpoint. 0: any end that fits the planes (session 10's rule, which also kept crease
   /// points beside band points: on the rounded cylinder 192 times, every one below 0.03).
   double corner_min_share = 0.0;
