@@ -11,7 +11,9 @@
 // every triangle whose centroid lies within r (model units) of (x, y, z): its angle to
 // the nearest GT triangle, centroid, distance from GT and edge lengths in mean edges,
 // area in mean edges squared, and the points there. At the end, the flipped triangles of
-// the result with the same details and whether their corners are sharp points.
+// the result with the same details and whether their corners are sharp points; with
+// --si, also the result's self-intersecting pairs (with --at, after every step, the pairs
+// with a triangle near the place).
 // Session 10 (docs/recover.md, "Session 10: new flips outside the bundled harness").
 #include <algorithm>
 #include <cmath>
@@ -123,11 +125,37 @@ int run(int argc, char** argv) {
       }
     }
   };
+  // The self-intersecting pairs now, each triangle described; with --at only the pairs
+  // with a centroid within r of the place.
+  auto print_pairs = [&](const std::vector<std::pair<whet::FaceId, whet::FaceId>>& pairs) {
+    std::vector<std::pair<whet::PatchId, whet::FaceId>> order;  // soup face order
+    for (whet::PatchId i = 0; i < complex.num_patches(); ++i) {
+      const whet::PatchMesh& m = complex.patch(i);
+      for (whet::FaceId f = 0; f < m.faces_size(); ++f)
+        if (!m.is_deleted_face(f)) order.emplace_back(i, f);
+    }
+    auto near = [&](const std::pair<whet::PatchId, whet::FaceId>& pf) {
+      const whet::Tri t = complex.patch(pf.first).face_points(pf.second);
+      const Vec3 cen =
+          whet::triangle_centroid(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      return !at || (cen - at_p).norm() <= at_r;
+    };
+    for (const auto& [a, b] : pairs) {
+      const auto& pa = order[static_cast<std::size_t>(a)];
+      const auto& pb = order[static_cast<std::size_t>(b)];
+      if (!near(pa) && !near(pb)) continue;
+      std::printf("  self-intersecting pair\n");
+      describe(pa.first, pa.second);
+      describe(pb.first, pb.second);
+    }
+  };
   o.progress = [&](const std::string& step, double) {
     std::size_t si = 0;
-    if (with_si) si = whet::count_self_intersections(whet::weld_exact(complex.to_soup()));
+    std::vector<std::pair<whet::FaceId, whet::FaceId>> pairs;
+    if (with_si) si = whet::count_self_intersections(whet::weld_exact(complex.to_soup()), 0, &pairs);
     std::printf("%-40s flipped %zu si %zu\n", step.c_str(), count(), si);
     if (at) local();
+    if (at && with_si) print_pairs(pairs);
   };
   const whet::RecoverReport r = whet::recover_sharp_edges(complex, o);
   std::printf("done; final flipped %zu\n", count());
@@ -147,6 +175,12 @@ int run(int argc, char** argv) {
                       static_cast<std::size_t>(t[j]) < r.sharp_point.size() ? int(r.sharp_point[t[j]]) : -1);
       }
     }
+  }
+  if (with_si) {  // the result's self-intersecting pairs (all of them, or those at --at)
+    std::vector<std::pair<whet::FaceId, whet::FaceId>> pairs;
+    whet::count_self_intersections(whet::weld_exact(s), 0, &pairs);
+    std::printf("self-intersecting pairs %zu\n", pairs.size());
+    print_pairs(pairs);
   }
   return 0;
 }
