@@ -2,6 +2,7 @@
 #include "recover/recover_warnings.h"
 #include "recover/isolated_face_hold.h"
 #include "recover/scale_groups.h"
+#include "recover/needle_edges.h"
 
 #include <algorithm>
 #include <chrono>
@@ -100,6 +101,9 @@ void check_options(const RecoverOptions& o) {
   if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
     throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.rim_far_planes_move_rel));
+  if (!(o.collapse_needle_rel >= 0.0) || !std::isfinite(o.collapse_needle_rel))
+    throw InvalidInput("RecoverOptions.collapse_needle_rel must be finite and >= 0 (0 = off), got " +
+                       std::to_string(o.collapse_needle_rel));
   if (!(o.collapse_pseudo_sharp_rel >= 0.0) || !std::isfinite(o.collapse_pseudo_sharp_rel))
     throw InvalidInput("RecoverOptions.collapse_pseudo_sharp_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.collapse_pseudo_sharp_rel));
@@ -307,6 +311,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      mark_needles();
       report_.needle_collapse = collapse_short_edges(complex_, state_, c);
     }
     compact();
@@ -565,6 +570,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      mark_needles();
       report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
     }
     report_.seconds.collapse += seconds_since(t0);
@@ -572,6 +578,14 @@ class Recoverer {
     compact();
     report_.seconds.compaction += seconds_since(t0);
     checkpoint("final EdgeCollapse");
+  }
+
+  // The short edges of needles between two sharp points join the sharp-region edges
+  // before a final clean-up's EdgeCollapse (RecoverOptions::collapse_needle_rel).
+  void mark_needles() {
+    NeedleEdgeOptions n;
+    n.max_length = options_.collapse_needle_rel * report_.mean_edge;
+    mark_needle_edges(complex_, state_, n);
   }
 
   void post_filter() {

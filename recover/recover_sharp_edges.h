@@ -216,6 +216,16 @@ struct RecoverOptions {
   /// 0.1: measured (docs/recover.md, session 10; at alpha sigma_c = 0.6 mc64
   /// mm_stepped_shaft's e_mean went above the input's).
   double collapse_pseudo_sharp_rel = 0.1;
+
+  // flpb11 (session 11, issue 7: new flipped triangles in the other-samplers sweep):
+  /// The final clean-up's EdgeCollapse (and the one after the sliver clean-up) also takes
+  /// the short edge of a needle between two sharp points, up to this many mean edges: an
+  /// edge recognition did not mark whose triangle on one side has both other edges at
+  /// least 10 times as long (recover/needle_edges.h). 0 = off (the pseudo-sharp length
+  /// limit above only). A needle beside a rebuilt crease has one face's normal and its
+  /// centroid nearer the other face (concave_corner at rounded 48^3: 0.11 / 1.90 / 1.86
+  /// ||e||, counted as flipped).
+  double collapse_needle_rel = 0.2;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -35,11 +35,13 @@ TEST_CASE("recover: no new flipped needle on two_grooves at surface nets 64^3 (E
   // and the needle does not arise; the case is kept for the mechanism without it.
   // The same for EdgeCollapse keeping corners in the rounds and taking short edges
   // between two sharp points in the final clean-up (session 10): with either the needle
-  // does not arise or goes earlier.
+  // does not arise or goes earlier; and for the needle edges of the final clean-up
+  // (session 11, collapse_needle_rel), which take it in the final EdgeCollapse already.
   RecoverOptions o;
   o.thin_wall_lock = 0.0;
   o.collapse_keeps_corners = false;
   o.collapse_pseudo_sharp_rel = 0.0;
+  o.collapse_needle_rel = 0.0;
   const RecoverReport rep = recover_sharp_edges(c, o);
   CHECK(rep.topology_unchanged);
   // Before the extra EdgeCollapse: one needle (edges 1.62 / 0.13 / 1.62 ||e||) between

@@ -69,6 +69,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "rim_far_planes_move_rel", r.rim_far_planes_move_rel);
   take(o, "collapse_keeps_corners", r.collapse_keeps_corners);
   take(o, "collapse_pseudo_sharp_rel", r.collapse_pseudo_sharp_rel);
+  take(o, "collapse_needle_rel", r.collapse_needle_rel);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

@@ -84,7 +84,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing},
       {"collapse_keeps_corners", o.collapse_keeps_corners},
-      {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel}};
+      {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel},
+      {"collapse_needle_rel", o.collapse_needle_rel}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -280,6 +281,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "The final clean-up's EdgeCollapse also takes edges between two sharp points that "
                   "recognition did not mark, up to this many mean edges (default 0.1; 0 = sharp-region "
                   "edges only, the paper)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--collapse-needle", o.collapse_needle_rel,
+                  "The final clean-up's EdgeCollapse also takes the short edge of a needle between two "
+                  "sharp points (a triangle on it with both other edges at least 10 times as long), up "
+                  "to this many mean edges (default 0.2; 0 = off)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
