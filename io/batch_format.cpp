@@ -88,7 +88,8 @@ const std::map<std::string, Section>& option_table() {
                     {"rim_far_planes_move_rel", number(0.0)},
                     {"collapse_keeps_corners", boolean()},
                     {"collapse_pseudo_sharp_rel", number(0.0)},
-                    {"collapse_needle_rel", number(0.0)}};
+                    {"collapse_needle_rel", number(0.0)},
+                    {"sharpen_undo_junction_crossings", boolean()}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

@@ -437,7 +437,17 @@ class Recoverer {
   void round(const HermiteCollection& field, int r) {
     RecoverRoundReport rr;
     auto t0 = Clock::now();
+    // (one patch: no pair of two patches, nothing to do)
+    const bool undo_junction = options_.sharpen_undo_junction_crossings && complex_.num_patches() > 1;
+    std::vector<Vec3> before;
+    if (undo_junction) before = complex_.positions();
     rr.sharpen = sharpen(field, options_.sharpen_passes);
+    // Two sheets of different patches meeting at a junction can be moved into each other
+    // in their plane, where no triangle turns (the flip guard cannot see it): such moves
+    // go back, as after the edge-ring sharpening (RecoverOptions::
+    // sharpen_undo_junction_crossings).
+    if (undo_junction)
+      rr.sharpen_crossings_undone = undo_crossing_moves(complex_, before, 4, options_.threads, true);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("VertexSharpen (round " + std::to_string(r + 1) + ")");
 

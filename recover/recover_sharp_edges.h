@@ -226,11 +226,23 @@ struct RecoverOptions {
   /// centroid nearer the other face (concave_corner at rounded 48^3: 0.11 / 1.90 / 1.86
   /// ||e||, counted as flipped).
   double collapse_needle_rel = 0.2;
+  /// After each round's VertexSharpen, the moves that made two triangles of different
+  /// patches intersect go back (half way, up to 4 times, then all the way;
+  /// undo_crossing_moves with between_patches_only): at a junction where one patch's
+  /// sheet continues another's in the same plane, the sharpened junction points slid one
+  /// sheet over the other, which no flip guard sees (mc64r mm_l_bracket: 7 pairs after
+  /// round 1, 1 left by the untangling). Pairs within one patch are left to the
+  /// untangling (undoing those too made two_grooves at 48^3 worse: rd48 4 -> 23 new
+  /// flipped). false: not done.
+  bool sharpen_undo_junction_crossings = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.
 struct RecoverRoundReport {
   VertexSharpenReport sharpen;
+  /// points VertexSharpen's junction crossings sent back (RecoverOptions::
+  /// sharpen_undo_junction_crossings)
+  std::size_t sharpen_crossings_undone = 0;
   MeshSlicingReport slicing;
   EdgeCollapseReport collapse;
 };

@@ -190,7 +190,8 @@ Vec3 repair_safe_position(const PatchComplex& complex, const MeshRecoveringState
 std::size_t undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder& finder,
                                const std::vector<Pair>& allowed, std::vector<Pair>& pairs,
                                std::vector<PointId>& moved, std::span<const Vec3> start,
-                               std::vector<char>& movable, int halvings, std::vector<int>& halved) {
+                               std::vector<char>& movable, int halvings, std::vector<int>& halved,
+                               const std::vector<PatchId>* face_patch = nullptr) {
   std::sort(moved.begin(), moved.end());
   std::vector<PointId> changed = moved;
   std::size_t reverted = 0;
@@ -200,6 +201,9 @@ std::size_t undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder
     changed.clear();
     for (const Pair& q : pairs) {
       if (std::binary_search(allowed.begin(), allowed.end(), q)) continue;
+      if (face_patch && (*face_patch)[static_cast<std::size_t>(q.first)] ==
+                            (*face_patch)[static_cast<std::size_t>(q.second)])
+        continue;  // only pairs of two patches count
       for (const FaceId f : {q.first, q.second})
         for (const PointId p : soup.triangles[static_cast<std::size_t>(f)])
           if (std::binary_search(moved.begin(), moved.end(), p) && movable[static_cast<std::size_t>(p)])
@@ -228,7 +232,8 @@ std::size_t undo_new_crossings(PatchComplex& complex, MeshSoup& soup, PairFinder
 
 }  // namespace
 
-std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int halvings, int threads) {
+std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int halvings, int threads,
+                                bool between_patches_only) {
   const auto n = static_cast<std::size_t>(complex.points_size());
   if (before.size() != n) throw InvalidInput("undo_crossing_moves: one position per point expected");
   std::vector<char> moved_flag(n, 0);
@@ -248,7 +253,15 @@ std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> bef
   // A point of a new pair goes half way back, up to `halvings` times, then all the way:
   // most of a useful move survives when a small part of it made the crossing.
   std::vector<int> halved(n, 0);
-  undo_new_crossings(complex, soup, finder, allowed, pairs, moved, before, moved_flag, halvings, halved);
+  std::vector<PatchId> face_patch;  // soup_by_point_id's face order: patch by patch
+  if (between_patches_only)
+    for (PatchId i = 0; i < complex.num_patches(); ++i) {
+      const PatchMesh& m = complex.patch(i);
+      for (FaceId f = 0; f < m.faces_size(); ++f)
+        if (!m.is_deleted_face(f)) face_patch.push_back(i);
+    }
+  undo_new_crossings(complex, soup, finder, allowed, pairs, moved, before, moved_flag, halvings, halved,
+                     between_patches_only ? &face_patch : nullptr);
   return static_cast<std::size_t>(std::count_if(halved.begin(), halved.end(), [](int h) { return h > 0; }));
 }
 

@@ -66,8 +66,11 @@ struct UntangleReport {
 /// moves are kept. Returns how many points were moved back (part or all of the way).
 /// Throws InvalidInput when before.size() != complex.points_size(). Pre-condition: the
 /// complex has no garbage. `threads`: for the pair search; the result does not depend on it.
+/// With `between_patches_only` (session 11, flpb11), only new pairs of triangles of two
+/// different patches send points back (two sheets meeting at a junction pushed into each
+/// other); a new pair within one patch stays.
 std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> before, int halvings = 4,
-                                int threads = 1);
+                                int threads = 1, bool between_patches_only = false);
 
 /// The reference positions untangling uses, one per PointId: `reference[p]` where it is
 /// finite; for a point without one (made by a split after the references were taken)

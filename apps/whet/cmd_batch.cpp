@@ -70,6 +70,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "collapse_keeps_corners", r.collapse_keeps_corners);
   take(o, "collapse_pseudo_sharp_rel", r.collapse_pseudo_sharp_rel);
   take(o, "collapse_needle_rel", r.collapse_needle_rel);
+  take(o, "sharpen_undo_junction_crossings", r.sharpen_undo_junction_crossings);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

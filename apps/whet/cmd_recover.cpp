@@ -85,7 +85,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"tau_min_agreeing", o.recognition.tau_min_agreeing},
       {"collapse_keeps_corners", o.collapse_keeps_corners},
       {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel},
-      {"collapse_needle_rel", o.collapse_needle_rel}};
+      {"collapse_needle_rel", o.collapse_needle_rel},
+      {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -135,7 +136,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   for (const auto& rr : r.rounds)
     rounds.push_back({{"sharpen", {{"moves", rr.sharpen.moves}, {"clamped", rr.sharpen.clamped},
                                    {"blocked", rr.sharpen.blocked},
-                                   {"last_max_step", rr.sharpen.last_max_step}}},
+                                   {"last_max_step", rr.sharpen.last_max_step},
+                                   {"junction_crossings_undone", rr.sharpen_crossings_undone}}},
                       {"slicing", {{"caps", rr.slicing.caps}, {"sliced", rr.slicing.sliced}}},
                       {"collapse", collapse_json(rr.collapse)}});
   j["rounds"] = rounds;
@@ -287,6 +289,9 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "sharp points (a triangle on it with both other edges at least 10 times as long), up "
                   "to this many mean edges (default 0.2; 0 = off)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--sharpen-undo-junction-crossings", o.sharpen_undo_junction_crossings,
+                  "After each round's VertexSharpen, moves that made triangles of two different patches "
+                  "intersect go back (default true; false = not done)");
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
