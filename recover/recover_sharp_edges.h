@@ -227,11 +227,32 @@ struct RecoverOptions {
   /// (any end that fits the planes). 0.1 measured (docs/recover.md, session 11: 0.05 took
   /// unseen sn64 pyramid's hausdorff above the input's; 0.1 and 0.2 clean).
   double collapse_corner_share = 0.1;
+  // flpb11 (session 11, issue 7: new flipped triangles in the other-samplers sweep):
+  /// The final clean-up's EdgeCollapse (and the one after the sliver clean-up) also takes
+  /// the short edge of a needle between two sharp points, up to this many mean edges: an
+  /// edge recognition did not mark whose triangle on one side has both other edges at
+  /// least 10 times as long (recover/needle_edges.h). 0 = off (the pseudo-sharp length
+  /// limit above only). A needle beside a rebuilt crease has one face's normal and its
+  /// centroid nearer the other face (concave_corner at rounded 48^3: 0.11 / 1.90 / 1.86
+  /// ||e||, counted as flipped).
+  double collapse_needle_rel = 0.2;
+  /// After each round's VertexSharpen, the moves that made two triangles of different
+  /// patches intersect go back (half way, up to 4 times, then all the way;
+  /// undo_crossing_moves with between_patches_only): at a junction where one patch's
+  /// sheet continues another's in the same plane, the sharpened junction points slid one
+  /// sheet over the other, which no flip guard sees (mc64r mm_l_bracket: 7 pairs after
+  /// round 1, 1 left by the untangling). Pairs within one patch are left to the
+  /// untangling (undoing those too made two_grooves at 48^3 worse: rd48 4 -> 23 new
+  /// flipped). false: not done.
+  bool sharpen_undo_junction_crossings = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.
 struct RecoverRoundReport {
   VertexSharpenReport sharpen;
+  /// points VertexSharpen's junction crossings sent back (RecoverOptions::
+  /// sharpen_undo_junction_crossings)
+  std::size_t sharpen_crossings_undone = 0;
   MeshSlicingReport slicing;
   EdgeCollapseReport collapse;
 };
