@@ -196,6 +196,14 @@ std::vector<int> region_passes(const PatchComplex& complex, std::span<const char
                                std::size_t& held) {
   std::vector<int> out(move.size(), options.passes);
   held = 0;
+  if (!options.hold_mask.empty()) {
+    for (std::size_t p = 0; p < out.size(); ++p)
+      if (move[p] && options.hold_mask[p]) {
+        out[p] = 0;
+        ++held;
+      }
+    if (!(options.hold_turn_full_deg > 0.0)) return out;
+  }
   if (!(options.hold_turn_full_deg > 0.0)) return out;
   const SharpRegionProfile prof = sharp_region_profile(complex, move, params.sigma_c);
   std::vector<int> keep(prof.regions.size(), options.passes);
@@ -208,7 +216,7 @@ std::vector<int> region_passes(const PatchComplex& complex, std::span<const char
     keep[r] = static_cast<int>(std::lround(options.passes * (1.0 - h)));
   }
   for (std::size_t p = 0; p < out.size(); ++p) {
-    if (!move[p] || prof.region_of[p] < 0) continue;
+    if (!move[p] || prof.region_of[p] < 0 || out[p] == 0) continue;
     out[p] = keep[static_cast<std::size_t>(prof.region_of[p])];
     if (out[p] < options.passes) ++held;
   }
@@ -247,6 +255,9 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
     throw InvalidInput("recover_geometry: passes must be >= 0, got " +
                        std::to_string(options.passes));
   check_side_lock(options, "recover_geometry");
+  if (!options.hold_mask.empty() && options.hold_mask.size() != sharp_point.size())
+    throw InvalidInput("recover_geometry: hold_mask has " + std::to_string(options.hold_mask.size()) +
+                       " entries for " + std::to_string(complex.points_size()) + " points");
   const std::vector<Vec3> saved = complex.positions();
   const std::vector<char> move = movable_sharp_points(complex, sharp_point);
   GeometryRecoveringReport rep;

@@ -72,6 +72,12 @@ struct GeometryRecoveringOptions {
   /// (marching cubes, surface nets). hold_turn_full_deg = 0: off (the default).
   double hold_turn_full_deg = 0.0;
   double hold_turn_free_deg = 85.0;
+
+  // frf11 (the region hold decided by its outcome, recover/geometry_hold_outcome.h).
+  /// Per PointId, nonzero = held out of every pass (its faces' units are the input's), on
+  /// top of the region hold above; empty = none. recover_sharp_edges sets it to the regions
+  /// whose hold passed the outcome check. Must be empty or points_size() long.
+  std::span<const char> hold_mask = {};
 };
 
 /// What geometry recovering did.

@@ -1,6 +1,7 @@
 #include "recover/recover_sharp_edges.h"
 #include "recover/recover_warnings.h"
 #include "recover/isolated_face_hold.h"
+#include "recover/geometry_hold_outcome.h"
 #include "recover/scale_groups.h"
 
 #include <algorithm>
@@ -82,6 +83,12 @@ void check_options(const RecoverOptions& o) {
   if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
     throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
   check_side_lock(geometry_options(o), "RecoverOptions");
+  if (!(o.geometry_hold_check_deg >= 0.0 && o.geometry_hold_check_deg <= 180.0))
+    throw InvalidInput("RecoverOptions.geometry_hold_check_deg must be in [0, 180] (0 = off)");
+  if (!(o.geometry_hold_check_ratio >= 0.0 && std::isfinite(o.geometry_hold_check_ratio)))
+    throw InvalidInput("RecoverOptions.geometry_hold_check_ratio must be finite and >= 0");
+  if (o.geometry_hold_check_rounds < 1)
+    throw InvalidInput("RecoverOptions.geometry_hold_check_rounds must be >= 1");
   if (!(o.edge_ring_curved_full >= 0.0 && o.edge_ring_curved_free > o.edge_ring_curved_full) ||
       !std::isfinite(o.edge_ring_curved_free))
     throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
@@ -401,9 +408,37 @@ class Recoverer {
     if (report_.noisy) g.thin_wall_lock = 0.0;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
+    // frf11: the region hold decided by its outcome (recover/geometry_hold_outcome.h), when
+    // the hold is not forced; not on noisy input (its regions' turns are the noise's)
+    if (options_.geometry_hold_check_deg > 0.0 && !(g.hold_turn_full_deg > 0.0) && !report_.noisy) {
+      const std::vector<char> mask = hold_check_mask(complex_, state_, field, hold_check_options(), &report_.hold_check);
+      if (report_.hold_check.held_points > 0) {
+        g.hold_mask = mask;
+        field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
+      }
+    }
     report_.seconds.geometry = seconds_since(t0);
     progress("geometry recovering");
     return field;
+  }
+
+  // The hold check's settings: its limits and the pipeline's own mesh-recovering options.
+  HoldOutcomeOptions hold_check_options() const {
+    HoldOutcomeOptions h;
+    h.candidate_turn_deg = options_.geometry_hold_check_deg;
+    h.min_ratio = options_.geometry_hold_check_ratio;
+    h.rounds = options_.geometry_hold_check_rounds;
+    h.params = report_.params;
+    h.sharpen_passes = options_.sharpen_passes;
+    h.relaxation_passes = options_.relaxation_passes;
+    h.relaxation_lambda = options_.relaxation_lambda;
+    h.alpha = options_.alpha;
+    h.cap_min_angle_deg = options_.cap_min_angle_deg;
+    h.bisection_steps = options_.bisection_steps;
+    h.min_area = min_area_;
+    h.min_normal_cos = options_.min_normal_cos;
+    h.cos_theta = options_.recognition.cos_theta;
+    return h;
   }
 
   void relax() {

@@ -15,6 +15,7 @@
 #include "recover/edge_collapse.h"
 #include "recover/edge_collapse_keel.h"
 #include "recover/edge_ring_sharpen.h"
+#include "recover/geometry_hold_outcome.h"
 #include "recover/geometry_recovering.h"
 #include "recover/laplacian_relaxation.h"
 #include "recover/mesh_slicing.h"
@@ -216,6 +217,24 @@ struct RecoverOptions {
   /// 0.1: measured (docs/recover.md, session 10; at alpha sigma_c = 0.6 mc64
   /// mm_stepped_shaft's e_mean went above the input's).
   double collapse_pseudo_sharp_rel = 0.1;
+
+  // ---- task frf11 (session 11): the region hold decided by its outcome ----
+  /// When the hold is not forced (geometry_hold_turn_full_deg = 0): the sharp regions whose
+  /// median turn is at most this (degrees) are candidates for geometry recovering's region
+  /// hold, and the hold is kept where it forms the crease (recover/geometry_hold_outcome.h):
+  /// the mesh-recovering rounds run on a copy of the candidates, against their input faces
+  /// and against the filtered units; a region is held when the former form at least
+  /// geometry_hold_check_ratio of the latter's sharp length, in the region and over all
+  /// candidates. Crease-sampled obtuse creases pass (freeform mc64 / sn64), rounded
+  /// freeform's and the rounded cylinder's blends do not; but rounded sampling's 90-degree
+  /// blends whose median turn within sigma_c is at most 70 degrees pass too (their input
+  /// faces form edges turning by more than theta), and lose: rounded64 concave_corner f1
+  /// 0.984 -> 0.639. So 0 = off is the default (the paper's passes everywhere); 70 is the
+  /// measured candidate limit. Not on noisy input. docs/recover.md "The region hold decided
+  /// by its outcome (session 11, frf11)".
+  double geometry_hold_check_deg = 0.0;
+  double geometry_hold_check_ratio = 0.5;
+  int geometry_hold_check_rounds = 2;  ///< rounds of the check's mesh recovering
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -258,6 +277,7 @@ struct RecoverReport {
   /// its own patch, recover/isolated_face_hold.h); counted after the boundary hold.
   std::size_t held_isolated_corners = 0;
   GeometryRecoveringReport geometry;
+  HoldCheckReport hold_check;  ///< the region hold's outcome check (frf11)
   LaplacianRelaxationReport relaxation;
   std::vector<RecoverRoundReport> rounds;
   VertexSharpenReport final_sharpen;

@@ -59,6 +59,8 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "geometry_slide_keel_free_deg", r.geometry_slide_keel_free_deg);
   take(o, "geometry_hold_turn_full_deg", r.geometry_hold_turn_full_deg);
   take(o, "geometry_hold_turn_free_deg", r.geometry_hold_turn_free_deg);
+  take(o, "geometry_hold_check_deg", r.geometry_hold_check_deg);
+  take(o, "geometry_hold_check_ratio", r.geometry_hold_check_ratio);
   take(o, "keel_collapse_rel", r.keel_collapse_rel);
   take(o, "keel_collapse_bent_rel", r.keel_collapse_bent_rel);
   take(o, "edge_ring_passes", r.edge_ring_passes);

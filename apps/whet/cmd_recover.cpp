@@ -24,6 +24,8 @@ struct RecoverArgs {
   std::optional<double> weld;
   whet::RecoverOptions options;
   std::string post_filter = "auto";
+  std::string geometry_hold = "off";  ///< off, check (outcome-checked, frf11) or DEG (forced)
+  double geometry_hold_check_deg = 70.0;  ///< --geometry-hold-check
   bool quiet = false;
 };
 
@@ -71,6 +73,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"geometry_slide_keel_free_deg", o.geometry_slide_keel_free_deg},
       {"geometry_hold_turn_full_deg", o.geometry_hold_turn_full_deg},
       {"geometry_hold_turn_free_deg", o.geometry_hold_turn_free_deg},
+      {"geometry_hold_check_deg", o.geometry_hold_check_deg},
+      {"geometry_hold_check_ratio", o.geometry_hold_check_ratio},
       {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
       {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
@@ -128,6 +132,11 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                               {"held_points", r.geometry.held_points},
                               {"max_displacement", r.geometry.max_displacement},
                               {"mean_displacement", r.geometry.mean_displacement}};
+  j["hold_check"] = {{"candidate_regions", r.hold_check.candidate_regions},
+                     {"held_regions", r.hold_check.held_regions},
+                     {"rejected_regions", r.hold_check.rejected_regions},
+                     {"held_points", r.hold_check.held_points},
+                     {"pooled_ratio", r.hold_check.pooled_ratio}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
   nlohmann::json rounds = nlohmann::json::array();
@@ -286,11 +295,30 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "normal pull it along its own tangent plane only, where its input normal is within "
                   "5-10 degrees of a keel triangle's (default 0 = off, the paper's step)")
       ->check(CLI::Range(0.0, 179.0));
-  sub->add_option("--geometry-hold", o.geometry_hold_turn_full_deg,
-                  "Geometry recovering: a sharp region whose turn is at most this (degrees) keeps its "
-                  "input faces as units, fewer passes up to 85 degrees; for inputs sampled as creases "
-                  "(default 0 = off)")
-      ->check(CLI::Range(0.0, 84.0));
+  sub->add_option("--geometry-hold", args->geometry_hold,
+                  "Geometry recovering's region hold: off (default), check (a sharp region turning by at "
+                  "most --geometry-hold-check degrees keeps its input faces as units where an outcome check "
+                  "shows they form its crease), or DEG (forced: every region turning by at most DEG is "
+                  "held, fewer passes up to 85 degrees; for inputs sampled as creases; 0 = off)")
+      ->check([](const std::string& v) -> std::string {
+        if (v == "check" || v == "off") return "";
+        try {
+          std::size_t used = 0;
+          const double d = std::stod(v, &used);
+          if (used == v.size() && d >= 0.0 && d <= 84.0) return "";
+        } catch (const std::exception&) {
+        }
+        return "must be off, check or a number in [0, 84], got " + v;
+      });
+  sub->add_option("--geometry-hold-check", args->geometry_hold_check_deg,
+                  "With --geometry-hold check: the largest median turn (degrees) of a candidate region "
+                  "(default 70)")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--geometry-hold-ratio", o.geometry_hold_check_ratio,
+                  "With --geometry-hold check: a candidate is held when its input faces form at least this "
+                  "share of the sharp length the filtered units form, in the region and over all "
+                  "candidates (default 0.5)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")
@@ -311,6 +339,12 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();
     auto& opt = args->options;
+    if (args->geometry_hold == "check") {
+      opt.geometry_hold_check_deg = args->geometry_hold_check_deg;  // outcome-checked (frf11)
+      opt.geometry_hold_turn_full_deg = 0.0;
+    } else if (args->geometry_hold != "off") {
+      opt.geometry_hold_turn_full_deg = std::stod(args->geometry_hold);  // forced; 0 = off
+    }
     opt.post_filter = args->post_filter == "on"    ? whet::PostFilter::Always
                       : args->post_filter == "off" ? whet::PostFilter::Never
                                                    : whet::PostFilter::Automatic;

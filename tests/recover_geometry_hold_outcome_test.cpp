@@ -1,0 +1,139 @@
+// The region hold decided by its outcome (recover/geometry_hold_outcome.h,
+// RecoverOptions::geometry_hold_check_deg, off by default; docs/recover.md "The region hold
+// decided by its outcome"): a candidate region keeps its input faces as units only where
+// the mesh-recovering rounds form its crease from them. Crease-sampled freeform (marching
+// cubes at 64^3) passes and gets the forced hold's result; rounded freeform does not and
+// keeps the default's result bit for bit.
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+#include "io/batch_format.h"
+#include "io/mesh_io.h"
+#include "kernel/errors.h"
+#include "kernel/grid.h"
+#include "kernel/implicit.h"
+#include "kernel/multi_material.h"
+#include "kernel/quality_metrics.h"
+#include "kernel/shape_generators.h"
+#include "recover/recover_sharp_edges.h"
+#include "cut_sphere.h"
+#include "scene_sampling.h"
+
+namespace {
+using namespace whet;
+
+/// freeform as the harness samples it at 64^3 (marching cubes, or rounded sampling).
+PatchComplex freeform64(bool rounded) {
+  const auto models = bundled_models();
+  const ImplicitScene& scene = test::model_named(models, "freeform").scene;
+  const Bounds b = scene_bounds(scene);
+  MultiMaterialOptions mm;
+  mm.rounded = rounded;
+  mm.label_function = [&](const Vec3& p) { return scene.label_at(p); };
+  return PatchComplex::from_soup(
+      extract_multi_material(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, 64, 2)), mm));
+}
+
+}  // namespace
+
+TEST_CASE("recover: the outcome check holds crease-sampled freeform and rejects rounded freeform") {
+  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/freeform.obj");
+  QualityOptions q;
+  q.samples = 20000;
+  RecoverOptions check;
+  check.geometry_hold_check_deg = 70.0;
+  RecoverOptions forced;
+  forced.geometry_hold_turn_full_deg = 70.0;
+
+  // marching cubes: every candidate region passes; the result is the forced hold's
+  const PatchComplex mc = freeform64(false);
+  const MeshSoup mc_soup = mc.to_soup();
+  PatchComplex a = mc, f = mc, d = mc;
+  const RecoverReport ra = recover_sharp_edges(a, check);
+  recover_sharp_edges(f, forced);
+  const RecoverReport rd = recover_sharp_edges(d, RecoverOptions{});
+  CHECK(rd.hold_check.candidate_regions == 0);  // off by default
+  CHECK(ra.hold_check.candidate_regions >= 2);  // the two creases
+  CHECK(ra.hold_check.held_regions >= 2);
+  CHECK(ra.hold_check.pooled_ratio > 0.9);      // measured 1.18
+  CHECK(ra.geometry.held_points == ra.hold_check.held_points);
+  CHECK(a.positions() == f.positions());
+  const QualityReport in = compare_quality(mc_soup, truth, q);
+  const QualityReport c = compare_quality(a.to_soup(), truth, q, &mc_soup);
+  CAPTURE(c.e_mean);
+  CAPTURE(in.e_mean);
+  // measured (harness input): f1 0.955 -> 0.986, e_mean 1.74x -> 1.06x, hausdorff 1.57x -> 0.50x
+  CHECK(c.f1 >= 0.98);
+  CHECK(c.e_mean < 1.2 * in.e_mean);
+  CHECK(c.hausdorff < 0.75 * in.hausdorff);
+  CHECK(c.input->new_flipped == 0);
+  CHECK(c.input->topology_kept);
+
+  // rounded sampling: the input faces leave the blends round, so nothing is held and the
+  // result is the default's (the forced hold takes f1 0.495 -> 0.094 here)
+  const PatchComplex rd64 = freeform64(true);
+  PatchComplex b = rd64, e = rd64;
+  const RecoverReport rb = recover_sharp_edges(b, check);
+  recover_sharp_edges(e, RecoverOptions{});
+  CHECK(rb.hold_check.candidate_regions > 0);
+  CHECK(rb.hold_check.held_regions == 0);
+  CHECK(rb.hold_check.rejected_regions == rb.hold_check.candidate_regions);
+  CHECK(rb.hold_check.pooled_ratio < 0.3);  // measured 0.10
+  CHECK(rb.geometry.held_points == 0);
+  CHECK(b.positions() == e.positions());
+}
+
+TEST_CASE("recover: the outcome check's options are checked") {
+  double z0 = 0.0;
+  PatchComplex c = test::cut_sphere(z0);
+  RecoverOptions o;
+  o.geometry_hold_check_deg = -1.0;
+  CHECK_THROWS_AS(recover_sharp_edges(c, o), InvalidInput);
+  o.geometry_hold_check_deg = 70.0;
+  o.geometry_hold_check_ratio = -0.5;
+  CHECK_THROWS_AS(recover_sharp_edges(c, o), InvalidInput);
+  o.geometry_hold_check_ratio = 0.5;
+  o.geometry_hold_check_rounds = 0;
+  CHECK_THROWS_AS(recover_sharp_edges(c, o), InvalidInput);
+}
+
+TEST_CASE("whet recover --geometry-hold check: the option, its report and its batch keys") {
+  double z0 = 0.0;
+  const PatchComplex sphere = test::cut_sphere(z0);
+  const test::Scratch scratch("whet_geometry_hold_check");
+  const auto in = scratch.dir / "cut_sphere.obj", out = scratch.dir / "out.obj", report = scratch.dir / "r.json",
+             log = scratch.dir / "log";
+  write_mesh(in, sphere.to_soup());
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --geometry-hold check --report " +
+                             report.string(),
+                         log) == 0);
+  const auto j = nlohmann::json::parse(test::slurp(report));
+  CHECK(j.at("parameters").at("geometry_hold_check_deg").get<double>() == 70.0);
+  CHECK(j.at("parameters").at("geometry_hold_check_ratio").get<double>() == 0.5);
+  CHECK(j.at("hold_check").at("candidate_regions").get<std::size_t>() >= 1);  // its 57-degree crease
+  CHECK(j.at("hold_check").at("held_regions").get<std::size_t>() + j.at("hold_check").at("rejected_regions").get<std::size_t>() ==
+        j.at("hold_check").at("candidate_regions").get<std::size_t>());
+  // off (the default) and forced values still work; a bad word is refused before writing
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --geometry-hold off --report " +
+                             report.string(),
+                         log) == 0);
+  CHECK(nlohmann::json::parse(test::slurp(report)).at("hold_check").at("candidate_regions").get<std::size_t>() == 0);
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --geometry-hold 70 --report " +
+                             report.string(),
+                         log) == 0);
+  const auto jf = nlohmann::json::parse(test::slurp(report));
+  CHECK(jf.at("hold_check").at("candidate_regions").get<std::size_t>() == 0);  // forced: no check
+  CHECK(jf.at("geometry_recovering").at("held_points").get<std::size_t>() > 0);
+  const auto bad = scratch.dir / "bad.obj";
+  CHECK(test::run_whet("recover " + in.string() + " -q -o " + bad.string() + " --geometry-hold sometimes", log) != 0);
+  CHECK(!std::filesystem::exists(bad));
+  const nlohmann::json good = {{"recover", {{"geometry_hold_check_deg", 70.0}, {"geometry_hold_check_ratio", 0.5}}}};
+  CHECK(check_batch_options(good, "/defaults").empty());
+  const nlohmann::json bad_key = {{"recover", {{"geometry_hold_check_ratio", -1.0}}}};
+  CHECK(!check_batch_options(bad_key, "/defaults").empty());
+}
