@@ -189,7 +189,8 @@ std::vector<double> slide_weights(const PatchComplex& complex, std::span<const c
 }
 
 /// The passes each filtered point takes part in under the region hold
-/// (GeometryRecoveringOptions::hold_turn_full_deg): `passes` everywhere when it is off.
+/// (GeometryRecoveringOptions::hold_turn_full_deg; none for the points of hold_mask):
+/// `passes` everywhere when both are off.
 /// Counts the points held out of some passes in `held`.
 std::vector<int> region_passes(const PatchComplex& complex, std::span<const char> move,
                                const BilateralParams& params, const GeometryRecoveringOptions& options,
@@ -202,7 +203,6 @@ std::vector<int> region_passes(const PatchComplex& complex, std::span<const char
         out[p] = 0;
         ++held;
       }
-    if (!(options.hold_turn_full_deg > 0.0)) return out;
   }
   if (!(options.hold_turn_full_deg > 0.0)) return out;
   const SharpRegionProfile prof = sharp_region_profile(complex, move, params.sigma_c);
