@@ -36,21 +36,21 @@ using Pair = std::pair<FaceId, FaceId>;
 
 // The intersecting pairs with at least one "moved" triangle (one with a point away from
 // its reference: only those can be untangled), found incrementally. The tree is built
-// once over the boxes at the start; the triangles around points moved since (dirty) are
-// left out of it and tested directly against every query, with their current boxes.
+// over the boxes at the start; the triangles around points moved since (dirty) are left
+// out of it and tested directly against every query, with their current boxes, until
+// there are more than kMaxDirty of them and the tree is built anew.
 class PairFinder {
  public:
-  PairFinder(const MeshSoup& soup, std::vector<char> moved_point, int threads)
-      : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads) {
+  // With `face_patch` (one patch per soup face), only pairs of two patches are looked for:
+  // most overlapping boxes are neighbours in one patch, and their exact tests are most of
+  // the cost.
+  PairFinder(const MeshSoup& soup, std::vector<char> moved_point, int threads,
+             const std::vector<PatchId>* face_patch = nullptr)
+      : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads), face_patch_(face_patch) {
     const std::size_t n = soup_.triangles.size();
-    std::vector<Aabb> boxes(n);
     degenerate_.assign(n, 0);
-    for (std::size_t f = 0; f < n; ++f) {
-      degenerate_[f] = is_degenerate(static_cast<FaceId>(f));
-      if (!degenerate_[f]) boxes[f] = box(static_cast<FaceId>(f));
-    }
-    tree_ = AabbTree(std::move(boxes));
-    dirty_.assign(n, 0);
+    for (std::size_t f = 0; f < n; ++f) degenerate_[f] = is_degenerate(static_cast<FaceId>(f));
+    rebuild_tree();
     faces_of_point_.assign(soup_.positions.size(), {});
     for (std::size_t f = 0; f < n; ++f)
       for (const PointId p : soup_.triangles[f])
@@ -77,6 +77,9 @@ class PairFinder {
       dirty_[static_cast<std::size_t>(f)] = 1;
       degenerate_[static_cast<std::size_t>(f)] = is_degenerate(f);
     }
+    // Every query also scans the dirty list; past a few hundred stale boxes (a step that
+    // moved every sharp point) that scan is quadratic, and a fresh tree is cheaper.
+    if (dirty_list_.size() > kMaxDirty) rebuild_tree();
     auto is_touched = [&](FaceId f) { return std::binary_search(touched.begin(), touched.end(), f); };
     std::vector<Pair> out;
     for (const Pair& q : pairs)
@@ -89,6 +92,19 @@ class PairFinder {
   }
 
  private:
+  static constexpr std::size_t kMaxDirty = 256;
+
+  // The tree over every face's current box (degenerate faces: none); no box is stale.
+  void rebuild_tree() {
+    const std::size_t n = soup_.triangles.size();
+    std::vector<Aabb> boxes(n);
+    for (std::size_t f = 0; f < n; ++f)
+      if (!degenerate_[f]) boxes[f] = box(static_cast<FaceId>(f));
+    tree_ = AabbTree(std::move(boxes));
+    dirty_.assign(n, 0);
+    dirty_list_.clear();
+  }
+
   const Vec3& pos(PointId p) const { return soup_.positions[static_cast<std::size_t>(p)]; }
   bool is_degenerate(FaceId f) const {
     const Tri& t = soup_.triangles[static_cast<std::size_t>(f)];
@@ -124,6 +140,9 @@ class PairFinder {
         const Aabb qa = box(a);
         auto consider = [&](FaceId b) {
           if (b == a || degenerate_[static_cast<std::size_t>(b)]) return;
+          if (face_patch_ && (*face_patch_)[static_cast<std::size_t>(a)] ==
+                                 (*face_patch_)[static_cast<std::size_t>(b)])
+            return;
           if (intersect(a, b)) hits[k].push_back({std::min(a, b), std::max(a, b)});
         };
         tree_.for_each_overlap(qa, [&](std::int32_t b) {
@@ -143,6 +162,7 @@ class PairFinder {
   const MeshSoup& soup_;
   std::vector<char> moved_point_;
   int threads_;
+  const std::vector<PatchId>* face_patch_;
   AabbTree tree_;
   std::vector<char> degenerate_, dirty_;
   std::vector<FaceId> dirty_list_;
@@ -247,12 +267,6 @@ std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> bef
   // The pairs that crossed before the moves are allowed; the finder starts there.
   MeshSoup soup = soup_by_point_id(complex);
   for (const PointId p : moved) soup.positions[static_cast<std::size_t>(p)] = before[static_cast<std::size_t>(p)];
-  PairFinder finder(soup, moved_flag, threads);
-  const std::vector<Pair> allowed = finder.all_pairs();
-  std::vector<Pair> pairs = allowed;
-  // A point of a new pair goes half way back, up to `halvings` times, then all the way:
-  // most of a useful move survives when a small part of it made the crossing.
-  std::vector<int> halved(n, 0);
   std::vector<PatchId> face_patch;  // soup_by_point_id's face order: patch by patch
   if (between_patches_only)
     for (PatchId i = 0; i < complex.num_patches(); ++i) {
@@ -260,6 +274,12 @@ std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> bef
       for (FaceId f = 0; f < m.faces_size(); ++f)
         if (!m.is_deleted_face(f)) face_patch.push_back(i);
     }
+  PairFinder finder(soup, moved_flag, threads, between_patches_only ? &face_patch : nullptr);
+  const std::vector<Pair> allowed = finder.all_pairs();
+  std::vector<Pair> pairs = allowed;
+  // A point of a new pair goes half way back, up to `halvings` times, then all the way:
+  // most of a useful move survives when a small part of it made the crossing.
+  std::vector<int> halved(n, 0);
   undo_new_crossings(complex, soup, finder, allowed, pairs, moved, before, moved_flag, halvings, halved,
                      between_patches_only ? &face_patch : nullptr);
   return static_cast<std::size_t>(std::count_if(halved.begin(), halved.end(), [](int h) { return h > 0; }));

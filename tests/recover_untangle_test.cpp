@@ -237,3 +237,40 @@ TEST_CASE("recover: undo_crossing_moves keeps a move whose crossings were there 
   CHECK(intersecting_pairs(c) == crossing);
   CHECK_THROWS_AS(undo_crossing_moves(c, std::vector<Vec3>(3, Vec3::Zero())), InvalidInput);
 }
+
+TEST_CASE("recover: undo_crossing_moves finds the crossings when most of the mesh moved") {
+  // Every point of the lower sheet moves (as VertexSharpen moves every sharp point), so the
+  // incremental finder has more stale boxes than it scans per query and builds its tree
+  // anew (PairFinder's kMaxDirty): the crossings must still be found and only they undone.
+  MeshSoup s;
+  add_flat_grid(s, 24, 0.0);  // 1152 triangles
+  add_flat_grid(s, 24, 1.0);
+  PatchComplex c = PatchComplex::from_soup(s);
+  const std::vector<Vec3> before = c.positions();
+  std::vector<PointId> through;
+  for (PointId p = 0; p < c.points_size(); ++p) {
+    const Vec3 x = c.position(p);
+    if (x.z() != 0.0) continue;
+    const bool inner = x.x() > 0 && x.x() < 24 && x.y() > 0 && x.y() < 24;
+    if (inner && static_cast<int>(x.x()) % 6 == 3 && static_cast<int>(x.y()) % 6 == 3) {
+      c.set_position(p, Vec3(x.x(), x.y(), 1.5));  // through the upper sheet
+      through.push_back(p);
+    } else {
+      c.set_position(p, x + Vec3(0.0, 0.0, 0.01 * (1 + (p % 7))));  // a small lift, no crossing
+    }
+  }
+  REQUIRE(through.size() == 16);
+  REQUIRE(intersecting_pairs(c) > 0);
+  const std::vector<Vec3> moved = c.positions();
+  // Each through point and its 6 neighbours (points of its crossing triangles) go back:
+  // 16 * 7; the other 513 lower points keep their lift.
+  CHECK(undo_crossing_moves(c, before, 0) == 16 * 7);
+  CHECK(intersecting_pairs(c) == 0);
+  for (const PointId p : through) CHECK(c.position(p) == before[static_cast<std::size_t>(p)]);
+  std::size_t kept = 0;
+  for (PointId p = 0; p < c.points_size(); ++p) {
+    const auto k = static_cast<std::size_t>(p);
+    kept += c.position(p) == moved[k] && moved[k] != before[k];
+  }
+  CHECK(kept == 625 - 16 * 7);
+}
