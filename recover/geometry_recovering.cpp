@@ -42,7 +42,13 @@ void check_side_lock(const GeometryRecoveringOptions& o, const std::string& owne
   if (!(o.slide_cone_deg >= 0.0 && o.slide_cone_deg < 180.0))
     throw InvalidInput(owner + ": slide_cone_deg must be in [0, 180) (0 = off), got " +
                        std::to_string(o.slide_cone_deg));
-  if (o.slide_cone_deg > 0.0 &&
+  if (o.straddle_slide_cone_deg != 0.0 &&
+      !(o.straddle_slide_cone_deg > 0.0 && o.straddle_slide_max_deg > o.straddle_slide_cone_deg &&
+        o.straddle_slide_max_deg < 180.0 && o.straddle_slide_h_rel > 0.0 && std::isfinite(o.straddle_slide_h_rel) &&
+        o.straddle_slide_mates >= 1 && o.straddle_slide_mate_deg > 0.0 && o.straddle_slide_mate_deg < 90.0))
+    throw InvalidInput(owner + ": the straddle slide needs 0 < straddle_slide_cone_deg < straddle_slide_max_deg < 180, "
+                       "straddle_slide_h_rel > 0, straddle_slide_mates >= 1 and 0 < straddle_slide_mate_deg < 90");
+  if ((o.slide_cone_deg > 0.0 || o.straddle_slide_cone_deg > 0.0) &&
       !(o.slide_keel_full_deg >= 0.0 && o.slide_keel_free_deg > o.slide_keel_full_deg && o.slide_keel_free_deg <= 180.0))
     throw InvalidInput(owner + ": slide_keel_full_deg and slide_keel_free_deg must satisfy 0 <= full < free <= 180, got " +
                        std::to_string(o.slide_keel_full_deg) + " and " + std::to_string(o.slide_keel_free_deg));
@@ -140,12 +146,41 @@ void own_normals(const PatchComplex& complex, std::span<const char> move, std::v
   }
 }
 
+/// GeometryRecoveringOptions::straddle_slide_cone_deg: true when a keel unit among `near`
+/// (indices into `all`) turns from the point's input normal n (unit) by the straddle cone
+/// to straddle_slide_max_deg, has its plane within straddle_slide_h_rel sigma_s of v and
+/// at least straddle_slide_mates units of `near` within straddle_slide_mate_deg of it.
+bool straddles_shallow_crease(std::span<const HermiteUnit> all, std::span<const std::int32_t> near,
+                              const Vec3& v, const Vec3& n, const BilateralParams& params,
+                              const GeometryRecoveringOptions& options) {
+  constexpr double deg = std::numbers::pi / 180.0;
+  const double lo = std::cos(options.straddle_slide_max_deg * deg);   // most turned
+  const double hi = std::cos(options.straddle_slide_cone_deg * deg);  // least turned
+  const double mate = std::cos(options.straddle_slide_mate_deg * deg);
+  const double h_max = options.straddle_slide_h_rel * params.sigma_s;
+  for (const std::int32_t i : near) {
+    const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+    if (!(u.area > 0.0)) continue;
+    const double c = n.dot(u.normal);
+    if (c < lo || c > hi || !(std::abs((u.center - v).dot(u.normal)) < h_max)) continue;
+    int mates = 0;
+    for (const std::int32_t j : near) {
+      const HermiteUnit& w = all[static_cast<std::size_t>(j)];
+      if (w.area > 0.0 && w.normal.dot(u.normal) > mate) ++mates;
+    }
+    if (mates >= options.straddle_slide_mates) return true;
+  }
+  return false;
+}
+
 /// The slide's share per point (GeometryRecoveringOptions::slide_keel_full_deg), from
 /// the input positions (keel triangles: no corner filtered); 0 for points that do not
-/// move, common points, and points with no keel triangle within 2 sigma_c.
+/// move, common points, and points with no keel triangle within 2 sigma_c; with
+/// `straddle_only`, also 0 for points that do not straddle a shallow crease
+/// (straddles_shallow_crease).
 std::vector<double> slide_weights(const PatchComplex& complex, std::span<const char> move,
                                   const BilateralParams& params, const GeometryRecoveringOptions& options,
-                                  std::size_t& sliding) {
+                                  bool straddle_only, std::size_t& sliding) {
   std::vector<double> out(static_cast<std::size_t>(complex.points_size()), 0.0);
   sliding = 0;
   std::vector<HermiteUnit> units;
@@ -176,6 +211,7 @@ std::vector<double> slide_weights(const PatchComplex& complex, std::span<const c
       if (u.area > 0.0) best = std::max(best, n.dot(u.normal));
     }
     if (best < -1.5) continue;
+    if (straddle_only && !straddles_shallow_crease(all, near, complex.position(p), n, params, options)) continue;
     const double alpha = std::acos(std::clamp(best, -1.0, 1.0)) * 180.0 / std::numbers::pi;
     const double w = alpha <= options.slide_keel_full_deg ? 1.0
                      : alpha >= options.slide_keel_free_deg
@@ -268,13 +304,18 @@ HermiteCollection recover_geometry(PatchComplex& complex, std::span<const char> 
     pass.threads = options.threads;
     const std::vector<SideLock> locks = side_locks(complex, move, params, options);
     rep.locked_points = locks.size();
-    const bool slide = options.slide_cone_deg > 0.0;
+    // the slide everywhere (slide_cone_deg), else the straddle slide (spr11) if on
+    const bool straddle_only = !(options.slide_cone_deg > 0.0) && options.straddle_slide_cone_deg > 0.0;
+    const double slide_cone = straddle_only ? options.straddle_slide_cone_deg : options.slide_cone_deg;
     std::vector<Vec3> own;
     std::vector<double> share;
+    bool slide = slide_cone > 0.0;
     if (slide) {
-      pass.slide_cone_cos = std::cos(options.slide_cone_deg * std::numbers::pi / 180.0);
-      share = slide_weights(complex, move, params, options, rep.sliding_points);
-      pass.slide_weight = share;
+      pass.slide_cone_cos = std::cos(slide_cone * std::numbers::pi / 180.0);
+      share = slide_weights(complex, move, params, options, straddle_only, rep.sliding_points);
+      // the straddle slide with no straddling point: exactly the paper's passes
+      if (straddle_only && rep.sliding_points == 0) slide = false;
+      else pass.slide_weight = share;
     }
     // the region hold: before pass i, only the points whose region takes more than i
     // passes move

@@ -78,6 +78,26 @@ struct GeometryRecoveringOptions {
   /// top of the region hold above; empty = none. recover_sharp_edges sets it to the regions
   /// whose hold passed the outcome check. Must be empty or points_size() long.
   std::span<const char> hold_mask = {};
+
+  // spr11 (session 11): the slide only where the support straddles a crease recognition
+  // did not mark (docs/recover.md "The straddle slide (session 11, spr11)").
+  /// Straddle slide: with the other-face slide off (slide_cone_deg = 0), a filtered inner
+  /// point still slides (cone straddle_slide_cone_deg, share from the keel gate
+  /// slide_keel_full_deg / slide_keel_free_deg) when its support (2 sigma_c) holds a keel
+  /// triangle (no corner filtered) whose normal turns from the point's input normal by
+  /// straddle_slide_cone_deg to straddle_slide_max_deg, whose plane passes within
+  /// straddle_slide_h_rel sigma_s of the point, and which has at least
+  /// straddle_slide_mates keel triangles of the support (itself included) within
+  /// straddle_slide_mate_deg of its normal: a flat face beside the point across a crease
+  /// too shallow for recognition (straddle_slide_max_deg: recognition's theta). There the
+  /// paper's step pulls the point off its own face along the other face's normal, pass
+  /// after pass (the runaway at obtuse creases); rounded sampling's blends have no such flat
+  /// keel face at that turn. 0 = off.
+  double straddle_slide_cone_deg = 0.0;
+  double straddle_slide_max_deg = 41.4;
+  double straddle_slide_h_rel = 1.0;
+  int straddle_slide_mates = 5;
+  double straddle_slide_mate_deg = 2.0;
 };
 
 /// What geometry recovering did.
@@ -95,7 +115,9 @@ struct GeometryRecoveringReport {
 /// satisfy 0 <= side_lock_full < side_lock_free (or side_lock_free = 0, no lock), with
 /// a lock 0 < side_lock_cone_deg <= 90, 0 <= thin_wall_lock <= 1, 0 <= slide_cone_deg < 180 and, with a slide,
 /// 0 <= slide_keel_full_deg < slide_keel_free_deg <= 180, and, with a region hold,
-/// 0 < hold_turn_full_deg < hold_turn_free_deg <= 180.
+/// 0 < hold_turn_full_deg < hold_turn_free_deg <= 180, and, with a straddle slide,
+/// 0 < straddle_slide_cone_deg < straddle_slide_max_deg < 180, straddle_slide_h_rel > 0,
+/// straddle_slide_mates >= 1 and 0 < straddle_slide_mate_deg < 90.
 void check_side_lock(const GeometryRecoveringOptions& options, const std::string& owner);
 
 /// One-sided curvature at v (radians per model unit): the area- and distance-weighted

@@ -37,6 +37,7 @@ GeometryRecoveringOptions geometry_options(const RecoverOptions& o) {
   g.slide_cone_deg = o.geometry_slide_cone_deg;
   g.slide_keel_full_deg = o.geometry_slide_keel_full_deg;
   g.slide_keel_free_deg = o.geometry_slide_keel_free_deg;
+  g.straddle_slide_cone_deg = o.geometry_straddle_slide_deg;
   g.hold_turn_full_deg = o.geometry_hold_turn_full_deg;
   g.hold_turn_free_deg = o.geometry_hold_turn_free_deg;
   return g;

@@ -263,6 +263,15 @@ struct RecoverOptions {
   double geometry_hold_check_deg = 0.0;
   double geometry_hold_check_ratio = 0.5;
   int geometry_hold_check_rounds = 2;  ///< rounds of the check's mesh recovering
+  // ---- task spr11 (session 11): the straddle slide ----
+  /// Geometry recovering's straddle slide (GeometryRecoveringOptions::straddle_slide_cone_deg,
+  /// degrees; 0 = off): with geometry_slide_cone_deg = 0, the other-face slide only for the
+  /// points whose support holds a flat keel face turned from their input normal by this to
+  /// 41.4 degrees (a crease recognition does not mark) whose plane passes within sigma_s of
+  /// them. 30: removes unseen shallow_prism sn64's new flipped triangle (a cap corner put
+  /// 0.37 ||e|| outside the side beside the prism's 40-degree edge); the full harness
+  /// changes little elsewhere (docs/recover.md "The straddle slide (session 11, spr11)").
+  double geometry_straddle_slide_deg = 30.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -71,6 +71,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"geometry_slide_cone_deg", o.geometry_slide_cone_deg},
       {"geometry_slide_keel_full_deg", o.geometry_slide_keel_full_deg},
       {"geometry_slide_keel_free_deg", o.geometry_slide_keel_free_deg},
+      {"geometry_straddle_slide_deg", o.geometry_straddle_slide_deg},
       {"geometry_hold_turn_full_deg", o.geometry_hold_turn_full_deg},
       {"geometry_hold_turn_free_deg", o.geometry_hold_turn_free_deg},
       {"geometry_hold_check_deg", o.geometry_hold_check_deg},
@@ -313,6 +314,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "normal pull it along its own tangent plane only, where its input normal is within "
                   "5-10 degrees of a keel triangle's (default 0 = off, the paper's step)")
       ->check(CLI::Range(0.0, 179.0));
+  sub->add_option("--straddle-slide", o.geometry_straddle_slide_deg,
+                  "Geometry recovering, with --geometry-slide 0: the slide only for sharp points beside a "
+                  "flat keel face turned by this to 41.4 degrees from their own (a crease recognition "
+                  "does not mark) whose plane passes within sigma_s of them (default 30; 0 = off)")
+      ->check(CLI::Range(0.0, 41.0));
   sub->add_option("--geometry-hold", args->geometry_hold,
                   "Geometry recovering's region hold: off (default), check (a sharp region turning by at "
                   "most --geometry-hold-check degrees keeps its input faces as units where an outcome check "

@@ -1,0 +1,123 @@
+// Geometry recovering's straddle slide (GeometryRecoveringOptions::straddle_slide_cone_deg,
+// RecoverOptions::geometry_straddle_slide_deg): the unseen shallow_prism at surface nets
+// 64^3 had one new flipped triangle, a cap triangle whose corner round 1's VertexSharpen
+// put 0.37 ||e|| outside the side face beside the prism's 40-degree edge (below
+// recognition's 41.4 degrees): the units of that edge's band came out of geometry
+// recovering outside the side (docs/recover.md "The straddle slide (session 11, spr11)").
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+#include "io/batch_format.h"
+#include "io/implicit_scene.h"
+#include "io/mesh_io.h"
+#include "kernel/errors.h"
+#include "kernel/grid.h"
+#include "kernel/implicit.h"
+#include "kernel/multi_material.h"
+#include "kernel/quality_metrics.h"
+#include "kernel/surface_nets.h"
+#include "recover/geometry_recovering.h"
+#include "recover/recover_sharp_edges.h"
+#include "sampled_fields.h"
+
+namespace {
+using namespace whet;
+
+const std::string kUnseen = std::string(WHET_SOURCE_DIR) + "/bench/models_unseen/";
+
+/// bench/models_unseen/shallow_prism.json sampled as the quality harness's sn64 variant.
+MeshSoup shallow_prism_sn64() {
+  std::ifstream in(kUnseen + "shallow_prism.json");
+  REQUIRE(in);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const ImplicitScene scene = parse_implicit_scene(j.at("ground_truth").at("implicit"));
+  const Bounds b = scene_bounds(scene);
+  MultiMaterialOptions opt;
+  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
+  return surface_nets_multi_label(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+}
+
+QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverReport& rep) {
+  const MeshSoup truth = read_mesh(kUnseen + "gt/shallow_prism.obj");
+  PatchComplex c = PatchComplex::from_soup(input);
+  RecoverOptions o;
+  o.geometry_straddle_slide_deg = straddle_deg;
+  rep = recover_sharp_edges(c, o);
+  QualityOptions q;
+  q.samples = 20000;
+  return compare_quality(c.to_soup(), truth, q, &input);
+}
+
+}  // namespace
+
+TEST_CASE("recover: unseen shallow_prism sn64 gets no new flipped triangle (straddle slide)") {
+  const MeshSoup input = shallow_prism_sn64();
+  RecoverReport with_rep, without_rep;
+  const QualityReport with = recovered(input, 30.0, with_rep);
+  const QualityReport without = recovered(input, 0.0, without_rep);
+  REQUIRE(with.input.has_value());
+  REQUIRE(without.input.has_value());
+  MESSAGE("new flipped without / with: " << without.input->new_flipped << " / " << with.input->new_flipped
+          << ", sliding points " << without_rep.geometry.sliding_points << " / " << with_rep.geometry.sliding_points
+          << ", normal error " << without.normal_err_deg << " / " << with.normal_err_deg);
+  CHECK(without_rep.geometry.sliding_points == 0);
+  CHECK(with_rep.geometry.sliding_points > 0);
+  CHECK(with_rep.geometry.sliding_points < 20);  // only beside the 40-degree edge's corners
+  CHECK(without.input->new_flipped == 1);        // the cap corner outside the side face
+  CHECK(with.input->new_flipped == 0);
+  CHECK(with.input->new_self_intersections == 0);
+  CHECK(with_rep.topology_unchanged);
+  CHECK(with.f1 >= without.f1 - 0.001);
+  CHECK(with.normal_err_deg <= without.normal_err_deg);
+  CHECK(with.hausdorff <= without.hausdorff);
+}
+
+TEST_CASE("recover: the straddle slide's options are checked") {
+  GeometryRecoveringOptions g;
+  g.straddle_slide_cone_deg = 30.0;
+  CHECK_NOTHROW(check_side_lock(g, "test"));
+  g.straddle_slide_cone_deg = 45.0;  // not below straddle_slide_max_deg (41.4)
+  CHECK_THROWS_AS(check_side_lock(g, "test"), InvalidInput);
+  g.straddle_slide_cone_deg = -1.0;
+  CHECK_THROWS_AS(check_side_lock(g, "test"), InvalidInput);
+  g.straddle_slide_cone_deg = 30.0;
+  g.straddle_slide_mates = 0;
+  CHECK_THROWS_AS(check_side_lock(g, "test"), InvalidInput);
+  g.straddle_slide_mates = 5;
+  g.straddle_slide_h_rel = 0.0;
+  CHECK_THROWS_AS(check_side_lock(g, "test"), InvalidInput);
+  RecoverOptions o;
+  o.geometry_straddle_slide_deg = 50.0;
+  PatchComplex c = PatchComplex::from_soup(shallow_prism_sn64());
+  CHECK_THROWS_AS(recover_sharp_edges(c, o), InvalidInput);
+}
+
+TEST_CASE("whet recover --straddle-slide: the option, its report and its batch key") {
+  const test::Scratch scratch("whet_straddle_slide");
+  const auto in = scratch.dir / "prism.obj", out = scratch.dir / "out.obj", report = scratch.dir / "r.json",
+             log = scratch.dir / "log";
+  write_mesh(in, shallow_prism_sn64());
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --report " + report.string(), log) ==
+          0);
+  const auto j = nlohmann::json::parse(test::slurp(report));
+  CHECK(j.at("parameters").at("geometry_straddle_slide_deg").get<double>() == 30.0);
+  CHECK(j.at("geometry_recovering").at("sliding_points").get<std::size_t>() > 0);
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --straddle-slide 0 --report " +
+                             report.string(),
+                         log) == 0);
+  const auto j0 = nlohmann::json::parse(test::slurp(report));
+  CHECK(j0.at("parameters").at("geometry_straddle_slide_deg").get<double>() == 0.0);
+  CHECK(j0.at("geometry_recovering").at("sliding_points").get<std::size_t>() == 0);
+  const auto bad = scratch.dir / "bad.obj";
+  CHECK(test::run_whet("recover " + in.string() + " -q -o " + bad.string() + " --straddle-slide 60", log) != 0);
+  CHECK(!std::filesystem::exists(bad));
+  const nlohmann::json good = {{"recover", {{"geometry_straddle_slide_deg", 30.0}}}};
+  CHECK(check_batch_options(good, "/defaults").empty());
+  const nlohmann::json bad_key = {{"recover", {{"geometry_straddle_slide_deg", 45.0}}}};
+  CHECK(!check_batch_options(bad_key, "/defaults").empty());
+}
