@@ -16,18 +16,14 @@
 #include "kernel/shape_generators.h"
 #include "recover/edge_collapse.h"
 #include "recover/recover_sharp_edges.h"
+#include "tests/point_lookup.h"
 #include "tests/scene_sampling.h"
 #include "tests/test_shapes.h"
 
 using namespace whet;
+using whet::test::point_at;
 
 namespace {
-
-PointId point_at(const PatchComplex& c, const Vec3& x) {
-  for (PointId p = 0; p < c.points_size(); ++p)
-    if (!c.users(p).empty() && (c.position(p) - x).norm() < 1e-12) return p;
-  return kInvalid;
-}
 
 // EdgeCollapse with the quadric placement on the one sharp-region edge {a, b} of the unit
 // cube with 3 x 3 squares a face (both ends sharp, one patch: equally constrained).

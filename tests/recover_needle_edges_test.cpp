@@ -12,23 +12,19 @@
 #include "kernel/errors.h"
 #include "kernel/grid.h"
 #include "kernel/marching_cubes.h"
-#include "kernel/measures.h"
 #include "kernel/material_fields.h"
+#include "kernel/measures.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
 #include "kernel/signed_distance.h"
 #include "recover/needle_edges.h"
 #include "recover/recover_sharp_edges.h"
+#include "tests/point_lookup.h"
 
 using namespace whet;
+using whet::test::point_at;
 
 namespace {
-
-PointId point_at(const PatchComplex& c, const Vec3& x) {
-  for (PointId p = 0; p < c.points_size(); ++p)
-    if (!c.users(p).empty() && (c.position(p) - x).norm() < 1e-12) return p;
-  return kInvalid;
-}
 
 // Two planar pieces, each an edge of length 0.1 with a triangle on either side: the first
 // has a needle on one side (other edges about 2.0, 20 times as long) and a triangle with
