@@ -21,14 +21,12 @@
 #include "io/implicit_scene.h"
 #include "io/mesh_io.h"
 #include "kernel/errors.h"
-#include "kernel/grid.h"
 #include "kernel/implicit.h"
 #include "kernel/measures.h"
-#include "kernel/multi_material.h"
 #include "kernel/noise.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
-#include "kernel/surface_nets.h"
+#include "kernel/resampling.h"
 
 namespace fs = std::filesystem;
 
@@ -100,19 +98,16 @@ bool load_model(const fs::path& file, Model& m, std::string& why) {
   return true;
 }
 
-/// The `whet sample` logic for an implicit scene: labels on the grid, multi-material
-/// marching cubes (or multi-label surface nets, variant sn64) with the exact label
-/// function, optional rounding and noise.
+/// The `whet sample` logic for an implicit scene (resample_scene: labels on the grid,
+/// multi-material marching cubes or, variant sn64, multi-label surface nets, with the exact
+/// label function), optional rounding and noise.
 whet::MeshSoup sample(const Model& m, const Variant& v) {
-  const whet::Bounds b = whet::scene_bounds(m.implicit);
-  if (b.empty()) throw whet::InvalidInput(m.file.string() + ": the implicit scene is unbounded");
-  const whet::GridSpec spec = whet::grid_for_bounds(b.min, b.max, v.resolution, 2);
-  const whet::LabelGrid labels = whet::sample_scene_labels(m.implicit, spec);
-  whet::MultiMaterialOptions opt;
+  if (whet::scene_bounds(m.implicit).empty())
+    throw whet::InvalidInput(m.file.string() + ": the implicit scene is unbounded");
+  whet::ResamplingOptions opt;
   opt.rounded = v.rounded;
-  opt.label_function = [&](const whet::Vec3& p) { return m.implicit.label_at(p); };
-  whet::MeshSoup soup =
-      v.surface_nets ? whet::surface_nets_multi_label(labels, opt) : whet::extract_multi_material(labels, opt);
+  opt.extractor = v.surface_nets ? whet::GridExtractor::SurfaceNets : whet::GridExtractor::MarchingCubes;
+  whet::MeshSoup soup = whet::resample_scene(m.implicit, v.resolution, opt);
   if (v.noise_sigma_rel > 0.0) {
     whet::NoiseOptions n;
     n.sigma_rel = v.noise_sigma_rel;

@@ -32,17 +32,14 @@
 
 #include "io/model_io.h"
 #include "io/volume_io.h"
-#include "kernel/cell_relaxation.h"
 #include "kernel/errors.h"
 #include "kernel/grid.h"
 #include "kernel/implicit.h"
-#include "kernel/marching_cubes.h"
 #include "kernel/material_fields.h"
 #include "kernel/measures.h"
-#include "kernel/multi_material.h"
+#include "kernel/resampling.h"
 #include "kernel/noise.h"
 #include "kernel/signed_distance.h"
-#include "kernel/surface_nets.h"
 
 using namespace whet;
 
@@ -118,32 +115,17 @@ int run(const Args& a) {
   GridSpec spec = grid_for_bounds(bb.min, bb.max, a.res, 3);
   spec.origin += a.shift * spec.spacing;
 
-  const std::vector<std::string> mats = material_priority(gt);
-  const bool nets = a.method == "sn";
-  MeshSoup out;
-  if (mats.size() == 1) {
-    const ScalarGrid field = signed_distance_grid(material_boundary(gt, mats[0]), spec);
-    const PatchInfo patch{"outside|" + mats[0], "outside", mats[0]};
-    if (nets) {
-      SurfaceNetsOptions sn;
-      sn.patch = patch;
-      out = surface_nets(field, 0.0, sn);
-    } else {
-      MarchingCubesOptions mc;
-      mc.patch = patch;
-      out = marching_cubes(field, 0.0, mc);
-    }
-    if (a.rounded) relax_in_cells(out, spec, 10);
-    if (a.field) write_volume(a.stem + "_field.npy", field);
-  } else {
-    if (a.field) std::cerr << a.gt << ": several materials, no field written\n";
-    // Per-material fields in priority order (as `whet sample MESH`, which takes the order
-    // of first use).
-    const MaterialFields f = material_distance_fields(gt, mats, spec);
-    MultiMaterialOptions opt;
-    opt.rounded = a.rounded;
-    out = nets ? surface_nets_multi_label(f.labels, f.fields, opt) : extract_multi_material(f.labels, f.fields, opt);
+  if (a.field) {
+    const std::vector<std::string> mats = material_priority(gt);
+    if (mats.size() == 1)
+      write_volume(a.stem + "_field.npy", signed_distance_grid(material_boundary(gt, mats[0]), spec));
+    else
+      std::cerr << a.gt << ": several materials, no field written\n";
   }
+  ResamplingOptions resampling;
+  resampling.extractor = a.method == "sn" ? GridExtractor::SurfaceNets : GridExtractor::MarchingCubes;
+  resampling.rounded = a.rounded;
+  MeshSoup out = resample_labelled_mesh(gt, spec, resampling);
   if (out.triangles.empty()) throw InvalidInput(a.gt + ": the sampled surface is empty");
   if (a.noise > 0.0) add_gaussian_noise(out, NoiseOptions{a.noise, a.seed, false});
   SaveOptions save;

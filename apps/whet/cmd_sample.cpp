@@ -19,8 +19,8 @@
 #include "kernel/marching_cubes.h"
 #include "kernel/material_fields.h"
 #include "kernel/measures.h"
-#include "kernel/multi_material.h"
 #include "kernel/noise.h"
+#include "kernel/resampling.h"
 #include "kernel/signed_distance.h"
 #include "kernel/surface_nets.h"
 
@@ -37,17 +37,6 @@ struct SampleArgs {
   bool along_normals = false;
   bool quiet = false;
 };
-
-// Per-material signed distance fields of a labelled mesh, then multi-material extraction.
-// Material priority = order of `materials`.
-whet::MeshSoup sample_mesh_materials(const whet::MeshSoup& soup, const std::vector<std::string>& materials,
-                                     const whet::GridSpec& spec, bool rounded, bool surface_nets) {
-  const whet::MaterialFields f = whet::material_distance_fields(soup, materials, spec);
-  whet::MultiMaterialOptions opt;
-  opt.rounded = rounded;
-  return surface_nets ? whet::surface_nets_multi_label(f.labels, f.fields, opt)
-                      : whet::extract_multi_material(f.labels, f.fields, opt);
-}
 
 const bool registered = whet::app::register_command("sample", [](CLI::App& root) {
   auto args = std::make_shared<SampleArgs>();
@@ -82,6 +71,9 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
     whet::GridSpec spec;
     std::optional<whet::ImplicitScene> implicit;
     const bool nets = args->method == "surface-nets";
+    whet::ResamplingOptions resampling;
+    resampling.extractor = nets ? whet::GridExtractor::SurfaceNets : whet::GridExtractor::MarchingCubes;
+    resampling.rounded = args->rounded;
     if (whet::is_scene_path(args->input)) {
       const whet::Scene scene = whet::load_scene(args->input);
       materials = scene.materials;
@@ -100,13 +92,8 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
       if (b.empty())
         throw whet::InvalidInput(args->input + ": the implicit scene is unbounded (intersect half-spaces with a box)");
       spec = whet::grid_for_bounds(b.min, b.max, args->res, args->margin);
-      progress.status("sampling labels");
-      const whet::LabelGrid labels = whet::sample_scene_labels(*implicit, spec);
-      whet::MultiMaterialOptions opt;
-      opt.rounded = args->rounded;
-      opt.label_function = [&](const whet::Vec3& p) { return implicit->label_at(p); };
-      progress.status("extracting");
-      soup = nets ? whet::surface_nets_multi_label(labels, opt) : whet::extract_multi_material(labels, opt);
+      progress.status("sampling labels and extracting");
+      soup = whet::resample_scene(*implicit, args->res, resampling, args->margin);
       method = nets ? "implicit labels + multi-label surface nets" : "implicit labels + multi-material marching cubes";
     } else {
       const whet::LoadedModel model = whet::load_model(args->input);
@@ -119,17 +106,13 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
       spec = whet::grid_for_bounds(bb.min, bb.max, args->res, args->margin);
       const std::vector<std::string> mats = whet::material_priority(in);
       progress.status("signed distance");
-      if (mats.size() <= 1) {
+      if (mats.empty()) {
+        // An unlabelled mesh: every triangle as given, one patch "isosurface".
         whet::MeshSoup all = in;
         all.triangle_patch.clear();
         all.patches.clear();
-        // orient every triangle with the material behind it
-        for (std::size_t t = 0; t < in.triangles.size() && in.labelled(); ++t)
-          if (in.patches[std::size_t(in.triangle_patch[t])].front_material != "outside")
-            std::swap(all.triangles[t][1], all.triangles[t][2]);
-        const whet::PatchInfo patch = mats.empty() ? whet::PatchInfo{"isosurface", "outside", "solid"}
-                                                   : whet::PatchInfo{"outside|" + mats[0], "outside", mats[0]};
         const whet::ScalarGrid field = whet::signed_distance_grid(all, spec);
+        const whet::PatchInfo patch{"isosurface", "outside", "solid"};
         if (nets) {
           whet::SurfaceNetsOptions sn;
           sn.patch = patch;
@@ -142,9 +125,11 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
         if (args->rounded) whet::relax_in_cells(soup, spec, 10);
         method = nets ? "signed distance + surface nets" : "signed distance + marching cubes";
       } else {
-        soup = sample_mesh_materials(in, mats, spec, args->rounded, nets);
-        method = nets ? "per-material signed distance + multi-label surface nets"
-                      : "per-material signed distance + multi-material marching cubes";
+        soup = whet::resample_labelled_mesh(in, spec, resampling);
+        method = mats.size() == 1
+                     ? (nets ? "signed distance + surface nets" : "signed distance + marching cubes")
+                     : (nets ? "per-material signed distance + multi-label surface nets"
+                             : "per-material signed distance + multi-material marching cubes");
       }
     }
     if (args->noise > 0.0) {
