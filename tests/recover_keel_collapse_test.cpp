@@ -9,16 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "io/mesh_io.h"
 #include "kernel/errors.h"
-#include "kernel/grid.h"
-#include "kernel/implicit.h"
 #include "kernel/measures.h"
-#include "kernel/multi_material.h"
 #include "kernel/quality_metrics.h"
-#include "kernel/shape_generators.h"
 #include "recover/edge_collapse_keel.h"
 #include "recover/recover_sharp_edges.h"
+#include "tests/recovery_case.h"
 
 namespace {
 using namespace whet;
@@ -112,42 +108,25 @@ TEST_CASE("recover: the keel-sliver collapse leaves points farther than its limi
 
 namespace {
 
-/// A bundled model sampled as the quality harness's rounded64 variant does.
-MeshSoup rounded_bundled(const std::string& name) {
-  const std::vector<BundledModel> models = bundled_models();
-  for (const BundledModel& m : models) {
-    if (m.name != name) continue;
-    const Bounds b = scene_bounds(m.scene);
-    MultiMaterialOptions opt;
-    opt.rounded = true;
-    opt.label_function = [&](const Vec3& p) { return m.scene.label_at(p); };
-    return extract_multi_material(sample_scene_labels(m.scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
-  }
-  FAIL("no bundled model " << name);
-  return {};
-}
-
-QualityReport recovered_against_truth(const MeshSoup& input, const std::string& name, double keel_rel,
-                                      RecoverReport& rep) {
-  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/" + name + ".obj");
-  QualityOptions q;
-  q.samples = 20000;
-  PatchComplex c = PatchComplex::from_soup(input);
+/// A bundled model as the quality harness's rounded64 variant samples it, recovered with
+/// the keel-sliver collapse's limit `keel_rel` (or, with `bent_rel` >= 0, its longer limit
+/// on bent input) and compared with its ground truth.
+test::Recovered rounded_recovered(const std::string& name, double keel_rel, double bent_rel = -1.0) {
+  ResamplingOptions rounded;
+  rounded.rounded = true;
   RecoverOptions o;
   o.keel_collapse_rel = keel_rel;
-  rep = recover_sharp_edges(c, o);
-  return compare_quality(c.to_soup(), truth, q, &input);
+  if (bent_rel >= 0.0) o.keel_collapse_bent_rel = bent_rel;
+  return test::recover_and_compare(test::harness_input(name, rounded), test::bundled_truth(name), o);
 }
 
 }  // namespace
 
 TEST_CASE("recover: no new flipped triangle on mm_l_bracket at rounded 64^3 (keel-sliver collapse)") {
-  const MeshSoup input = rounded_bundled("mm_l_bracket");
-  RecoverReport with_rep, without_rep;
-  const QualityReport with = recovered_against_truth(input, "mm_l_bracket", -1.0, with_rep);
-  const QualityReport without = recovered_against_truth(input, "mm_l_bracket", 0.0, without_rep);
-  REQUIRE(with.input.has_value());
-  REQUIRE(without.input.has_value());
+  const test::Recovered with_run = rounded_recovered("mm_l_bracket", -1.0);
+  const test::Recovered without_run = rounded_recovered("mm_l_bracket", 0.0);
+  const QualityReport &with = with_run.quality, &without = without_run.quality;
+  const RecoverReport &with_rep = with_run.report, &without_rep = without_run.report;
   CHECK(with_rep.keel_collapse.collapsed > 0);
   CHECK(without_rep.keel_collapse.candidates == 0);
   CHECK(without.input->new_flipped > 20);  // the miss of issue 7 (89 measured)
@@ -160,10 +139,9 @@ TEST_CASE("recover: no new flipped triangle on mm_l_bracket at rounded 64^3 (kee
 TEST_CASE("recover: the keel-sliver collapse makes no cap it cannot slice (freeform, rounded 64^3)") {
   // Collapsing a point beside freeform's crease into it once made a 153-degree cap with a
   // corner off the sharp region, which MeshSlicing does not split: 2 new flipped triangles.
-  const MeshSoup input = rounded_bundled("freeform");
-  RecoverReport rep;
-  const QualityReport r = recovered_against_truth(input, "freeform", -1.0, rep);
-  REQUIRE(r.input.has_value());
+  const test::Recovered run = rounded_recovered("freeform", -1.0);
+  const QualityReport& r = run.quality;
+  const RecoverReport& rep = run.report;
   CHECK(rep.keel_collapse.collapsed > 0);
   CHECK(r.input->new_flipped == 0);
   CHECK(r.input->new_self_intersections == 0);
@@ -228,22 +206,11 @@ TEST_CASE("recover: a collapse over the keel-sliver collapse's longer limit must
 TEST_CASE("recover: the longer keel-sliver limit on bent input lowers mm_stepped_shaft's normal error (rounded 64^3)") {
   // Issue 7's nearest normal-error miss: rounded mm_stepped_shaft at 0.649x the input's
   // with the keel-sliver collapse at alpha sigma_c only (docs/recover.md, Decisions).
-  const MeshSoup input = rounded_bundled("mm_stepped_shaft");
-  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/mm_stepped_shaft.obj");
-  QualityOptions q;
-  q.samples = 20000;
-  auto run = [&](double bent_rel, RecoverReport& rep) {
-    PatchComplex c = PatchComplex::from_soup(input);
-    RecoverOptions o;
-    o.keel_collapse_bent_rel = bent_rel;
-    rep = recover_sharp_edges(c, o);
-    return compare_quality(c.to_soup(), truth, q, &input);
-  };
-  RecoverReport with_rep, without_rep;
-  const QualityReport with = run(2.0, with_rep);
-  const QualityReport without = run(0.0, without_rep);
-  REQUIRE(with.input.has_value());
-  REQUIRE(without.input.has_value());
+  const double automatic = RecoverOptions{}.keel_collapse_rel;
+  const test::Recovered with_run = rounded_recovered("mm_stepped_shaft", automatic, 2.0);
+  const test::Recovered without_run = rounded_recovered("mm_stepped_shaft", automatic, 0.0);
+  const QualityReport &with = with_run.quality, &without = without_run.quality;
+  const RecoverReport &with_rep = with_run.report, &without_rep = without_run.report;
   CHECK(with_rep.keel_collapse.bent > 0);
   CHECK(without_rep.keel_collapse.bent == 0);
   CHECK(with.normal_err_deg < without.normal_err_deg - 0.05);

@@ -4,22 +4,14 @@
 // points joins the sharp-region edges, so that EdgeCollapse takes it.
 #include <doctest/doctest.h>
 
-#include <filesystem>
 #include <string>
 
-#include "io/model_io.h"
-#include "kernel/cell_relaxation.h"
 #include "kernel/errors.h"
-#include "kernel/grid.h"
-#include "kernel/marching_cubes.h"
-#include "kernel/material_fields.h"
-#include "kernel/measures.h"
 #include "kernel/patch_complex.h"
-#include "kernel/quality_metrics.h"
-#include "kernel/signed_distance.h"
 #include "recover/needle_edges.h"
 #include "recover/recover_sharp_edges.h"
 #include "tests/point_lookup.h"
+#include "tests/recovery_case.h"
 
 using namespace whet;
 using whet::test::point_at;
@@ -104,39 +96,19 @@ TEST_CASE("recover: collapse_needle_rel must be finite and >= 0") {
 
 TEST_CASE("recover: no new flipped needle on concave_corner at rounded marching cubes 48^3 (the sweep's rd48)") {
   // The input of bench/other_samplers.sh's rd48 variant (bench/sampler_variants --res 48
-  // --rounded): the ground truth's signed distance on a 48-cell grid with a 3-cell margin,
-  // our marching cubes, relaxed in the cells; written and read back as the sweep does.
-  const std::string gt_path = std::string(WHET_SOURCE_DIR) + "/models/gt/concave_corner.obj";
-  const MeshSoup gt = load_model(gt_path).complex.to_soup();
-  REQUIRE(gt.labelled());
-  const std::vector<std::string> mats = material_priority(gt);
-  REQUIRE(mats.size() == 1);
-  const BoundingBox bb = bounding_box(gt);
-  const GridSpec spec = grid_for_bounds(bb.min, bb.max, 48, 3);
-  MarchingCubesOptions mc;
-  mc.patch = PatchInfo{"outside|" + mats[0], "outside", mats[0]};
-  MeshSoup sampled = marching_cubes(signed_distance_grid(material_boundary(gt, mats[0]), spec), 0.0, mc);
-  relax_in_cells(sampled, spec, 10);
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / "whet_recover_needle_edges_concave_corner_rd48.obj";
-  save_model(file, PatchComplex::from_soup(sampled));
-  const MeshSoup input = weld_exact(load_model(file).complex.to_soup());
-  std::filesystem::remove(file);
-
+  // --rounded).
+  ResamplingOptions rounded;
+  rounded.rounded = true;
+  const test::SweepInput sweep = test::sweep_input("concave_corner", 48, rounded);
   auto new_flipped = [&](double needle_rel, RecoverReport* rep_out) {
-    PatchComplex c = PatchComplex::from_soup(input);
     RecoverOptions o;
     o.collapse_needle_rel = needle_rel;
-    const RecoverReport rep = recover_sharp_edges(c, o);
-    CHECK(rep.topology_unchanged);
-    if (rep_out) *rep_out = rep;
-    QualityOptions q;
-    q.samples = 20000;
-    const QualityReport r = compare_quality(c.to_soup(), gt, q, &input);
-    REQUIRE(r.input.has_value());
-    CHECK(r.input->new_self_intersections == 0);
-    CHECK(r.f1 > 0.97);
-    return r.input->new_flipped;
+    const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
+    CHECK(r.report.topology_unchanged);
+    if (rep_out) *rep_out = r.report;
+    CHECK(r.quality.input->new_self_intersections == 0);
+    CHECK(r.quality.f1 > 0.97);
+    return r.quality.input->new_flipped;
   };
   // Without: one needle (edges 0.11 / 1.90 / 1.86 ||e||) between the front face and the
   // slanted top, the front face's normal, its centroid nearer the top (98 degrees).

@@ -7,14 +7,12 @@
 #include <algorithm>
 #include <string>
 
-#include "io/mesh_io.h"
 #include "kernel/errors.h"
-#include "kernel/multi_material.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
-#include "kernel/shape_generators_unseen.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/rim_far_planes.h"
+#include "tests/recovery_case.h"
 
 using namespace whet;
 
@@ -22,28 +20,19 @@ namespace {
 
 // The unseen model `name` sampled at 64^3 as the quality harness does (rounded or not).
 MeshSoup sampled_unseen(const std::string& name, bool rounded) {
-  const auto models = unseen_models();
-  const auto it = std::find_if(models.begin(), models.end(), [&](const BundledModel& m) { return m.name == name; });
-  REQUIRE(it != models.end());
-  const ImplicitScene& scene = it->scene;
-  const Bounds b = scene_bounds(scene);
-  MultiMaterialOptions opt;
-  opt.rounded = rounded;
-  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
-  return extract_multi_material(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+  ResamplingOptions sampling;
+  sampling.rounded = rounded;
+  return test::harness_input(name, sampling, 64, /*unseen=*/true);
 }
 
 QualityReport recovered(const MeshSoup& input, double move_rel, RecoverReport& rep) {
-  static const MeshSoup truth =
-      read_mesh(std::string(WHET_SOURCE_DIR) + "/bench/models_unseen/gt/pyramid.obj");
-  PatchComplex c = PatchComplex::from_soup(input);
+  static const MeshSoup truth = test::unseen_truth("pyramid");
   RecoverOptions o;
   o.rim_far_planes_move_rel = move_rel;
-  rep = recover_sharp_edges(c, o);
-  c.validate();
-  QualityOptions q;
-  q.samples = 20000;
-  return compare_quality(c.to_soup(), truth, q, &input);
+  test::Recovered r = test::recover_and_compare(input, truth, o);
+  r.complex.validate();
+  rep = r.report;
+  return r.quality;
 }
 
 }  // namespace

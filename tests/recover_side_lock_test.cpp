@@ -11,41 +11,20 @@
 #include <string>
 #include <vector>
 
-#include "io/mesh_io.h"
 #include "kernel/errors.h"
-#include "kernel/grid.h"
-#include "kernel/implicit.h"
-#include "kernel/multi_material.h"
 #include "kernel/noise.h"
 #include "kernel/quality_metrics.h"
-#include "kernel/shape_generators.h"
 #include "recover/geometry_recovering.h"
 #include "recover/recognition.h"
 #include "recover/recover_sharp_edges.h"
+#include "tests/recovery_case.h"
 
 namespace {
 using namespace whet;
 
-/// A bundled model sampled as `whet sample` and the quality harness do: labels on the
-/// grid, multi-material marching cubes with the exact label function.
+/// A bundled model sampled as the quality harness's mc variants do, at `cells`.
 PatchComplex sampled_bundled(const std::string& name, int cells) {
-  for (const BundledModel& m : bundled_models()) {
-    if (m.name != name) continue;
-    const Bounds b = scene_bounds(m.scene);
-    MultiMaterialOptions opt;
-    opt.label_function = [&](const Vec3& p) { return m.scene.label_at(p); };
-    return PatchComplex::from_soup(
-        extract_multi_material(sample_scene_labels(m.scene, grid_for_bounds(b.min, b.max, cells, 2)), opt));
-  }
-  FAIL("no bundled model " << name);
-  return {};
-}
-
-QualityReport against_truth(const PatchComplex& c, const MeshSoup& input, const std::string& name) {
-  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/" + name + ".obj");
-  QualityOptions q;
-  q.samples = 20000;
-  return compare_quality(c.to_soup(), truth, q, &input);
+  return PatchComplex::from_soup(test::harness_input(name, {}, cells));
 }
 
 }  // namespace
@@ -60,8 +39,11 @@ TEST_CASE("recover: the side lock keeps freeform's shallow creases on their true
   const RecoverReport without = recover_sharp_edges(paper, off);
   CHECK(with.geometry.locked_points > 0);
   CHECK(without.geometry.locked_points == 0);
-  const QualityReport q_with = against_truth(locked, input_soup, "freeform");
-  const QualityReport q_without = against_truth(paper, input_soup, "freeform");
+  const MeshSoup truth = test::bundled_truth("freeform");
+  QualityOptions q;
+  q.samples = 20000;
+  const QualityReport q_with = compare_quality(locked.to_soup(), truth, q, &input_soup);
+  const QualityReport q_without = compare_quality(paper.to_soup(), truth, q, &input_soup);
   CAPTURE(q_with.f1);
   CAPTURE(q_without.f1);
   CAPTURE(q_with.normal_err_deg);

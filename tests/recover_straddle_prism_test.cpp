@@ -24,6 +24,7 @@
 #include "recover/geometry_recovering.h"
 #include "recover/recover_sharp_edges.h"
 #include "sampled_fields.h"
+#include "tests/recovery_case.h"
 
 namespace {
 using namespace whet;
@@ -43,14 +44,11 @@ MeshSoup shallow_prism_sn64() {
 }
 
 QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverReport& rep) {
-  const MeshSoup truth = read_mesh(kUnseen + "gt/shallow_prism.obj");
-  PatchComplex c = PatchComplex::from_soup(input);
   RecoverOptions o;
   o.geometry_straddle_slide_deg = straddle_deg;
-  rep = recover_sharp_edges(c, o);
-  QualityOptions q;
-  q.samples = 20000;
-  return compare_quality(c.to_soup(), truth, q, &input);
+  const test::Recovered r = test::recover_and_compare(input, test::unseen_truth("shallow_prism"), o);
+  rep = r.report;
+  return r.quality;
 }
 
 }  // namespace

@@ -9,55 +9,37 @@
 #include <string>
 #include <vector>
 
-#include "io/mesh_io.h"
 #include "kernel/errors.h"
 #include "kernel/grid.h"
-#include "kernel/implicit.h"
-#include "kernel/multi_material.h"
 #include "kernel/quality_metrics.h"
-#include "kernel/shape_generators.h"
 #include "kernel/surface_nets.h"
 #include "recover/geometry_recovering.h"
 #include "recover/recover_sharp_edges.h"
 #include "sampled_fields.h"
+#include "tests/recovery_case.h"
 
 namespace {
 using namespace whet;
 
-/// A bundled model sampled as the quality harness's sn64 (surface nets) or rounded64
-/// variant does.
-MeshSoup sampled_bundled(const std::string& name, bool surface_nets_sampling) {
-  for (const BundledModel& m : bundled_models()) {
-    if (m.name != name) continue;
-    const Bounds b = scene_bounds(m.scene);
-    MultiMaterialOptions opt;
-    opt.rounded = !surface_nets_sampling;
-    opt.label_function = [&](const Vec3& p) { return m.scene.label_at(p); };
-    const LabelGrid labels = sample_scene_labels(m.scene, grid_for_bounds(b.min, b.max, 64, 2));
-    return surface_nets_sampling ? surface_nets_multi_label(labels, opt) : extract_multi_material(labels, opt);
-  }
-  FAIL("no bundled model " << name);
-  return {};
-}
-
-QualityReport recovered(const MeshSoup& input, double thin_wall_lock, RecoverReport& rep) {
-  const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/forming_plate.obj");
-  PatchComplex c = PatchComplex::from_soup(input);
+/// forming_plate as the quality harness's sn64 (surface nets) or rounded64 variant samples
+/// it, recovered with and without the thin-wall lock.
+test::Recovered recovered(bool surface_nets_sampling, double thin_wall_lock) {
+  ResamplingOptions sampling;
+  sampling.extractor = surface_nets_sampling ? GridExtractor::SurfaceNets : GridExtractor::MarchingCubes;
+  sampling.rounded = !surface_nets_sampling;
   RecoverOptions o;
   o.thin_wall_lock = thin_wall_lock;
-  rep = recover_sharp_edges(c, o);
-  QualityOptions q;
-  q.samples = 20000;
-  return compare_quality(c.to_soup(), truth, q, &input);
+  return test::recover_and_compare(test::harness_input("forming_plate", sampling), test::bundled_truth("forming_plate"),
+                                   o);
 }
 
 void check_slab(bool surface_nets_sampling) {
-  const MeshSoup input = sampled_bundled("forming_plate", surface_nets_sampling);
-  RecoverReport with_rep, without_rep;
-  const QualityReport with = recovered(input, 0.25, with_rep);
-  const QualityReport without = recovered(input, 0.0, without_rep);
-  REQUIRE(with.input.has_value());
-  REQUIRE(without.input.has_value());
+  const test::Recovered with_run = recovered(surface_nets_sampling, 0.25);
+  const test::Recovered without_run = recovered(surface_nets_sampling, 0.0);
+  const QualityReport& with = with_run.quality;
+  const QualityReport& without = without_run.quality;
+  const RecoverReport& with_rep = with_run.report;
+  const RecoverReport& without_rep = without_run.report;
   MESSAGE("new flipped without / with: " << without.input->new_flipped << " / " << with.input->new_flipped
           << ", f1 " << without.f1 << " / " << with.f1 << ", normal error " << without.normal_err_deg << " / "
           << with.normal_err_deg);
