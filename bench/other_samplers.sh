@@ -3,9 +3,10 @@
 # (issue 7: "the same targets will be checked on inputs made by other samplers").
 # docs/quality.md "Other samplers and grid placements".
 #
-#   bench/other_samplers.sh [-b BUILD_DIR] [-o OUT_DIR] [-m model1,model2] [-v var1,var2] [-- RECOVER_FLAGS...]
+#   bench/other_samplers.sh [-b BUILD_DIR] [-o OUT_DIR] [-d MODELS_DIR] [-m model1,model2] [-v var1,var2] [-- RECOVER_FLAGS...]
 #
-# For every bundled model (models/gt/*.obj) and variant it makes the input with
+# For every bundled model (models/gt/*.obj; -d DIR takes DIR/gt/*.obj instead, e.g. a folder
+# `whet make-models --set random -o DIR` or bench/models_unseen) and variant it makes the input with
 # build/bench/sampler_variants (the ground-truth mesh's signed distance, our extractors) or
 # bench/skimage_mc.py (scikit-image's Lewiner marching cubes on the same field), runs
 # `whet recover`, and `whet compare` on the input and on the result against the (rotated)
@@ -25,10 +26,10 @@
 # Optional tooling: the build and the tests never need it.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-build="$here/build"; out=/tmp/other_samplers; models=""; variants="mc64,mc48,mc96,mc64s,mc64r,sn48,rd48,sn64r,rd64r,nz64r,sk64,sk64r"
+build="$here/build"; out=/tmp/other_samplers; models_dir="$here/models"; models=""; variants="mc64,mc48,mc96,mc64s,mc64r,sn48,rd48,sn64r,rd64r,nz64r,sk64,sk64r"
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    -b) build=$2; shift 2;; -o) out=$2; shift 2;; -m) models=$2; shift 2;; -v) variants=$2; shift 2;;
+    -b) build=$2; shift 2;; -o) out=$2; shift 2;; -d) models_dir=$(cd "$2" && pwd); shift 2;; -m) models=$2; shift 2;; -v) variants=$2; shift 2;;
     --) shift; break;;
     *) echo "other_samplers.sh: unknown argument $1" >&2; exit 2;;
   esac
@@ -43,10 +44,10 @@ for p in python3 /usr/bin/python3; do
 done
 [[ $have_skimage == 1 ]] || echo "other_samplers.sh: python3-skimage is not installed: the sk* variants are skipped (apt-get install python3-skimage)" >&2
 mkdir -p "$out"; : > "$out/sweep.jsonl"
-[[ -n $models ]] || models=$(cd "$here/models/gt" && ls *.obj | sed 's/\.obj$//' | paste -sd,)
+[[ -n $models ]] || models=$(cd "$models_dir/gt" && ls *.obj | sed 's/\.obj$//' | paste -sd,)
 IFS=, read -ra model_list <<< "$models"; IFS=, read -ra variant_list <<< "$variants"
 for m in "${model_list[@]}"; do
-  gt="$here/models/gt/$m.obj"
+  gt="$models_dir/gt/$m.obj"
   single=0; [[ $(grep -c '^g ' "$gt") -eq 1 ]] && single=1
   for v in "${variant_list[@]}"; do
     stem="$out/${m}_$v"; in="$stem.obj"
