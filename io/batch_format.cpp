@@ -81,6 +81,8 @@ const std::map<std::string, Section>& option_table() {
                     {"geometry_hold_turn_free_deg", number(0.0, 180.0)},
                     {"geometry_hold_check_deg", number(0.0, 180.0)},
                     {"geometry_hold_check_ratio", number(0.0)},
+                    {"geometry_hold_gate_deg", number(0.0, 180.0)},
+                    {"geometry_hold_gate_share", number(0.0, 1.0)},
                     {"keel_collapse_rel", number()},
                     {"keel_collapse_bent_rel", number(0.0)},
                     {"edge_ring_passes", integer(-1e9)},

@@ -9,6 +9,7 @@
 #include "recover/geometry_recovering.h"
 #include "recover/sharp_region_profile.h"
 #include "recover/edge_collapse.h"
+#include "recover/far_keel_gate.h"
 #include "recover/laplacian_relaxation.h"
 #include "recover/mesh_slicing.h"
 
@@ -153,8 +154,29 @@ std::vector<char> hold_check_mask(const PatchComplex& complex, const MeshRecover
   std::vector<char> take(out.size(), 0);
   for (std::size_t r = 0; r < out.size(); ++r) {
     take[r] = pooled_ok && out[r].held_length > 0.0 && out[r].held_length >= options.min_ratio * out[r].filtered_length;
-    ++(take[r] ? rep.held_regions : rep.rejected_regions);
   }
+  // kgt12: the far-keel gate, in the region and pooled over the candidates' points
+  if (options.gate_right_deg > 0.0) {
+    FarKeelGateOptions g;
+    g.mean_edge = options.mean_edge;
+    g.near_radius = 2.0 * options.params.sigma_c;
+    g.right_deg = options.gate_right_deg;
+    const std::vector<FarKeelRegion> keel =
+        far_keel_right_share(complex, state.sharp_point, region_of, rep.candidate_regions, g);
+    std::size_t points = 0, right = 0;
+    for (const FarKeelRegion& k : keel) {
+      points += k.points;
+      right += k.right_points;
+    }
+    rep.right_share = points > 0 ? static_cast<double>(right) / static_cast<double>(points) : 0.0;
+    const bool pooled_right = rep.right_share >= options.gate_max_share;
+    for (std::size_t r = 0; r < out.size(); ++r)
+      if (take[r] && (pooled_right || keel[r].share() >= options.gate_max_share)) {
+        take[r] = 0;
+        ++rep.gated_regions;
+      }
+  }
+  for (std::size_t r = 0; r < out.size(); ++r) ++(take[r] ? rep.held_regions : rep.rejected_regions);
   std::vector<char> mask(move.size(), 0);
   for (std::size_t p = 0; p < move.size(); ++p) {
     mask[p] = region_of[p] >= 0 && take[static_cast<std::size_t>(region_of[p])];

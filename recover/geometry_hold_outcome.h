@@ -38,6 +38,13 @@ struct HoldOutcomeOptions {
   double min_area = 0.0;        ///< model units^2
   double min_normal_cos = 0.4;
   double cos_theta = 0.75;      ///< an edge is sharp when its dihedral's cosine is below this
+  // ---- task kgt12 (session 12): the far-keel gate (recover/far_keel_gate.h) ----
+  /// A region that passes the length test is held only when its far keel does not show a
+  /// right angle: fewer than gate_max_share of its points, and of the candidates' points
+  /// pooled, have flat far sides turning by at least gate_right_deg (degrees; 0 = no gate).
+  double gate_right_deg = 0.0;
+  double gate_max_share = 0.25;
+  double mean_edge = 0.0;  ///< ||e|| (model units); needed when the gate is on
 };
 
 /// Per candidate region: the sharp-edge length the rounds form (model units) against the
@@ -56,6 +63,8 @@ struct HoldCheckReport {
   std::size_t rejected_regions = 0;   ///< candidates that did not (the filtered units stay)
   std::size_t held_points = 0;        ///< points of the held regions
   double pooled_ratio = 0.0;          ///< held / filtered sharp length over all candidates
+  std::size_t gated_regions = 0;      ///< candidates that passed the length test but not the far-keel gate (kgt12)
+  double right_share = 0.0;           ///< share of the candidates' points whose far keel shows a right angle (kgt12)
 };
 
 /// Runs the rounds of the check (below) for given regions. `region_of` (per PointId, -1 = not a candidate) numbers the candidate
@@ -74,8 +83,10 @@ std::vector<HoldOutcomeRegion> hold_outcome(const PatchComplex& complex, const M
 /// held units and `filtered` (geometry recovering's units without a hold, in face order)
 /// as the other, and returns per PointId 1 for the points of the regions to hold
 /// (GeometryRecoveringOptions::hold_mask): held length > 0, at least min_ratio of the
-/// filtered length in the region and pooled over the candidates. Empty when there is no
-/// candidate. The complex is not changed.
+/// filtered length in the region and pooled over the candidates, and, with the far-keel
+/// gate on (options.gate_right_deg > 0), a right-angle share (far_keel_right_share) below
+/// options.gate_max_share in the region and pooled over the candidates' points. Empty when
+/// there is no candidate. The complex is not changed.
 std::vector<char> hold_check_mask(const PatchComplex& complex, const MeshRecoveringState& state,
                                   const HermiteCollection& filtered, const HoldOutcomeOptions& options,
                                   HoldCheckReport* report = nullptr);

@@ -91,6 +91,10 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.geometry_hold_check_ratio must be finite and >= 0");
   if (o.geometry_hold_check_rounds < 1)
     throw InvalidInput("RecoverOptions.geometry_hold_check_rounds must be >= 1");
+  if (!(o.geometry_hold_gate_deg >= 0.0 && o.geometry_hold_gate_deg <= 180.0))
+    throw InvalidInput("RecoverOptions.geometry_hold_gate_deg must be in [0, 180] (0 = no gate)");
+  if (!(o.geometry_hold_gate_share >= 0.0 && o.geometry_hold_gate_share <= 1.0))
+    throw InvalidInput("RecoverOptions.geometry_hold_gate_share must be in [0, 1]");
   if (!(o.edge_ring_curved_full >= 0.0 && o.edge_ring_curved_free > o.edge_ring_curved_full) ||
       !std::isfinite(o.edge_ring_curved_free))
     throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
@@ -437,6 +441,9 @@ class Recoverer {
     h.candidate_turn_deg = options_.geometry_hold_check_deg;
     h.min_ratio = options_.geometry_hold_check_ratio;
     h.rounds = options_.geometry_hold_check_rounds;
+    h.gate_right_deg = options_.geometry_hold_gate_deg;  // kgt12
+    h.gate_max_share = options_.geometry_hold_gate_share;
+    h.mean_edge = report_.mean_edge;
     h.params = report_.params;
     h.sharpen_passes = options_.sharpen_passes;
     h.relaxation_passes = options_.relaxation_passes;

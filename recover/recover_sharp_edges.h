@@ -257,10 +257,11 @@ struct RecoverOptions {
   /// freeform's and the rounded cylinder's blends do not; but rounded sampling's 90-degree
   /// blends whose median turn within sigma_c is at most 70 degrees pass too (their input
   /// faces form edges turning by more than theta), and lose: rounded64 concave_corner f1
-  /// 0.984 -> 0.639. So 0 = off is the default (the paper's passes everywhere); 70 is the
-  /// measured candidate limit. Not on noisy input. docs/recover.md "The region hold decided
+  /// 0.984 -> 0.639. 0 = off; 70 (the measured candidate limit) is the default since
+  /// session 12, with the far-keel gate below (geometry_hold_gate_deg) that rejects those
+  /// blends. Not on noisy input. docs/recover.md "The region hold decided
   /// by its outcome (session 11, frf11)".
-  double geometry_hold_check_deg = 0.0;
+  double geometry_hold_check_deg = 70.0;  // kgt12: on by default with the far-keel gate (was 0)
   double geometry_hold_check_ratio = 0.5;
   int geometry_hold_check_rounds = 2;  ///< rounds of the check's mesh recovering
   // ---- task spr11 (session 11): the straddle slide ----
@@ -272,6 +273,18 @@ struct RecoverOptions {
   /// 0.37 ||e|| outside the side beside the prism's 40-degree edge); the full harness
   /// changes little elsewhere (docs/recover.md "The straddle slide (session 11, spr11)").
   double geometry_straddle_slide_deg = 30.0;
+  // ---- task kgt12 (session 12): the far-keel gate; the outcome-checked hold by default ----
+  /// The outcome check (geometry_hold_check_deg, now 70 by default) holds a region only
+  /// when its far keel does not show a right angle (recover/far_keel_gate.h): fewer than
+  /// geometry_hold_gate_share of its points, and of all the candidates' points, have two
+  /// flat keel sides 3-6 ||e|| away turning by at least geometry_hold_gate_deg (degrees;
+  /// 0 = no gate, the check of frf11 alone). Measured: rounded sampling's 90-degree blends
+  /// that pass the length test 0.37-1.00 of their points (flat sides 80-89 degrees apart),
+  /// crease-sampled freeform at every sampler 0-0.07 (its curved side bends the far keel),
+  /// truly obtuse flat creases (random polyhedra, 51-65 degrees) 0. docs/recover.md "The
+  /// far-keel gate (session 12, kgt12)".
+  double geometry_hold_gate_deg = 75.0;
+  double geometry_hold_gate_share = 0.25;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -1,9 +1,9 @@
 // The region hold decided by its outcome (recover/geometry_hold_outcome.h,
-// RecoverOptions::geometry_hold_check_deg, off by default; docs/recover.md "The region hold
-// decided by its outcome"): a candidate region keeps its input faces as units only where
-// the mesh-recovering rounds form its crease from them. Crease-sampled freeform (marching
-// cubes at 64^3) passes and gets the forced hold's result; rounded freeform does not and
-// keeps the default's result bit for bit.
+// RecoverOptions::geometry_hold_check_deg, on by default since session 12 with the far-keel
+// gate; docs/recover.md "The region hold decided by its outcome"): a candidate region keeps
+// its input faces as units only where the mesh-recovering rounds form its crease from them.
+// Crease-sampled freeform (marching cubes at 64^3) passes and gets the forced hold's result;
+// rounded freeform does not and keeps the result of the check off bit for bit.
 #include <doctest/doctest.h>
 
 #include <string>
@@ -47,6 +47,8 @@ TEST_CASE("recover: the outcome check holds crease-sampled freeform and rejects 
   q.samples = 20000;
   RecoverOptions check;
   check.geometry_hold_check_deg = 70.0;
+  RecoverOptions off;
+  off.geometry_hold_check_deg = 0.0;
   RecoverOptions forced;
   forced.geometry_hold_turn_full_deg = 70.0;
 
@@ -56,8 +58,8 @@ TEST_CASE("recover: the outcome check holds crease-sampled freeform and rejects 
   PatchComplex a = mc, f = mc, d = mc;
   const RecoverReport ra = recover_sharp_edges(a, check);
   recover_sharp_edges(f, forced);
-  const RecoverReport rd = recover_sharp_edges(d, RecoverOptions{});
-  CHECK(rd.hold_check.candidate_regions == 0);  // off by default
+  const RecoverReport rd = recover_sharp_edges(d, off);
+  CHECK(rd.hold_check.candidate_regions == 0);  // off
   CHECK(ra.hold_check.candidate_regions >= 2);  // the two creases
   CHECK(ra.hold_check.held_regions >= 2);
   CHECK(ra.hold_check.pooled_ratio > 0.9);      // measured 1.18
@@ -79,7 +81,7 @@ TEST_CASE("recover: the outcome check holds crease-sampled freeform and rejects 
   const PatchComplex rd64 = freeform64(true);
   PatchComplex b = rd64, e = rd64;
   const RecoverReport rb = recover_sharp_edges(b, check);
-  recover_sharp_edges(e, RecoverOptions{});
+  recover_sharp_edges(e, off);
   CHECK(rb.hold_check.candidate_regions > 0);
   CHECK(rb.hold_check.held_regions == 0);
   CHECK(rb.hold_check.rejected_regions == rb.hold_check.candidate_regions);
@@ -118,7 +120,16 @@ TEST_CASE("whet recover --geometry-hold check: the option, its report and its ba
   CHECK(j.at("hold_check").at("candidate_regions").get<std::size_t>() >= 1);  // its 57-degree crease
   CHECK(j.at("hold_check").at("held_regions").get<std::size_t>() + j.at("hold_check").at("rejected_regions").get<std::size_t>() ==
         j.at("hold_check").at("candidate_regions").get<std::size_t>());
-  // off (the default) and forced values still work; a bad word is refused before writing
+  // check is the default (session 12); off and forced values still work; a bad word is
+  // refused before writing
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --report " + report.string(), log) == 0);
+  const auto jd = nlohmann::json::parse(test::slurp(report));
+  CHECK(jd.at("hold_check").at("candidate_regions").get<std::size_t>() ==
+        j.at("hold_check").at("candidate_regions").get<std::size_t>());
+  CHECK(jd.at("parameters").at("geometry_hold_gate_deg").get<double>() == 75.0);
+  CHECK(jd.at("parameters").at("geometry_hold_gate_share").get<double>() == 0.25);
+  CHECK(jd.at("hold_check").contains("gated_regions"));
+  CHECK(jd.at("hold_check").contains("right_share"));
   REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --geometry-hold off --report " +
                              report.string(),
                          log) == 0);

@@ -114,8 +114,13 @@ TEST_CASE("recover: the geometry slide puts freeform's 57-degree creases back on
   QualityOptions q;
   q.samples = 20000;
   PatchComplex plain = input, slid = input;
-  const RecoverReport r_plain = recover_sharp_edges(plain);
-  RecoverOptions o;
+  // the slide acts in geometry recovering's passes: both runs without the region hold
+  // (since session 12 the outcome-checked hold, on by default, keeps freeform's creases out
+  // of those passes and gives f1 0.986 by itself)
+  RecoverOptions no_hold;
+  no_hold.geometry_hold_check_deg = 0.0;
+  const RecoverReport r_plain = recover_sharp_edges(plain, no_hold);
+  RecoverOptions o = no_hold;
   o.geometry_slide_cone_deg = 30.0;
   const RecoverReport r_slid = recover_sharp_edges(slid, o);
   CHECK(r_plain.geometry.sliding_points == 0);

@@ -54,8 +54,13 @@ TEST_CASE("recover: the side lock keeps freeform's shallow creases on their true
   const PatchComplex input = sampled_bundled("freeform", 64);
   const MeshSoup input_soup = input.to_soup();
   PatchComplex locked = input, paper = input;
-  const RecoverReport with = recover_sharp_edges(locked);
-  RecoverOptions off;
+  // the side lock acts in geometry recovering's passes: both runs without the region hold
+  // (since session 12 the outcome-checked hold, on by default, keeps freeform's creases out
+  // of those passes)
+  RecoverOptions lock;
+  lock.geometry_hold_check_deg = 0.0;
+  const RecoverReport with = recover_sharp_edges(locked, lock);
+  RecoverOptions off = lock;
   off.side_lock_free = 0.0;
   const RecoverReport without = recover_sharp_edges(paper, off);
   CHECK(with.geometry.locked_points > 0);

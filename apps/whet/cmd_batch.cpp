@@ -62,6 +62,8 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "geometry_hold_turn_free_deg", r.geometry_hold_turn_free_deg);
   take(o, "geometry_hold_check_deg", r.geometry_hold_check_deg);
   take(o, "geometry_hold_check_ratio", r.geometry_hold_check_ratio);
+  take(o, "geometry_hold_gate_deg", r.geometry_hold_gate_deg);  // kgt12
+  take(o, "geometry_hold_gate_share", r.geometry_hold_gate_share);
   take(o, "keel_collapse_rel", r.keel_collapse_rel);
   take(o, "keel_collapse_bent_rel", r.keel_collapse_bent_rel);
   take(o, "edge_ring_passes", r.edge_ring_passes);

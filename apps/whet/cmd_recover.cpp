@@ -24,7 +24,7 @@ struct RecoverArgs {
   std::optional<double> weld;
   whet::RecoverOptions options;
   std::string post_filter = "auto";
-  std::string geometry_hold = "off";  ///< off, check (outcome-checked, frf11) or DEG (forced)
+  std::string geometry_hold = "check";  ///< off, check (outcome-checked, frf11; the default since kgt12) or DEG (forced)
   double geometry_hold_check_deg = 70.0;  ///< --geometry-hold-check
   bool quiet = false;
 };
@@ -76,6 +76,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"geometry_hold_turn_free_deg", o.geometry_hold_turn_free_deg},
       {"geometry_hold_check_deg", o.geometry_hold_check_deg},
       {"geometry_hold_check_ratio", o.geometry_hold_check_ratio},
+      {"geometry_hold_gate_deg", o.geometry_hold_gate_deg},
+      {"geometry_hold_gate_share", o.geometry_hold_gate_share},
       {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
       {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
       {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
@@ -140,7 +142,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                      {"held_regions", r.hold_check.held_regions},
                      {"rejected_regions", r.hold_check.rejected_regions},
                      {"held_points", r.hold_check.held_points},
-                     {"pooled_ratio", r.hold_check.pooled_ratio}};
+                     {"pooled_ratio", r.hold_check.pooled_ratio},
+                     {"gated_regions", r.hold_check.gated_regions},
+                     {"right_share", r.hold_check.right_share}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
   nlohmann::json rounds = nlohmann::json::array();
@@ -320,9 +324,9 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "does not mark) whose plane passes within sigma_s of them (default 30; 0 = off)")
       ->check(CLI::Range(0.0, 41.0));
   sub->add_option("--geometry-hold", args->geometry_hold,
-                  "Geometry recovering's region hold: off (default), check (a sharp region turning by at "
+                  "Geometry recovering's region hold: check (default: a sharp region turning by at "
                   "most --geometry-hold-check degrees keeps its input faces as units where an outcome check "
-                  "shows they form its crease), or DEG (forced: every region turning by at most DEG is "
+                  "shows they form its crease and its far keel shows no right angle), off, or DEG (forced: every region turning by at most DEG is "
                   "held, fewer passes up to 85 degrees; for inputs sampled as creases; 0 = off)")
       ->check([](const std::string& v) -> std::string {
         if (v == "check" || v == "off") return "";
@@ -343,6 +347,14 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "share of the sharp length the filtered units form, in the region and over all "
                   "candidates (default 0.5)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--geometry-hold-gate", o.geometry_hold_gate_deg,
+                  "With --geometry-hold check: a region is not held when its far keel (two flat sides "
+                  "3-6 mean edges away) turns by at least this (degrees) at --geometry-hold-gate-share of "
+                  "its points or of all candidates' points (default 75; 0 = no gate)")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--geometry-hold-gate-share", o.geometry_hold_gate_share,
+                  "With --geometry-hold check: the share of points for --geometry-hold-gate (default 0.25)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--min-normal-cos", o.min_normal_cos,
                   "Flip prevention: a moved triangle stays within acos(this) of its recorded "
                   "normal (default 0.4; 0 = only true flips refused)")
@@ -366,7 +378,9 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
     if (args->geometry_hold == "check") {
       opt.geometry_hold_check_deg = args->geometry_hold_check_deg;  // outcome-checked (frf11)
       opt.geometry_hold_turn_full_deg = 0.0;
-    } else if (args->geometry_hold != "off") {
+    } else if (args->geometry_hold == "off") {
+      opt.geometry_hold_check_deg = 0.0;  // the paper's passes everywhere
+    } else {
       opt.geometry_hold_turn_full_deg = std::stod(args->geometry_hold);  // forced; 0 = off
     }
     opt.post_filter = args->post_filter == "on"    ? whet::PostFilter::Always
