@@ -56,7 +56,7 @@ TEST_CASE("recover: the far-keel gate rejects rounded 90-degree blends that pass
   CHECK(ra.hold_check.candidate_regions == rb.hold_check.candidate_regions);
   CHECK(ra.hold_check.held_regions == 0);
   CHECK(ra.hold_check.gated_regions == rb.hold_check.held_regions);
-  CHECK(ra.hold_check.right_share > 0.5);  // measured 0.98
+  CHECK(ra.hold_check.right_share > 0.5);  // its points with flat far sides (any turn): 0.98, at 86.6 degrees
   CHECK(ra.geometry.held_points == 0);
   CHECK(a.positions() == c.positions());
 }
