@@ -1,5 +1,5 @@
 // Stage-by-stage trace of the triangles flipped against the ground truth during
-// recover_sharp_edges (issue 7's no-new-flip guarantee; docs/recover.md, session 10).
+// recover_sharp_edges (issue 7's no-new-flip guarantee; docs/recover-notes.md, session 10).
 //
 //   flip_trace INPUT GT [--at x,y,z,r] [--si] [--corners on|off]
 //
@@ -15,7 +15,7 @@
 // the end, the flipped triangles of the result with the same details and whether their
 // corners are sharp points; with --si, also the result's self-intersecting pairs (with
 // --at, after every step, the pairs with a triangle near the place).
-// Session 10 (docs/recover.md, "Session 10: new flips outside the bundled harness").
+// Session 10 (docs/recover-notes.md, "Session 10: new flips outside the bundled harness").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -87,7 +87,7 @@ struct FilterPassOptions {
   /// Worker threads; 0 = std::thread::hardware_concurrency(). The result does not depend
   /// on it (Jacobi update).
   int threads = 1;
-  /// Other-face slide (ours, geometry recovering; docs/recover.md): per PointId, the
+  /// Other-face slide (ours, geometry recovering; docs/recover-notes.md): per PointId, the
   /// point's own-side unit normal m at the positions the pass reads, or zero for the
   /// paper's step. Empty = the paper's step everywhere; else exactly points_size() long
   /// (throws InvalidInput otherwise). For a point with m != 0, a supporting plane whose

@@ -101,7 +101,7 @@ QuadricError quadric_error(const PatchComplex& complex, PointId a, PointId b, co
 // An end is kept in place only when its quadric error is below this share of the
 // midpoint's: it lies on the planes around both ends (a rebuilt corner beside a point of
 // one of its creases: 0 against 1/4 of the crease point's), not merely a little closer
-// to them. Measured (session 10, docs/recover.md): with 1 or 0.1 instead, the bundled
+// to them. Measured (session 10, docs/recover-notes.md): with 1 or 0.1 instead, the bundled
 // models got new flipped triangles or mc64 mm_stepped_shaft's e_mean went above the
 // input's.
 constexpr double kQuadricKeepShare = 0.01;

@@ -11,7 +11,7 @@
 // bottom plane 0.5 ||e|| inside the true side and the first keel point above them 0.45
 // ||e|| inside, 1.25 ||e|| up, where the side further up is within 0.1 ||e||: the side
 // triangle between them stands on the rim within a degree of vertical, its centroid
-// nearer the bottom than the side, and it counts as flipped (docs/recover.md, Known
+// nearer the bottom than the side, and it counts as flipped (docs/recover-notes.md, Known
 // limits). Projected onto its own side's units, the point goes back onto the side.
 //
 // Which points (every rule relative to the filter's scale, none to a model):
@@ -49,7 +49,7 @@ struct EdgeRingSharpenOptions {
   int passes = 2;            ///< Gauss-Seidel passes (the final VertexSharpen's count)
   /// Rings of keel points beside the edge (>= 1): ring 1 by the apex rule, ring k the keel
   /// points next to ring k - 1. 2: the band rounded sampling bends inwards by more than
-  /// 0.1 ||e|| is about two edges wide beside the sharp region (docs/recover.md).
+  /// 0.1 ||e|| is about two edges wide beside the sharp region (docs/recover-notes.md).
   int rings = 2;
   int bisection_steps = 12;  ///< halvings of the flip-preventing binary search
   double min_area = 0.0;     ///< smallest area a moved triangle may keep (model units^2)

@@ -1,6 +1,6 @@
 #pragma once
 // The far-keel gate of the region hold's outcome check (ours, session 12, kgt12;
-// docs/recover.md "The far-keel gate: the outcome-checked hold by default"). The region
+// docs/recover-notes.md "The far-keel gate: the outcome-checked hold by default"). The region
 // hold exists for geometry recovering's runaway at creases turning well below 90 degrees;
 // at a right angle the filter is right. Rounded sampling's 90-degree blends read 56-83
 // degrees within sigma_c and pass the outcome check's length test, so the check alone

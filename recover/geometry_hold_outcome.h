@@ -1,5 +1,5 @@
 #pragma once
-// The region hold's outcome check (ours, session 11, frf11; docs/recover.md "The region
+// The region hold's outcome check (ours, session 11, frf11; docs/recover-notes.md "The region
 // hold decided by its outcome"): geometry recovering's region hold (GeometryRecoveringOptions::
 // hold_turn_full_deg) keeps the input faces of an obtuse sharp region as its Hermite units.
 // On a crease-sampled input (marching cubes, surface nets) those faces are already the two

@@ -18,7 +18,7 @@ struct GeometryRecoveringOptions {
   int passes = 10;  ///< filter passes on the sharp vertices ("several passes", Sec. 4.1)
   /// Threads for the filter passes (0 = all cores); the result does not depend on it.
   int threads = 1;
-  /// Side lock (ours, see docs/recover.md): a filtered point whose input surface is
+  /// Side lock (ours, see docs/recover-notes.md): a filtered point whose input surface is
   /// nearly flat at the filter's scale may not be pushed off it by another face of the
   /// model: in each pass, the part of its step that faces turned by more than
   /// `side_lock_cone_deg` from its input normal n push along n is taken back (the faces
@@ -32,7 +32,7 @@ struct GeometryRecoveringOptions {
   double side_lock_full = 0.0;
   double side_lock_free = 0.0;
   double side_lock_cone_deg = 30.0;
-  /// Thin-wall lock (ours, docs/recover.md "Thin-wall lock"): an inner point lying across a
+  /// Thin-wall lock (ours, docs/recover-notes.md "Thin-wall lock"): an inner point lying across a
   /// solid thinner than the support -- its support (2 sigma_c) holds two input faces
   /// perpendicular to its input normal n within `side_lock_cone_deg`, opposite each other
   /// within that cone and each behind the other (a slab's top and bottom seen from its
@@ -41,14 +41,14 @@ struct GeometryRecoveringOptions {
   /// it the blends or chamfers of its two edges push it outwards pass after pass. A
   /// weight in [0, 1]; 0 = off. Needs the side lock (side_lock_free > 0).
   double thin_wall_lock = 0.0;
-  /// Other-face slide (ours, see docs/recover.md): in each pass, a filtered inner point
+  /// Other-face slide (ours, see docs/recover-notes.md): in each pass, a filtered inner point
   /// with own-side normal m (the area-weighted normal of its triangles at the pass's
   /// positions) takes the pull of every supporting plane turned by more than
   /// `slide_cone_deg` from m along its own tangent plane only, to the line where that
   /// plane meets the other one (FilterPassOptions::own_normal), so the faces of another
   /// side draw it towards the crease along its side, never off it. Common points keep the
   /// paper's step. 0 = off (the paper's step, the default: it costs rounded sampling's
-  /// blends the runaway they need, docs/recover.md Known limits).
+  /// blends the runaway they need, docs/recover-notes.md Known limits).
   double slide_cone_deg = 0.0;
   /// The slide acts only where the point's input surface is parallel to the keel next to
   /// it: alpha = the smallest angle between the point's input normal and the normal of a
@@ -60,14 +60,14 @@ struct GeometryRecoveringOptions {
   double slide_keel_free_deg = 10.0;
 
   // frf10 (freeform's obtuse creases): per-region hold of the filter passes.
-  /// Region hold (ours, docs/recover.md "Per-region decisions for freeform's obtuse
+  /// Region hold (ours, docs/recover-notes.md "Per-region decisions for freeform's obtuse
   /// creases"): the filtered points are split into connected sharp regions (sharp_region_profile, at the
   /// input positions, support sigma_c), and a region whose median turn t is obtuse takes
   /// part in fewer passes: h = 1 for t <= hold_turn_full_deg, 0 for t >= hold_turn_free_deg,
   /// linear between; the region's points move in the first round(passes * (1 - h)) passes
   /// only (h = 1: its units are the input's faces). At a crease turning by less than 90
   /// degrees the passes run the points of a curved side onto the other face's extension
-  /// (docs/recover.md, Known limits) and the sampler's chamfer there is shallow; but rounded
+  /// (docs/recover-notes.md, Known limits) and the sampler's chamfer there is shallow; but rounded
   /// sampling's blends need those passes, so this is for inputs sampled as creases
   /// (marching cubes, surface nets). hold_turn_full_deg = 0: off (the default).
   double hold_turn_full_deg = 0.0;
@@ -80,7 +80,7 @@ struct GeometryRecoveringOptions {
   std::span<const char> hold_mask = {};
 
   // spr11 (session 11): the slide only where the support straddles a crease recognition
-  // did not mark (docs/recover.md "The straddle slide (session 11, spr11)").
+  // did not mark (docs/recover-notes.md "The straddle slide (session 11, spr11)").
   /// Straddle slide: with the other-face slide off (slide_cone_deg = 0), a filtered inner
   /// point still slides (cone straddle_slide_cone_deg, share from the keel gate
   /// slide_keel_full_deg / slide_keel_free_deg) when its support (2 sigma_c) holds a keel

@@ -3,7 +3,7 @@
 // triangle with an angle close to pi) into needles by splitting the cap across its
 // longest edge at the foot of its apex. Only sharp triangles are sliced (read as the
 // pseudo-sharp triangles of Sec. 3, whose three corners VertexSharpen moves: the
-// sharp-region triangles alone miss most caps, see docs/recover.md); the
+// sharp-region triangles alone miss most caps, see docs/recover-notes.md); the
 // recorded normal of each split triangle is copied to the triangles it becomes so that
 // flip prevention keeps working.
 #include <vector>

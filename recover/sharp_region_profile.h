@@ -1,5 +1,5 @@
 #pragma once
-// Sharp-region profile (ours, docs/recover.md "Per-region decisions for freeform's obtuse
+// Sharp-region profile (ours, docs/recover-notes.md "Per-region decisions for freeform's obtuse
 // creases"): the connected sharp regions and figures per region, for decisions made over a
 // whole region instead of point by point: its median turn (the region hold of geometry
 // recovering uses it) and its turn concentration, which tells a crease cut by a narrow

@@ -80,7 +80,7 @@ TEST_CASE("recover: EdgeCollapse's quadric placement keeps the midpoint on a cre
 }
 
 TEST_CASE("recover: thin_rib at surface nets 64^3: no new flipped triangle at the rib's end corner") {
-  // The case the rule was made for (docs/recover.md, session 10): with the paper's midpoint
+  // The case the rule was made for (docs/recover-notes.md, session 10): with the paper's midpoint
   // in the rounds, the corner where the rib's side wall, end face and the plate meet was
   // merged 0.44 ||e|| along the end face's rim, and a side triangle then lay nearer the
   // end face (94.8 degrees against the GT).

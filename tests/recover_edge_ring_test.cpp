@@ -3,7 +3,7 @@
 // side's Hermite units. On the rounded cylinder at 64^3 the first keel point above the
 // bottom rim stayed 0.45 ||e|| inside the side, and the side triangles between it and the
 // rim stood within a degree of vertical with their centroids nearer the bottom: 7 new
-// flipped triangles (docs/recover.md, Known limits).
+// flipped triangles (docs/recover-notes.md, Known limits).
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // The far-keel gate of the outcome-checked region hold (recover/far_keel_gate.h,
-// RecoverOptions::geometry_hold_gate_deg; docs/recover.md "The far-keel gate (session 12,
+// RecoverOptions::geometry_hold_gate_deg; docs/recover-notes.md "The far-keel gate (session 12,
 // kgt12)"): rounded sampling's 90-degree blends pass the check's length test, but their far
 // keel is two flat faces at a right angle, so they are not held and the result is the one
 // with the check off, bit for bit; crease-sampled freeform (a curved side) is still held.

@@ -1,6 +1,6 @@
 // The region hold decided by its outcome (recover/geometry_hold_outcome.h,
 // RecoverOptions::geometry_hold_check_deg, on by default since session 12 with the far-keel
-// gate; docs/recover.md "The region hold decided by its outcome"): a candidate region keeps
+// gate; docs/recover-notes.md "The region hold decided by its outcome"): a candidate region keeps
 // its input faces as units only where the mesh-recovering rounds form its crease from them.
 // Crease-sampled freeform (marching cubes at 64^3) passes and gets the forced hold's result;
 // rounded freeform does not and keeps the result of the check off bit for bit.

@@ -2,7 +2,7 @@
 // default): a connected sharp region whose median turn is obtuse keeps its input faces as
 // units (fewer filter passes), because at a crease turning by less than 90 degrees the
 // passes run the points of a curved side onto the other face's extension
-// (docs/recover.md, Known limits and "Per-region decisions for freeform's obtuse creases").
+// (docs/recover-notes.md, Known limits and "Per-region decisions for freeform's obtuse creases").
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // by default): a plane of another side pulls a filtered point along its own tangent plane
 // only, to the line where the two planes meet. At a crease that turns by less than 90
 // degrees between a curved side and a flat face, the paper's step moves the side points
-// off their side onto the flat face's extension (docs/recover.md, Known limits).
+// off their side onto the flat face's extension (docs/recover-notes.md, Known limits).
 #include <doctest/doctest.h>
 
 #include <algorithm>

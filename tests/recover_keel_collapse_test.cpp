@@ -3,7 +3,7 @@
 // edge. On rounded input such triangles (edges of 0.2-0.5 ||e||, areas near 0.05 ||e||^2,
 // two corners on the edge) have their centroid within a tenth of an edge of the other
 // side's face, and a tilt of a fraction of a degree counts as a flip against it: 89 new
-// flipped triangles on mm_l_bracket at rounded 64^3 before (docs/recover.md).
+// flipped triangles on mm_l_bracket at rounded 64^3 before (docs/recover-notes.md).
 #include <doctest/doctest.h>
 
 #include <string>
@@ -205,7 +205,7 @@ TEST_CASE("recover: a collapse over the keel-sliver collapse's longer limit must
 
 TEST_CASE("recover: the longer keel-sliver limit on bent input lowers mm_stepped_shaft's normal error (rounded 64^3)") {
   // Issue 7's nearest normal-error miss: rounded mm_stepped_shaft at 0.649x the input's
-  // with the keel-sliver collapse at alpha sigma_c only (docs/recover.md, Decisions).
+  // with the keel-sliver collapse at alpha sigma_c only (docs/recover-notes.md, Decisions).
   const double automatic = RecoverOptions{}.keel_collapse_rel;
   const test::Recovered with_run = rounded_recovered("mm_stepped_shaft", automatic, 2.0);
   const test::Recovered without_run = rounded_recovered("mm_stepped_shaft", automatic, 0.0);

@@ -4,7 +4,7 @@
 // bundled freeform model at 64^3 (57-degree creases where a curved side meets flat ends)
 // the paper's passes pull the side points next to each crease onto the end face's plane,
 // so the recovered crease lands 0.4 mean edges outside its true line and the side
-// triangles beside it tilt by 15 degrees (docs/recover.md, Known limits).
+// triangles beside it tilt by 15 degrees (docs/recover-notes.md, Known limits).
 #include <doctest/doctest.h>
 
 #include <cmath>

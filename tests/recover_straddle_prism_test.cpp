@@ -3,7 +3,7 @@
 // 64^3 had one new flipped triangle, a cap triangle whose corner round 1's VertexSharpen
 // put 0.37 ||e|| outside the side face beside the prism's 40-degree edge (below
 // recognition's 41.4 degrees): the units of that edge's band came out of geometry
-// recovering outside the side (docs/recover.md "The straddle slide (session 11, spr11)").
+// recovering outside the side (docs/recover-notes.md "The straddle slide (session 11, spr11)").
 #include <doctest/doctest.h>
 
 #include <fstream>

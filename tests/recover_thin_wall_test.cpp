@@ -2,7 +2,7 @@
 // thinner than the 2 sigma_c support has no keel on its walls, and the passes let the
 // chamfers of its two edges push the walls outwards; the rims rebuilt there put triangles
 // of the top beside a wall that has moved out (new flipped triangles on forming_plate's
-// slab at surface nets and rounded 64^3, docs/recover.md).
+// slab at surface nets and rounded 64^3, docs/recover-notes.md).
 #include <doctest/doctest.h>
 
 #include <numbers>
