@@ -45,6 +45,10 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     throw InvalidInput("collapse_keel_slivers: cell must be > 0 and max_length, min_area, bent_max_length >= 0 (got " +
                        std::to_string(options.cell) + ", " + std::to_string(options.max_length) + ", " +
                        std::to_string(options.min_area) + ", " + std::to_string(options.bent_max_length) + ")");
+  if (!(options.fold_turn_deg >= 0.0) || !std::isfinite(options.fold_turn_deg) || !(options.fold_recorded_deg >= 0.0) ||
+      !std::isfinite(options.fold_recorded_deg))
+    throw InvalidInput("collapse_keel_slivers: fold_turn_deg and fold_recorded_deg must be finite and >= 0 (got " +
+                       std::to_string(options.fold_turn_deg) + ", " + std::to_string(options.fold_recorded_deg) + ")");
   KeelCollapseReport rep;
   // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
   // held parts of the model, e.g. next to an open boundary, keep their input edges).
@@ -82,10 +86,26 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     }
     return worst;
   };
+  // The fold guard of the longer collapses (options.fold_turn_deg): face f, whose cross
+  // product goes from `before` to `after`, turns by more than fold_turn_deg and ends more
+  // than fold_recorded_deg from its recorded normal, and farther from it than before.
+  constexpr double deg = std::numbers::pi / 180.0;
+  const double fold_turn_cos = std::cos(options.fold_turn_deg * deg);
+  const double fold_recorded_cos = std::cos(options.fold_recorded_deg * deg);
+  auto folds = [&](FaceRef f, const Vec3& after, const Vec3& before) {
+    if (!(options.fold_turn_deg > 0.0)) return false;
+    const Vec3 rec = state.normal(f);
+    if (rec.squaredNorm() == 0.0) return false;
+    const Vec3 a = after.normalized(), b = before.normalized();
+    return a.dot(b) < fold_turn_cos && a.dot(rec) < fold_recorded_cos && a.dot(rec) < b.dot(rec);
+  };
   // `strict` (a collapse longer than max_length): the surviving triangles must also pass
-  // the sharpening's flip guard (state.keeps_orientation: recorded and input normals).
+  // the sharpening's flip guard (state.keeps_orientation: recorded and input normals) and
+  // the fold guard; `folded` tells which refused it.
+  bool folded = false;
   auto keeps_orientation = [&](PointId p, PointId q, bool strict) {
     bool ok = true;
+    folded = false;
     const Vec3& to = complex.position(q);
     for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
       if (!ok || t[0] == q || t[1] == q || t[2] == q) return;
@@ -97,6 +117,11 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0) ||
           (strict && !state.keeps_orientation(f, after, before))) {
         ok = false;
+        return;
+      }
+      if (strict && folds(f, after, before)) {
+        ok = false;
+        folded = true;
         return;
       }
       // A cap is left only where MeshSlicing will split it: all three corners sharp.
@@ -129,7 +154,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       continue;
     }
     if (!keeps_orientation(p, q, l > options.max_length)) {
-      ++rep.refused_flip;
+      ++(folded ? rep.refused_fold : rep.refused_flip);
       continue;
     }
     if (guard.creates_intersection(complex, p, q)) {

@@ -38,6 +38,19 @@ struct KeelCollapseOptions {
   /// 16 flipped against the truth right after the collapse, 6 at the end).
   double bent_max_length = 0.0;
   std::function<bool(PointId)> bent;  ///< empty: no point takes the longer limit
+  // ---- task rim12 (session 12): the fold guard of the longer collapses ----
+  /// A collapse longer than max_length (the bent rule) is refused when a surviving
+  /// triangle folds: its unit normal turns by more than fold_turn_deg (degrees) in the
+  /// collapse, ends more than fold_recorded_deg from its recorded normal (the state's,
+  /// copied by the slicing) and ends farther from it than it was before. Such a triangle
+  /// is a keel triangle reshaped across the rim into a plane that is neither side's
+  /// (random seed 3 rand_poly_1 rounded64: two triangles turned by 40 and 41 degrees, to
+  /// 64-65 degrees off their recorded normals, 134 / 129 degrees from the bottom face:
+  /// 2 new flipped triangles). Faces without a recorded normal are not checked.
+  /// 0 = off. docs/recover-notes.md "Folds made by the keel-sliver collapse's bent rule
+  /// (session 12, rim12)".
+  double fold_turn_deg = 0.0;
+  double fold_recorded_deg = 60.0;
 };
 
 /// What collapse_keel_slivers() did.
@@ -48,6 +61,7 @@ struct KeelCollapseReport {
   std::size_t refused_flip = 0;          ///< a surviving triangle would flip or squash
   std::size_t refused_intersection = 0;  ///< a surviving triangle would pass through another
   std::size_t bent = 0;                  ///< collapses of edges longer than max_length (bent input)
+  std::size_t refused_fold = 0;          ///< a longer collapse would fold a surviving triangle (fold_turn_deg)
 };
 
 /// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
@@ -59,13 +73,15 @@ struct KeelCollapseReport {
 /// surviving triangle turns over (against its own normal before the collapse: the
 /// recorded normals of `state` belong to the sharpening and the last strip beside an
 /// edge has long left them) or keeps an area below min_area, and no surviving triangle
-/// passes through one it did not pass through (CollapseIntersectionGuard). p's
+/// passes through one it did not pass through (CollapseIntersectionGuard), and, for the
+/// longer collapses, none folds (options.fold_turn_deg). p's
 /// sharp-region edges in `state` move to q. It may leave caps (an angle above
 /// cap_min_angle_deg) only among sharp points, e.g. along an edge (a point beside several
 /// edge points collapsed into a middle one): the final MeshSlicing + EdgeCollapse of
 /// recover_sharp_edges() remove those; other caps are refused. Leaves deleted elements:
 /// garbage_collection() and state.compact() afterwards. Throws InvalidInput when
-/// options.cell is not > 0 or max_length / min_area are negative or not finite.
+/// options.cell is not > 0 or max_length / min_area / fold_turn_deg / fold_recorded_deg are
+/// negative or not finite.
 KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
                                          const KeelCollapseOptions& options);
 

@@ -591,6 +591,8 @@ class Recoverer {
     k.cell = report_.mean_edge;
     k.cos_theta = options_.recognition.cos_theta;
     k.cap_min_angle_deg = options_.cap_min_angle_deg;
+    k.fold_turn_deg = options_.keel_collapse_fold_turn_deg;
+    k.fold_recorded_deg = options_.keel_collapse_fold_recorded_deg;
     // The longer limit where the input surface beside the edge bends (the edge-ring
     // sharpening's test, the same limits); not on noisy input, whose noise bends it
     // everywhere.

@@ -272,6 +272,16 @@ struct RecoverOptions {
   /// 0.37 ||e|| outside the side beside the prism's 40-degree edge); the full harness
   /// changes little elsewhere (docs/recover.md "The straddle slide (session 11, spr11)").
   double geometry_straddle_slide_deg = 30.0;
+  // ---- task rim12 (session 12): folds made by the keel-sliver collapse's bent rule ----
+  /// The keel-sliver collapse's fold guard (KeelCollapseOptions::fold_turn_deg, degrees;
+  /// 0 = off): a collapse longer than keel_collapse_rel (the bent rule) is refused when a
+  /// surviving triangle turns by more than this in it and ends more than
+  /// keel_collapse_fold_recorded_deg from its recorded normal, farther than before.
+  /// Removes random seed 3 rand_poly_1 rounded64's 2 new flipped triangles (folded about
+  /// 40 degrees across a 90-degree rim); docs/recover-notes.md "Folds made by the
+  /// keel-sliver collapse's bent rule (session 12, rim12)".
+  double keel_collapse_fold_turn_deg = 30.0;
+  double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
 };
 
 /// Counts of one round of the mesh-recovering loop.

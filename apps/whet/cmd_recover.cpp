@@ -82,6 +82,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"noise_threshold_deg", o.noise_threshold_deg},
       {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
       {"keel_collapse_rel", whet::keel_collapse_rel(o)}, {"keel_collapse_bent_rel", o.keel_collapse_bent_rel},
+      {"keel_collapse_fold_turn_deg", o.keel_collapse_fold_turn_deg},
+      {"keel_collapse_fold_recorded_deg", o.keel_collapse_fold_recorded_deg},
       {"edge_ring_passes", whet::edge_ring_passes(o)}, {"edge_ring_rings", o.edge_ring_rings},
       {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
@@ -120,7 +122,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                         {"refused_topology", r.keel_collapse.refused_topology},
                         {"refused_flip", r.keel_collapse.refused_flip},
                         {"refused_intersection", r.keel_collapse.refused_intersection},
-                        {"bent", r.keel_collapse.bent}};
+                        {"bent", r.keel_collapse.bent},
+                        {"refused_fold", r.keel_collapse.refused_fold}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
@@ -247,6 +250,14 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "The keel-sliver collapse's limit x mean edge for points beside the edge whose input "
                   "surface bends at the filter's scale, into edge points on one patch (default 2; 0 = off)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--keel-collapse-fold", o.keel_collapse_fold_turn_deg,
+                  "The keel-sliver collapse's fold guard: a collapse under the longer limit is refused when a "
+                  "surviving triangle turns by more than this (degrees) and ends more than "
+                  "--keel-collapse-fold-recorded from its recorded normal, farther than before (default 30; 0 = off)")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--keel-collapse-fold-recorded", o.keel_collapse_fold_recorded_deg,
+                  "The fold guard's angle (degrees) from the recorded normal (default 60)")
+      ->check(CLI::Range(0.0, 180.0));
   sub->add_option("--edge-ring-passes", o.edge_ring_passes,
                   "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points "
                   "beside a recovered edge whose input surface bends (default: the final VertexSharpen's "
