@@ -509,7 +509,7 @@ class Recoverer {
     {
       // In the rounds a rebuilt corner stays on its corner when it merges with a point of
       // one of its creases (EdgeCollapseOptions::quadric_placement, session 10); the
-      // final clean-ups keep the paper's midpoint (measured: docs/recover.md).
+      // final clean-ups keep the paper's midpoint (measured: docs/recover-notes.md).
       EdgeCollapseOptions c = edge_collapse_options();
       c.quadric_placement = options_.collapse_keeps_corners;
       c.corner_min_share = options_.collapse_corner_share;  // only a corner (flpa11)
@@ -598,6 +598,8 @@ class Recoverer {
     k.cell = report_.mean_edge;
     k.cos_theta = options_.recognition.cos_theta;
     k.cap_min_angle_deg = options_.cap_min_angle_deg;
+    k.fold_turn_deg = options_.keel_collapse_fold_turn_deg;
+    k.fold_recorded_deg = options_.keel_collapse_fold_recorded_deg;
     // The longer limit where the input surface beside the edge bends (the edge-ring
     // sharpening's test, the same limits); not on noisy input, whose noise bends it
     // everywhere.

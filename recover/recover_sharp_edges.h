@@ -53,7 +53,7 @@ struct RecoverOptions {
   /// side (turned by more than `side_lock_cone_deg`); one turning by more than
   /// `side_lock_free` is free (a chamfer, blend, junction or noise), linearly between.
   /// Without it the passes pull the points beside a crease that turns by less than 90
-  /// degrees onto the other face's plane (docs/recover.md). side_lock_free = 0 gives the
+  /// degrees onto the other face's plane (docs/recover-notes.md). side_lock_free = 0 gives the
   /// paper's filter.
   double side_lock_full = 0.25;
   double side_lock_free = 0.5;
@@ -61,7 +61,7 @@ struct RecoverOptions {
   /// Geometry recovering's thin-wall lock (ours; GeometryRecoveringOptions::thin_wall_lock):
   /// the least side-lock weight of a point lying across a solid thinner than the support
   /// (two opposite input faces, each behind the other, both perpendicular to its normal
-  /// within side_lock_cone_deg). In [0, 1]; 0 = off. 0.25: measured (docs/recover.md).
+  /// within side_lock_cone_deg). In [0, 1]; 0 = off. 0.25: measured (docs/recover-notes.md).
   /// Not on noisy input (noise puts opposite faces everywhere).
   double thin_wall_lock = 0.25;
   /// Geometry recovering's other-face slide (ours; GeometryRecoveringOptions::slide_cone_deg):
@@ -70,7 +70,7 @@ struct RecoverOptions {
   /// input normal is within geometry_slide_keel_full_deg (full) to _free_deg (none) of a
   /// keel triangle's normal within 2 sigma_c. 0 = off (the default: at 30 it takes
   /// freeform mc64 f1 0.951 -> 0.989 but rounded64's mean f1 down by 0.014,
-  /// docs/recover.md Known limits).
+  /// docs/recover-notes.md Known limits).
   double geometry_slide_cone_deg = 0.0;
   double geometry_slide_keel_full_deg = 5.0;   ///< GeometryRecoveringOptions::slide_keel_full_deg
   double geometry_slide_keel_free_deg = 10.0;  ///< GeometryRecoveringOptions::slide_keel_free_deg
@@ -89,7 +89,7 @@ struct RecoverOptions {
   /// degenerate triangle beside a needle (a zero-length edge between two sharp points,
   /// which is not a sharp-region edge) has an arbitrary normal, so EdgeCollapse's flip
   /// guard or the link condition refuses the needle's short edge until the sliver
-  /// clean-up has removed it (docs/recover.md, Decisions).
+  /// clean-up has removed it (docs/recover-notes.md, Decisions).
   bool final_cleanup = true;
   double alpha = 0.4;             ///< EdgeCollapse length limit alpha * sigma_c
   double cap_min_angle_deg = 150.0;  ///< MeshSlicing: a cap has an angle above this
@@ -148,7 +148,7 @@ struct RecoverOptions {
   /// patch; such a collapse must also pass the sharpening's flip guard
   /// (recover/edge_collapse_keel.h). 2: the band that rounded sampling bends inwards
   /// beside the sharp region is about two edges wide (the reason for edge_ring_rings =
-  /// 2; docs/recover.md). 0 (or below keel_collapse_rel) = off. Not on noisy input (the
+  /// 2; docs/recover-notes.md). 0 (or below keel_collapse_rel) = off. Not on noisy input (the
   /// noise bends every point's surface).
   double keel_collapse_bent_rel = 2.0;
   /// Edge-ring sharpening after the final VertexSharpen, before the keel-sliver collapse
@@ -188,7 +188,7 @@ struct RecoverOptions {
   /// held from geometry_hold_turn_free_deg on, fewer passes between. 0 = off (the default:
   /// for inputs sampled as creases, marching cubes and surface nets; at 70 it takes freeform
   /// mc64 f1 0.955 -> 0.986 and sn64 0.608 -> 0.993, but rounded sampling's obtuse blends
-  /// need the passes: rounded64 freeform 0.495 -> 0.094, docs/recover.md "Per-region
+  /// need the passes: rounded64 freeform 0.495 -> 0.094, docs/recover-notes.md "Per-region
   /// decisions for freeform's obtuse creases").
   double geometry_hold_turn_full_deg = 0.0;
   double geometry_hold_turn_free_deg = 85.0;
@@ -210,13 +210,13 @@ struct RecoverOptions {
   /// together with the far-keel rim planes it left 2 new flipped triangles on the bundled
   /// rounded64 cylinder; the cause was the rule keeping crease points there (a rim point
   /// beside a band point), not corners, and collapse_corner_share restricts it to corners.
-  /// Fixes unseen thin_rib at sn64 (docs/recover.md, session 11).
+  /// Fixes unseen thin_rib at sn64 (docs/recover-notes.md, session 11).
   bool collapse_keeps_corners = true;
   /// The final clean-up's EdgeCollapse (and the one after the sliver clean-up) also
   /// takes every edge between two sharp points no longer than this many mean edges, not
   /// only the sharp-region edges (EdgeCollapseOptions::pseudo_sharp_max_length): a needle
   /// whose short edge recognition did not mark. 0: sharp-region edges only (the paper).
-  /// 0.1: measured (docs/recover.md, session 10; at alpha sigma_c = 0.6 mc64
+  /// 0.1: measured (docs/recover-notes.md, session 10; at alpha sigma_c = 0.6 mc64
   /// mm_stepped_shaft's e_mean went above the input's).
   double collapse_pseudo_sharp_rel = 0.1;
 
@@ -225,7 +225,7 @@ struct RecoverOptions {
   /// over the largest eigenvalue of the area-weighted normal tensor of its triangles at
   /// least this (EdgeCollapseOptions::corner_min_share; dimensionless, in [0, 1]; crease
   /// points stay below 0.03, thin_rib's rebuilt corners 0.12-0.55). 0: session 10's rule
-  /// (any end that fits the planes). 0.1 measured (docs/recover.md, session 11: 0.05 took
+  /// (any end that fits the planes). 0.1 measured (docs/recover-notes.md, session 11: 0.05 took
   /// unseen sn64 pyramid's hausdorff above the input's; 0.1 and 0.2 clean).
   double collapse_corner_share = 0.1;
   // flpb11 (session 11, issue 7: new flipped triangles in the other-samplers sweep):
@@ -259,7 +259,7 @@ struct RecoverOptions {
   /// faces form edges turning by more than theta), and lose: rounded64 concave_corner f1
   /// 0.984 -> 0.639. 0 = off; 70 (the measured candidate limit) is the default since
   /// session 12, with the far-keel gate below (geometry_hold_gate_deg) that rejects those
-  /// blends. Not on noisy input. docs/recover.md "The region hold decided
+  /// blends. Not on noisy input. docs/recover-notes.md "The region hold decided
   /// by its outcome (session 11, frf11)".
   double geometry_hold_check_deg = 70.0;  // kgt12: on by default with the far-keel gate (was 0)
   double geometry_hold_check_ratio = 0.5;
@@ -271,7 +271,7 @@ struct RecoverOptions {
   /// 41.4 degrees (a crease recognition does not mark) whose plane passes within sigma_s of
   /// them. 30: removes unseen shallow_prism sn64's new flipped triangle (a cap corner put
   /// 0.37 ||e|| outside the side beside the prism's 40-degree edge); the full harness
-  /// changes little elsewhere (docs/recover.md "The straddle slide (session 11, spr11)").
+  /// changes little elsewhere (docs/recover-notes.md "The straddle slide (session 11, spr11)").
   double geometry_straddle_slide_deg = 30.0;
   // ---- task kgt12 (session 12): the far-keel gate; the outcome-checked hold by default ----
   /// The outcome check (geometry_hold_check_deg, now 70 by default) holds a region only
@@ -281,10 +281,20 @@ struct RecoverOptions {
   /// 0 = no gate, the check of frf11 alone). Measured: rounded sampling's 90-degree blends
   /// that pass the length test 0.37-1.00 of their points (flat sides 80-89 degrees apart),
   /// crease-sampled freeform at every sampler 0-0.07 (its curved side bends the far keel),
-  /// truly obtuse flat creases (random polyhedra, 51-65 degrees) 0. docs/recover.md "The
+  /// truly obtuse flat creases (random polyhedra, 51-65 degrees) 0. docs/recover-notes.md "The
   /// far-keel gate (session 12, kgt12)".
   double geometry_hold_gate_deg = 75.0;
   double geometry_hold_gate_share = 0.25;
+  // ---- task rim12 (session 12): folds made by the keel-sliver collapse's bent rule ----
+  /// The keel-sliver collapse's fold guard (KeelCollapseOptions::fold_turn_deg, degrees;
+  /// 0 = off): a collapse longer than keel_collapse_rel (the bent rule) is refused when a
+  /// surviving triangle turns by more than this in it and ends more than
+  /// keel_collapse_fold_recorded_deg from its recorded normal, farther than before.
+  /// Removes random seed 3 rand_poly_1 rounded64's 2 new flipped triangles (folded about
+  /// 40 degrees across a 90-degree rim); docs/recover-notes.md "Folds made by the
+  /// keel-sliver collapse's bent rule (session 12, rim12)".
+  double keel_collapse_fold_turn_deg = 30.0;
+  double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -6,7 +6,7 @@
 // Why: on input whose sampler rounds every edge, the band 2-4 ||e|| beside an edge is
 // bent inwards (0.04-0.11 ||e|| at 2-4 ||e||, more nearer), so the Hermite units of Sec.
 // 4.1-4.2 and the held keel beside the sharp region meet inside the true corner and the
-// rims are rebuilt 0.26-0.36 ||e|| inside along the bisector (docs/recover.md, "Rounded
+// rims are rebuilt 0.26-0.36 ||e|| inside along the bisector (docs/recover-notes.md, "Rounded
 // rims sit inside the true ones"; 0.5-0.8 ||e|| at acute edges). The keel 3-6 ||e|| from
 // the edge is beyond the bent band: planes fitted there meet on the true edge. On input
 // whose faces reach the edge (marching cubes, surface nets) they are the faces' own
