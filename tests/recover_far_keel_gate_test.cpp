@@ -12,28 +12,19 @@
 
 #include "io/batch_format.h"
 #include "kernel/errors.h"
-#include "kernel/grid.h"
-#include "kernel/implicit.h"
-#include "kernel/multi_material.h"
-#include "kernel/shape_generators.h"
 #include "recover/far_keel_gate.h"
 #include "recover/recover_sharp_edges.h"
 #include "cut_sphere.h"
-#include "scene_sampling.h"
+#include "tests/recovery_case.h"
 
 namespace {
 using namespace whet;
 
 /// A bundled model as the harness samples it at 64^3 (marching cubes, or rounded sampling).
 PatchComplex sampled64(const std::string& name, bool rounded) {
-  const auto models = bundled_models();
-  const ImplicitScene& scene = test::model_named(models, name).scene;
-  const Bounds b = scene_bounds(scene);
-  MultiMaterialOptions mm;
-  mm.rounded = rounded;
-  mm.label_function = [&](const Vec3& p) { return scene.label_at(p); };
-  return PatchComplex::from_soup(
-      extract_multi_material(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, 64, 2)), mm));
+  ResamplingOptions sampling;
+  sampling.rounded = rounded;
+  return PatchComplex::from_soup(test::harness_input(name, sampling));
 }
 
 }  // namespace
