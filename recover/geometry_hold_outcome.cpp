@@ -125,6 +125,30 @@ std::vector<char> hold_check_mask(const PatchComplex& complex, const MeshRecover
   std::vector<std::int32_t> region_of(move.size(), -1);
   for (std::size_t p = 0; p < move.size(); ++p)
     if (move[p] && prof.region_of[p] >= 0) region_of[p] = cand[static_cast<std::size_t>(prof.region_of[p])];
+  // kgt12: the far-keel gate, in the region and pooled over the candidates' points. It is
+  // cheap against the probe (two runs of the rounds), so it goes first: when the pooled
+  // share already refuses every candidate the probe is not run.
+  std::vector<FarKeelRegion> keel;
+  bool pooled_right = false;
+  if (options.gate_right_deg > 0.0) {
+    FarKeelGateOptions g;
+    g.mean_edge = options.mean_edge;
+    g.near_radius = 2.0 * options.params.sigma_c;
+    g.right_deg = options.gate_right_deg;
+    keel = far_keel_right_share(complex, state.sharp_point, region_of, rep.candidate_regions, g);
+    std::size_t points = 0, right = 0;
+    for (const FarKeelRegion& k : keel) {
+      points += k.points;
+      right += k.right_points;
+    }
+    rep.right_share = points > 0 ? static_cast<double>(right) / static_cast<double>(points) : 0.0;
+    pooled_right = rep.right_share >= options.gate_max_share;
+  }
+  if (pooled_right) {
+    rep.gated_regions = rep.rejected_regions = rep.candidate_regions;
+    if (report) *report = rep;
+    return std::vector<char>(move.size(), 0);
+  }
   // the held units: the input faces with a corner in a candidate region, the filtered
   // units elsewhere (units are in face order, one per live face)
   std::vector<HermiteUnit> units(filtered.units().begin(), filtered.units().end());
@@ -155,27 +179,11 @@ std::vector<char> hold_check_mask(const PatchComplex& complex, const MeshRecover
   for (std::size_t r = 0; r < out.size(); ++r) {
     take[r] = pooled_ok && out[r].held_length > 0.0 && out[r].held_length >= options.min_ratio * out[r].filtered_length;
   }
-  // kgt12: the far-keel gate, in the region and pooled over the candidates' points
-  if (options.gate_right_deg > 0.0) {
-    FarKeelGateOptions g;
-    g.mean_edge = options.mean_edge;
-    g.near_radius = 2.0 * options.params.sigma_c;
-    g.right_deg = options.gate_right_deg;
-    const std::vector<FarKeelRegion> keel =
-        far_keel_right_share(complex, state.sharp_point, region_of, rep.candidate_regions, g);
-    std::size_t points = 0, right = 0;
-    for (const FarKeelRegion& k : keel) {
-      points += k.points;
-      right += k.right_points;
+  for (std::size_t r = 0; r < out.size() && !keel.empty(); ++r)
+    if (take[r] && keel[r].share() >= options.gate_max_share) {
+      take[r] = 0;
+      ++rep.gated_regions;
     }
-    rep.right_share = points > 0 ? static_cast<double>(right) / static_cast<double>(points) : 0.0;
-    const bool pooled_right = rep.right_share >= options.gate_max_share;
-    for (std::size_t r = 0; r < out.size(); ++r)
-      if (take[r] && (pooled_right || keel[r].share() >= options.gate_max_share)) {
-        take[r] = 0;
-        ++rep.gated_regions;
-      }
-  }
   for (std::size_t r = 0; r < out.size(); ++r) ++(take[r] ? rep.held_regions : rep.rejected_regions);
   std::vector<char> mask(move.size(), 0);
   for (std::size_t p = 0; p < move.size(); ++p) {

@@ -63,7 +63,10 @@ struct HoldCheckReport {
   std::size_t rejected_regions = 0;   ///< candidates that did not (the filtered units stay)
   std::size_t held_points = 0;        ///< points of the held regions
   double pooled_ratio = 0.0;          ///< held / filtered sharp length over all candidates
-  std::size_t gated_regions = 0;      ///< candidates that passed the length test but not the far-keel gate (kgt12)
+  /// Candidates refused by the far-keel gate (kgt12): those that passed the length test but
+  /// not the gate; every candidate when the pooled share refuses them all, in which case the
+  /// probe is not run and pooled_ratio stays 0. Gated regions count as rejected too.
+  std::size_t gated_regions = 0;
   double right_share = 0.0;           ///< share of the candidates' points whose far keel shows a right angle (kgt12)
 };
 
