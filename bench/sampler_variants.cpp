@@ -115,17 +115,20 @@ int run(const Args& a) {
   GridSpec spec = grid_for_bounds(bb.min, bb.max, a.res, 3);
   spec.origin += a.shift * spec.spacing;
 
-  if (a.field) {
-    const std::vector<std::string> mats = material_priority(gt);
-    if (mats.size() == 1)
-      write_volume(a.stem + "_field.npy", signed_distance_grid(material_boundary(gt, mats[0]), spec));
-    else
-      std::cerr << a.gt << ": several materials, no field written\n";
-  }
   ResamplingOptions resampling;
   resampling.extractor = a.method == "sn" ? GridExtractor::SurfaceNets : GridExtractor::MarchingCubes;
   resampling.rounded = a.rounded;
-  MeshSoup out = resample_labelled_mesh(gt, spec, resampling);
+  const std::vector<std::string> mats = material_priority(gt);
+  MeshSoup out;
+  if (a.field && mats.size() == 1) {
+    // the field is written as well: computed once, extracted as resample_labelled_mesh does
+    const ScalarGrid field = signed_distance_grid(material_boundary(gt, mats[0]), spec);
+    write_volume(a.stem + "_field.npy", field);
+    out = extract_field(field, spec, PatchInfo{"outside|" + mats[0], "outside", mats[0]}, resampling);
+  } else {
+    if (a.field) std::cerr << a.gt << ": several materials, no field written\n";
+    out = resample_labelled_mesh(gt, spec, resampling);
+  }
   if (out.triangles.empty()) throw InvalidInput(a.gt + ": the sampled surface is empty");
   if (a.noise > 0.0) add_gaussian_noise(out, NoiseOptions{a.noise, a.seed, false});
   SaveOptions save;

@@ -24,30 +24,33 @@ MeshSoup resample_scene(const ImplicitScene& scene, int cells, const ResamplingO
                                                          : extract_multi_material(labels, opt);
 }
 
+MeshSoup extract_field(const ScalarGrid& field, const GridSpec& grid, const PatchInfo& patch,
+                       const ResamplingOptions& options) {
+  MeshSoup out;
+  if (options.extractor == GridExtractor::SurfaceNets) {
+    SurfaceNetsOptions sn;
+    sn.patch = patch;
+    out = surface_nets(field, 0.0, sn);
+  } else {
+    MarchingCubesOptions mc;
+    mc.patch = patch;
+    out = marching_cubes(field, 0.0, mc);
+  }
+  if (options.rounded) relax_in_cells(out, grid, 10);
+  return out;
+}
+
 MeshSoup resample_labelled_mesh(const MeshSoup& mesh, const GridSpec& grid, const ResamplingOptions& options) {
   if (!mesh.labelled()) throw InvalidInput("resample_labelled_mesh: the mesh has no material labels");
   const std::vector<std::string> materials = material_priority(mesh);
   if (materials.empty()) throw InvalidInput("resample_labelled_mesh: the mesh bounds no material");
-  const bool nets = options.extractor == GridExtractor::SurfaceNets;
-  if (materials.size() == 1) {
-    const ScalarGrid field = signed_distance_grid(material_boundary(mesh, materials[0]), grid);
-    const PatchInfo patch{"outside|" + materials[0], "outside", materials[0]};
-    MeshSoup out;
-    if (nets) {
-      SurfaceNetsOptions sn;
-      sn.patch = patch;
-      out = surface_nets(field, 0.0, sn);
-    } else {
-      MarchingCubesOptions mc;
-      mc.patch = patch;
-      out = marching_cubes(field, 0.0, mc);
-    }
-    if (options.rounded) relax_in_cells(out, grid, 10);
-    return out;
-  }
+  if (materials.size() == 1)
+    return extract_field(signed_distance_grid(material_boundary(mesh, materials[0]), grid), grid,
+                         PatchInfo{"outside|" + materials[0], "outside", materials[0]}, options);
   const MaterialFields f = material_distance_fields(mesh, materials, grid);
   MultiMaterialOptions opt;
   opt.rounded = options.rounded;
+  const bool nets = options.extractor == GridExtractor::SurfaceNets;
   return nets ? surface_nets_multi_label(f.labels, f.fields, opt) : extract_multi_material(f.labels, f.fields, opt);
 }
 

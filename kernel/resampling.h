@@ -33,6 +33,13 @@ struct ResamplingOptions {
 MeshSoup resample_scene(const ImplicitScene& scene, int cells, const ResamplingOptions& options = {},
                         int margin_cells = 2);
 
+/// One signed-distance field (negative inside, on `grid`) extracted at 0 as the one patch
+/// `patch` by options.extractor, relaxed in the cells when options.rounded (10 iterations,
+/// as `whet sample --rounded`). Used by resample_labelled_mesh for one material and by
+/// `whet sample` for unlabelled meshes.
+MeshSoup extract_field(const ScalarGrid& field, const GridSpec& grid, const PatchInfo& patch,
+                       const ResamplingOptions& options = {});
+
 /// The labelled mesh `mesh` sampled on `grid` and extracted again. One material: the
 /// signed distance to its boundary (material_boundary) and the one-patch extractor, the
 /// patch named "outside|MATERIAL"; several: per-material fields in material_priority()

@@ -13,16 +13,13 @@
 #include "apps/whet/command_registry.h"
 #include "io/implicit_scene.h"
 #include "io/model_io.h"
-#include "kernel/cell_relaxation.h"
 #include "kernel/errors.h"
 #include "kernel/implicit.h"
-#include "kernel/marching_cubes.h"
 #include "kernel/material_fields.h"
 #include "kernel/measures.h"
 #include "kernel/noise.h"
 #include "kernel/resampling.h"
 #include "kernel/signed_distance.h"
-#include "kernel/surface_nets.h"
 
 namespace {
 
@@ -111,18 +108,8 @@ const bool registered = whet::app::register_command("sample", [](CLI::App& root)
         whet::MeshSoup all = in;
         all.triangle_patch.clear();
         all.patches.clear();
-        const whet::ScalarGrid field = whet::signed_distance_grid(all, spec);
-        const whet::PatchInfo patch{"isosurface", "outside", "solid"};
-        if (nets) {
-          whet::SurfaceNetsOptions sn;
-          sn.patch = patch;
-          soup = whet::surface_nets(field, 0.0, sn);
-        } else {
-          whet::MarchingCubesOptions mc;
-          mc.patch = patch;
-          soup = whet::marching_cubes(field, 0.0, mc);
-        }
-        if (args->rounded) whet::relax_in_cells(soup, spec, 10);
+        soup = whet::extract_field(whet::signed_distance_grid(all, spec), spec,
+                                   whet::PatchInfo{"isosurface", "outside", "solid"}, resampling);
         method = nets ? "signed distance + surface nets" : "signed distance + marching cubes";
       } else {
         soup = whet::resample_labelled_mesh(in, spec, resampling);
