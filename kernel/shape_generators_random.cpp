@@ -80,47 +80,116 @@ BundledModel random_polyhedron(Rng& rng, const std::string& name, double min_fea
   throw InvalidInput("random_models: no valid polyhedron in 1000 draws");
 }
 
+// The drawn dimensions of one assembly, in its own frame (the base's corner at the origin).
+struct AssemblyDraw {
+  double lx, ly, h;            // base
+  double bx0, bx1, by0, by1;   // block footprint (inside the base's top)
+  double bh;                   // block height
+  bool side = false;
+  double w = 0, nh = 0;        // neighbour against the base's +x side
+  bool pocket = false;
+  double px0 = 0, px1 = 0, py0 = 0, py1 = 0, d = 0;  // pocket in the base's top
+};
+
+// A gap narrower than `f` closed (below f/2) or opened to f: a strip of a face that thin
+// is below what a sampler at the intended resolution resolves (session 13: seed 3's
+// rand_mm_0 had a strip of the base's top 0.7 cells wide). No random number is drawn, so
+// every other model of a seed stays as it was.
+double legal_gap(double gap, double f) {
+  if (gap <= 0.0 || gap >= f) return gap;
+  return gap < 0.5 * f ? 0.0 : f;
+}
+
+// Moves `lo`..`hi` (a pocket's range) inside [f, extent - f], keeping its size.
+void keep_inside(double& lo, double& hi, double extent, double f) {
+  if (lo < f) hi += f - lo, lo = f;
+  if (hi > extent - f) lo -= hi - (extent - f), hi = extent - f;
+}
+
+// Every face of the assembly at least `f` wide: the block's insets from the base's sides,
+// the step between the neighbour's top and the base's top, the pocket's depth and its
+// distances from the base's sides and from the block. A pocket that cannot be placed so is
+// left out (drawing again would change every later model of the seed).
+void legalise(AssemblyDraw& a, double f) {
+  const double x1 = std::min(a.bx1, a.lx), y1 = std::min(a.by1, a.ly);
+  a.bx0 = legal_gap(a.bx0, f), a.by0 = legal_gap(a.by0, f);
+  a.bx1 = a.lx - legal_gap(a.lx - x1, f), a.by1 = a.ly - legal_gap(a.ly - y1, f);
+  if (a.side) {
+    const double step = legal_gap(std::abs(a.nh - a.h), f);
+    a.nh = a.nh >= a.h ? a.h + step : a.h - step;
+  }
+  if (!a.pocket) return;
+  a.d = std::max(a.d, f);
+  // Away from the block along the axis where they face each other, then inside the base.
+  auto away = [f](double& lo, double& hi, double block_lo, double block_hi) {
+    if (hi <= block_lo && block_lo - hi < f) lo -= f - (block_lo - hi), hi = block_lo - f;
+    if (lo >= block_hi && lo - block_hi < f) hi += f - (lo - block_hi), lo = block_hi + f;
+  };
+  if (a.py1 > a.by0 && a.py0 < a.by1) away(a.px0, a.px1, a.bx0, a.bx1);
+  if (a.px1 > a.bx0 && a.px0 < a.bx1) away(a.py0, a.py1, a.by0, a.by1);
+  keep_inside(a.px0, a.px1, a.lx, f);
+  keep_inside(a.py0, a.py1, a.ly, f);
+  // The base's top between the pocket and the block, where their ranges overlap.
+  const bool over_x = a.px1 > a.bx0 && a.px0 < a.bx1, over_y = a.py1 > a.by0 && a.py0 < a.by1;
+  const double gap_x = std::max(a.bx0 - a.px1, a.px0 - a.bx1), gap_y = std::max(a.by0 - a.py1, a.py0 - a.by1);
+  const bool placed = !(over_x && over_y) && !(over_y && gap_x < f) && !(over_x && gap_y < f) && a.px0 >= f &&
+                      a.py0 >= f && a.px1 <= a.lx - f && a.py1 <= a.ly - f;
+  if (!placed) a.pocket = false;
+}
+
 // Base slab, a block of a second material on it (partly overhanging its footprint is not
 // allowed: it sits inside), optionally a neighbour of a third material against one side
 // and a pocket carved from the base's top.
 BundledModel random_assembly(Rng& rng, const std::string& name, double min_feature) {
   for (int attempt = 0; attempt < 1000; ++attempt) {
-    const double lx = uniform(rng, 0.6, 1.0), ly = uniform(rng, 0.4, 0.8), h = uniform(rng, 0.15, 0.35);
-    const double bx0 = uniform(rng, 0.0, 0.4) * lx, bx1 = bx0 + uniform(rng, 0.3, 0.6) * lx;
-    const double by0 = uniform(rng, 0.0, 0.4) * ly, by1 = by0 + uniform(rng, 0.3, 0.6) * ly;
-    const double bh = uniform(rng, 0.1, 0.3);
-    BoxAssembly a;
-    a.materials.push_back({"base", {{Vec3(0, 0, 0), Vec3(lx, ly, h)}}});
-    a.materials.push_back({"block", {{Vec3(bx0, by0, h), Vec3(std::min(bx1, lx), std::min(by1, ly), h + bh)}}});
-    std::ostringstream what;
-    what.precision(3);
-    what << "Base " << lx << " x " << ly << " x " << h << " with a block " << bh << " high on it";
+    AssemblyDraw a;
+    a.lx = uniform(rng, 0.6, 1.0), a.ly = uniform(rng, 0.4, 0.8), a.h = uniform(rng, 0.15, 0.35);
+    a.bx0 = uniform(rng, 0.0, 0.4) * a.lx, a.bx1 = a.bx0 + uniform(rng, 0.3, 0.6) * a.lx;
+    a.by0 = uniform(rng, 0.0, 0.4) * a.ly, a.by1 = a.by0 + uniform(rng, 0.3, 0.6) * a.ly;
+    a.bh = uniform(rng, 0.1, 0.3);
     if (std::bernoulli_distribution(0.5)(rng)) {
-      const double w = uniform(rng, 0.15, 0.3), nh = uniform(rng, 0.5, 1.5) * h;
-      a.materials.push_back({"side", {{Vec3(lx, 0, 0), Vec3(lx + w, ly, nh)}}});
-      what << ", a neighbour " << w << " wide and " << nh << " high against its +x side";
+      a.side = true;
+      a.w = uniform(rng, 0.15, 0.3), a.nh = uniform(rng, 0.5, 1.5) * a.h;
     }
     if (std::bernoulli_distribution(0.5)(rng)) {
-      const double px0 = uniform(rng, 0.05, 0.5) * lx, px1 = px0 + uniform(rng, 0.15, 0.3) * lx;
-      const double py0 = uniform(rng, 0.05, 0.5) * ly, py1 = py0 + uniform(rng, 0.15, 0.3) * ly;
-      const double d = uniform(rng, 0.3, 0.7) * h;
+      a.pocket = true;
+      a.px0 = uniform(rng, 0.05, 0.5) * a.lx, a.px1 = a.px0 + uniform(rng, 0.15, 0.3) * a.lx;
+      a.py0 = uniform(rng, 0.05, 0.5) * a.ly, a.py1 = a.py0 + uniform(rng, 0.15, 0.3) * a.ly;
+      a.d = uniform(rng, 0.3, 0.7) * a.h;
       // the pocket may not touch the block (a carve under the block would undercut it)
-      if (px1 > bx0 && px0 < bx1 && py1 > by0 && py0 < by1) continue;
-      a.materials.push_back({"outside", {{Vec3(px0, py0, h - d), Vec3(px1, py1, h + 0.01)}}});
-      what << ", a pocket " << d << " deep";
+      if (a.px1 > a.bx0 && a.px0 < a.bx1 && a.py1 > a.by0 && a.py0 < a.by1) continue;
     }
     double deg = 0.0;
-    a.placement = random_turn(rng, &deg);
-    MeshSoup gt = box_assembly_mesh(a);
+    const Transform placement = random_turn(rng, &deg);
+    // The feature size against the diagonal of the assembly's own bounding box (rotation
+    // does not change it; the block's place on the base does not either).
+    const double top = std::max(a.h + a.bh, a.side ? a.nh : 0.0);
+    legalise(a, min_feature * Vec3(a.lx + a.w, a.ly, top).norm());
+    BoxAssembly box;
+    box.materials.push_back({"base", {{Vec3(0, 0, 0), Vec3(a.lx, a.ly, a.h)}}});
+    box.materials.push_back({"block", {{Vec3(a.bx0, a.by0, a.h), Vec3(a.bx1, a.by1, a.h + a.bh)}}});
+    std::ostringstream what;
+    what.precision(3);
+    what << "Base " << a.lx << " x " << a.ly << " x " << a.h << " with a block " << a.bh << " high on it";
+    if (a.side) {
+      box.materials.push_back({"side", {{Vec3(a.lx, 0, 0), Vec3(a.lx + a.w, a.ly, a.nh)}}});
+      what << ", a neighbour " << a.w << " wide and " << a.nh << " high against its +x side";
+    }
+    if (a.pocket) {
+      box.materials.push_back({"outside", {{Vec3(a.px0, a.py0, a.h - a.d), Vec3(a.px1, a.py1, a.h + 0.01)}}});
+      what << ", a pocket " << a.d << " deep";
+    }
+    box.placement = placement;
+    MeshSoup gt = box_assembly_mesh(box);
     // Smallest box side (the breakpoint grid's cells may be small without being features).
     double smallest = 1e300;
-    for (const BoxMaterial& m : a.materials)
+    for (const BoxMaterial& m : box.materials)
       for (const auto& [lo, hi] : m.boxes) smallest = std::min(smallest, (hi - lo).minCoeff());
     Vec3 lo = gt.positions[0], hi = lo;
     for (const Vec3& p : gt.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     if (smallest / (hi - lo).norm() < min_feature) continue;
     what << "; rotated " << deg << " deg.";
-    return BundledModel{name, what.str(), box_assembly_scene(a), std::move(gt)};
+    return BundledModel{name, what.str(), box_assembly_scene(box), std::move(gt)};
   }
   throw InvalidInput("random_models: no valid assembly in 1000 draws");
 }

@@ -15,9 +15,13 @@ namespace whet {
 struct RandomModelOptions {
   int count = 12;           ///< models made (alternately polyhedron and assembly)
   std::uint64_t seed = 1;   ///< the same seed gives the same models (std::mt19937_64)
-  /// Smallest ground-truth edge length and smallest box side, relative to the model's
-  /// bounding-box diagonal: 0.06 keeps every face at least about 3 cells wide at 64^3, so
-  /// the sampler itself sees every feature.
+  /// The feature size, relative to the model's bounding-box diagonal: a polyhedron's
+  /// shortest ground-truth edge and an assembly's smallest box side, and the narrowest face
+  /// of an assembly (the block's insets from the base's sides, the step between the
+  /// neighbour's top and the base's, the pocket's depth and its distances from the sides and
+  /// the block; against the diagonal in the assembly's own frame), where a narrower gap is
+  /// closed or widened to the feature size without drawing again. 0.06 keeps every face at
+  /// least about 3 cells wide at 64^3, so the sampler itself sees every feature.
   double min_feature_rel = 0.06;
 };
 

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -51,4 +52,44 @@ TEST_CASE("models: random models repeat by seed and differ between seeds") {
   CHECK(a[0].ground_truth.positions != c[0].ground_truth.positions);
   CHECK_THROWS_AS(random_models(RandomModelOptions{0, 1}), InvalidInput);
   CHECK_THROWS_AS(random_models(RandomModelOptions{2, 1, 0.5}), InvalidInput);
+}
+
+// The diagonal of a box assembly's bounding box in its own frame (the frame its faces are
+// aligned with), which its placement's rotation does not change.
+double local_box_diagonal(const MeshSoup& gt) {
+  auto normal = [&](const Tri& t) {
+    const Vec3 &a = gt.positions[std::size_t(t[0])], &b = gt.positions[std::size_t(t[1])], &c = gt.positions[std::size_t(t[2])];
+    return Vec3((b - a).cross(c - a).normalized());
+  };
+  const Vec3 u = normal(gt.triangles[0]);
+  Vec3 v = Vec3::Zero();
+  for (const Tri& t : gt.triangles)
+    if (std::abs(normal(t).dot(u)) < 1e-6) {
+      v = normal(t);
+      break;
+    }
+  REQUIRE(v.norm() > 0.5);
+  const Vec3 axes[3] = {u, v, u.cross(v)};
+  double diag2 = 0.0;
+  for (const Vec3& axis : axes) {
+    double lo = 1e300, hi = -1e300;
+    for (const Vec3& p : gt.positions) lo = std::min(lo, p.dot(axis)), hi = std::max(hi, p.dot(axis));
+    diag2 += (hi - lo) * (hi - lo);
+  }
+  return std::sqrt(diag2);
+}
+
+TEST_CASE("models: no face of a random assembly is narrower than the feature size") {
+  // rnd12 (session 12): seed 3's rand_mm_0 had a strip of the base's top 0.7 cells wide at
+  // 64^3 between the block's side and the base's edge, below what a sampler can resolve.
+  for (std::uint64_t seed = 1; seed <= 12; ++seed)
+    for (const BundledModel& m : random_models(RandomModelOptions{12, seed})) {
+      if (m.name.rfind("rand_mm_", 0) != 0) continue;
+      CAPTURE(seed);
+      CAPTURE(m.name);
+      CAPTURE(m.description);
+      const double width_rel = test::narrowest_face_width(m.ground_truth) / local_box_diagonal(m.ground_truth);
+      CAPTURE(width_rel);
+      CHECK(width_rel >= 0.06 * (1 - 1e-9));
+    }
 }
