@@ -77,6 +77,7 @@ const std::map<std::string, Section>& option_table() {
                     {"geometry_slide_keel_full_deg", number(0.0, 180.0)},
                     {"geometry_slide_keel_free_deg", number(0.0, 180.0)},
                     {"geometry_straddle_slide_deg", number(0.0, 41.0)},
+                    {"geometry_straddle_wide_deg", number(0.0, 179.0)},
                     {"geometry_hold_turn_full_deg", number(0.0, 180.0)},
                     {"geometry_hold_turn_free_deg", number(0.0, 180.0)},
                     {"geometry_hold_check_deg", number(0.0, 180.0)},

@@ -48,6 +48,14 @@ void check_side_lock(const GeometryRecoveringOptions& o, const std::string& owne
         o.straddle_slide_mates >= 1 && o.straddle_slide_mate_deg > 0.0 && o.straddle_slide_mate_deg < 90.0))
     throw InvalidInput(owner + ": the straddle slide needs 0 < straddle_slide_cone_deg < straddle_slide_max_deg < 180, "
                        "straddle_slide_h_rel > 0, straddle_slide_mates >= 1 and 0 < straddle_slide_mate_deg < 90");
+  if (o.straddle_wide_max_deg != 0.0 &&
+      !(o.straddle_slide_cone_deg > 0.0 && o.straddle_wide_max_deg > o.straddle_slide_max_deg &&
+        o.straddle_wide_max_deg < 180.0 && o.straddle_wide_h_rel > 0.0 && std::isfinite(o.straddle_wide_h_rel) &&
+        o.straddle_wide_own_deg >= 0.0 && o.straddle_wide_chamfer_deg > o.straddle_wide_own_deg &&
+        o.straddle_wide_chamfer_deg <= 180.0))
+    throw InvalidInput(owner + ": the wide straddle needs the straddle slide, straddle_slide_max_deg < "
+                       "straddle_wide_max_deg < 180, straddle_wide_h_rel > 0 and 0 <= straddle_wide_own_deg < "
+                       "straddle_wide_chamfer_deg <= 180");
   if ((o.slide_cone_deg > 0.0 || o.straddle_slide_cone_deg > 0.0) &&
       !(o.slide_keel_full_deg >= 0.0 && o.slide_keel_free_deg > o.slide_keel_full_deg && o.slide_keel_free_deg <= 180.0))
     throw InvalidInput(owner + ": slide_keel_full_deg and slide_keel_free_deg must satisfy 0 <= full < free <= 180, got " +
@@ -173,6 +181,43 @@ bool straddles_shallow_crease(std::span<const HermiteUnit> all, std::span<const 
   return false;
 }
 
+/// GeometryRecoveringOptions::straddle_wide_max_deg: the angle (degrees) from n (unit) to
+/// the point's own flat face, the unit among `near` nearest n with at least
+/// straddle_slide_mates units of `near` within straddle_slide_mate_deg of it; 180 when no
+/// unit has that many.
+double own_flat_face_deg(std::span<const HermiteUnit> all, std::span<const std::int32_t> near, const Vec3& n,
+                         const GeometryRecoveringOptions& options) {
+  const double mate = std::cos(options.straddle_slide_mate_deg * std::numbers::pi / 180.0);
+  double best = -2.0;  // cosine
+  for (const std::int32_t i : near) {
+    const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+    if (!(u.area > 0.0)) continue;
+    const double c = n.dot(u.normal);
+    if (c <= best) continue;
+    int mates = 0;
+    for (const std::int32_t j : near) {
+      const HermiteUnit& w = all[static_cast<std::size_t>(j)];
+      if (w.area > 0.0 && w.normal.dot(u.normal) > mate) ++mates;
+    }
+    if (mates >= options.straddle_slide_mates) best = c;
+  }
+  return best < -1.5 ? 180.0 : std::acos(std::clamp(best, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+/// The straddle test of slide_weights: the rule of straddle_slide_max_deg, else the wide
+/// one of straddle_wide_max_deg (see GeometryRecoveringOptions).
+bool straddles(std::span<const HermiteUnit> all, std::span<const std::int32_t> near, const Vec3& v, const Vec3& n,
+               const BilateralParams& params, const GeometryRecoveringOptions& options) {
+  if (straddles_shallow_crease(all, near, v, n, params, options)) return true;
+  if (!(options.straddle_wide_max_deg > 0.0)) return false;
+  GeometryRecoveringOptions wide = options;
+  wide.straddle_slide_max_deg = options.straddle_wide_max_deg;
+  wide.straddle_slide_h_rel = options.straddle_wide_h_rel;
+  if (!straddles_shallow_crease(all, near, v, n, params, wide)) return false;
+  const double own = own_flat_face_deg(all, near, n, options);
+  return own <= options.straddle_wide_own_deg || own >= options.straddle_wide_chamfer_deg;
+}
+
 /// The slide's share per point (GeometryRecoveringOptions::slide_keel_full_deg), from
 /// the input positions (keel triangles: no corner filtered); 0 for points that do not
 /// move, common points, and points with no keel triangle within 2 sigma_c; with
@@ -211,7 +256,7 @@ std::vector<double> slide_weights(const PatchComplex& complex, std::span<const c
       if (u.area > 0.0) best = std::max(best, n.dot(u.normal));
     }
     if (best < -1.5) continue;
-    if (straddle_only && !straddles_shallow_crease(all, near, complex.position(p), n, params, options)) continue;
+    if (straddle_only && !straddles(all, near, complex.position(p), n, params, options)) continue;
     const double alpha = std::acos(std::clamp(best, -1.0, 1.0)) * 180.0 / std::numbers::pi;
     const double w = alpha <= options.slide_keel_full_deg ? 1.0
                      : alpha >= options.slide_keel_free_deg

@@ -98,6 +98,24 @@ struct GeometryRecoveringOptions {
   double straddle_slide_h_rel = 1.0;
   int straddle_slide_mates = 5;
   double straddle_slide_mate_deg = 2.0;
+
+  // geo13 (session 13): the straddle slide's wide range at cut corners
+  // (docs/recover-notes.md "Cut corners: the straddle slide's wide range by the own flat face").
+  /// Wide straddle: a filtered inner point that does not straddle by the rule above still
+  /// slides when it does with the keel face turned up to straddle_wide_max_deg (degrees,
+  /// > straddle_slide_max_deg) and its plane within straddle_wide_h_rel sigma_s, provided
+  /// its own flat face -- the keel unit of its support nearest its input normal n that has
+  /// straddle_slide_mates units within straddle_slide_mate_deg -- turns from n by at most
+  /// straddle_wide_own_deg (the point lies on a flat face: a box face running past a
+  /// shallow cut face) or by at least straddle_wide_chamfer_deg (the point lies across a
+  /// marked crease's chamfer, between two faces). A point 5-40 degrees from its nearest
+  /// flat face lies on a blend's flank (rounded sampling): there the face 41-50 degrees
+  /// from n is the blend's other side, 60-70 degrees from its own, and the slide folds the
+  /// blend. Needs the straddle slide (straddle_slide_cone_deg > 0). 0 = off.
+  double straddle_wide_max_deg = 0.0;
+  double straddle_wide_h_rel = 2.0;
+  double straddle_wide_own_deg = 5.0;
+  double straddle_wide_chamfer_deg = 40.0;
 };
 
 /// What geometry recovering did.
@@ -117,7 +135,9 @@ struct GeometryRecoveringReport {
 /// 0 <= slide_keel_full_deg < slide_keel_free_deg <= 180, and, with a region hold,
 /// 0 < hold_turn_full_deg < hold_turn_free_deg <= 180, and, with a straddle slide,
 /// 0 < straddle_slide_cone_deg < straddle_slide_max_deg < 180, straddle_slide_h_rel > 0,
-/// straddle_slide_mates >= 1 and 0 < straddle_slide_mate_deg < 90.
+/// straddle_slide_mates >= 1 and 0 < straddle_slide_mate_deg < 90, and, with a wide
+/// straddle, straddle_slide_max_deg < straddle_wide_max_deg < 180, straddle_wide_h_rel > 0
+/// and 0 <= straddle_wide_own_deg < straddle_wide_chamfer_deg <= 180.
 void check_side_lock(const GeometryRecoveringOptions& options, const std::string& owner);
 
 /// One-sided curvature at v (radians per model unit): the area- and distance-weighted

@@ -38,6 +38,7 @@ GeometryRecoveringOptions geometry_options(const RecoverOptions& o) {
   g.slide_keel_full_deg = o.geometry_slide_keel_full_deg;
   g.slide_keel_free_deg = o.geometry_slide_keel_free_deg;
   g.straddle_slide_cone_deg = o.geometry_straddle_slide_deg;
+  g.straddle_wide_max_deg = o.geometry_straddle_slide_deg > 0.0 ? o.geometry_straddle_wide_deg : 0.0;  // geo13
   g.hold_turn_full_deg = o.geometry_hold_turn_full_deg;
   g.hold_turn_free_deg = o.geometry_hold_turn_free_deg;
   return g;

@@ -295,6 +295,16 @@ struct RecoverOptions {
   /// keel-sliver collapse's bent rule (session 12, rim12)".
   double keel_collapse_fold_turn_deg = 30.0;
   double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
+  // ---- task geo13 (session 13): cut corners, the straddle slide's wide range ----
+  /// Geometry recovering's wide straddle (GeometryRecoveringOptions::straddle_wide_max_deg,
+  /// degrees; 0 = off; needs geometry_straddle_slide_deg > 0): a point also slides beside a
+  /// flat keel face turned up to this from its input normal whose plane passes within 2
+  /// sigma_s, when its own nearest flat face is within 5 degrees of its normal or at least
+  /// 40 degrees from it (not on a rounded blend's flank). Removes 10 of the 13 class-A
+  /// hausdorff misses of random seeds 1-4 (a box's edge cut short by a shallow face,
+  /// the box faces run on past the cut); docs/recover-notes.md "Cut corners: the straddle
+  /// slide's wide range by the own flat face (session 13, geo13)".
+  double geometry_straddle_wide_deg = 50.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -58,6 +58,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "geometry_slide_keel_full_deg", r.geometry_slide_keel_full_deg);
   take(o, "geometry_slide_keel_free_deg", r.geometry_slide_keel_free_deg);
   take(o, "geometry_straddle_slide_deg", r.geometry_straddle_slide_deg);
+  take(o, "geometry_straddle_wide_deg", r.geometry_straddle_wide_deg);
   take(o, "geometry_hold_turn_full_deg", r.geometry_hold_turn_full_deg);
   take(o, "geometry_hold_turn_free_deg", r.geometry_hold_turn_free_deg);
   take(o, "geometry_hold_check_deg", r.geometry_hold_check_deg);

@@ -72,6 +72,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"geometry_slide_keel_full_deg", o.geometry_slide_keel_full_deg},
       {"geometry_slide_keel_free_deg", o.geometry_slide_keel_free_deg},
       {"geometry_straddle_slide_deg", o.geometry_straddle_slide_deg},
+      {"geometry_straddle_wide_deg", o.geometry_straddle_wide_deg},
       {"geometry_hold_turn_full_deg", o.geometry_hold_turn_full_deg},
       {"geometry_hold_turn_free_deg", o.geometry_hold_turn_free_deg},
       {"geometry_hold_check_deg", o.geometry_hold_check_deg},
@@ -334,6 +335,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "flat keel face turned by this to 41.4 degrees from their own (a crease recognition "
                   "does not mark) whose plane passes within sigma_s of them (default 30; 0 = off)")
       ->check(CLI::Range(0.0, 41.0));
+  sub->add_option("--straddle-wide", o.geometry_straddle_wide_deg,
+                  "Geometry recovering, with --straddle-slide: also slide beside a flat keel face turned "
+                  "up to this (degrees, above 41.4) whose plane passes within 2 sigma_s, for points within "
+                  "5 degrees of their own flat face or 40 and more from it (default 50; 0 = off)")
+      ->check(CLI::Range(0.0, 179.0));
   sub->add_option("--geometry-hold", args->geometry_hold,
                   "Geometry recovering's region hold: check (default: a sharp region turning by at "
                   "most --geometry-hold-check degrees keeps its input faces as units where an outcome check "
