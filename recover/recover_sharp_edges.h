@@ -300,7 +300,7 @@ struct RecoverOptions {
   /// degrees; 0 = off; needs geometry_straddle_slide_deg > 0): a point also slides beside a
   /// flat keel face turned up to this from its input normal whose plane passes within 2
   /// sigma_s, when its own nearest flat face is within 5 degrees of its normal or at least
-  /// 40 degrees from it (not on a rounded blend's flank). Removes 10 of the 13 class-A
+  /// 40 degrees from it (not on a rounded blend's flank). Removes 9 of the 13 class-A
   /// hausdorff misses of random seeds 1-4 (a box's edge cut short by a shallow face,
   /// the box faces run on past the cut); docs/recover-notes.md "Cut corners: the straddle
   /// slide's wide range by the own flat face (session 13, geo13)".
