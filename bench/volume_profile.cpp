@@ -11,7 +11,7 @@
 // terms (printed beside it).
 //
 //   volume_profile MODEL [--unseen] [--variant rounded64|mc64|sn64|rd48] [--input]
-//                  [--rim-far-planes X]
+//                  [--rim-far-planes X] [--one-side on|off]
 //
 // --input profiles the sampled input instead (every point counted as keel). Prints the
 // binned table, a POINTS line (first-order shares per class) and a SUMMARY line.
@@ -70,7 +70,7 @@ whet::MeshSoup outer(const whet::MeshSoup& s) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << "usage: volume_profile MODEL [--unseen] [--variant rounded64|mc64|sn64] [--input] "
-                 "[--rim-far-planes X]\n";
+                 "[--rim-far-planes X] [--one-side on|off]\n";
     return 2;
   }
   const std::string name = argv[1];
@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     else if (a == "--input") profile_input = true;
     else if (a == "--variant") variant = value();
     else if (a == "--rim-far-planes") options.rim_far_planes_move_rel = std::stod(value());
+    else if (a == "--one-side") options.rim_far_planes_one_side = value() != "off";
     else {
       std::cerr << "unknown argument " << a << "\n";
       return 2;

@@ -93,6 +93,7 @@ const std::map<std::string, Section>& option_table() {
                     {"edge_ring_curved_free", number(0.0)},
                     {"edge_ring_cone_deg", number(0.0, 180.0, true)},
                     {"rim_far_planes_move_rel", number(0.0)},
+                    {"rim_far_planes_one_side", boolean()},
                     {"collapse_keeps_corners", boolean()},
                     {"collapse_pseudo_sharp_rel", number(0.0)},
                     {"collapse_corner_share", number(0.0, 1.0)},

@@ -581,6 +581,7 @@ class Recoverer {
     r.cos_theta = options_.recognition.cos_theta;
     r.bisection_steps = options_.bisection_steps;
     r.min_area = min_area_;
+    r.one_side = options_.rim_far_planes_one_side;
     report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("far-keel rim planes");

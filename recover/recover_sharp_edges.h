@@ -295,6 +295,15 @@ struct RecoverOptions {
   /// keel-sliver collapse's bent rule (session 12, rim12)".
   double keel_collapse_fold_turn_deg = 30.0;
   double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
+  // ---- task vol13 (session 13): one-sided far-keel rim planes ----
+  /// The far-keel rim planes (rim_far_planes_move_rel) also move a rim point when only one
+  /// side's far plane is accepted and the other side is narrower than the 3-6 ||e|| strip
+  /// but holds keel (e.g. a flange's edge face): the point slides along that side's face
+  /// at the edge onto the accepted plane (RimFarPlaneOptions::one_side). Measured:
+  /// rounded64 mm_l_bracket rim points moved 120 -> 436 of 577, volume 0.9752 -> 0.9781
+  /// of the truth's, normal error 3.021 -> 2.800 deg;
+  /// docs/recover-notes.md "One-sided far-keel rim planes (session 13, task vol13)".
+  bool rim_far_planes_one_side = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.

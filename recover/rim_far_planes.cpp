@@ -89,9 +89,12 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     if (complex.kind(p) == PointKind::Inner)
       edge_point[static_cast<std::size_t>(p)] = on_recovered_sharp_edge(complex, state, p, o.cos_theta);
 
-  // Side s's far plane for a rim point at v, or nothing when a gate fails.
+  // Side s's far plane for a rim point at v, or why not: too little keel in the strip
+  // (Small), one half of it empty (Narrow: the side ends within far_rel), or the halves
+  // not flat (Bent).
+  enum class Fit { Ok, Small, Narrow, Bent };
   std::vector<std::int32_t> near, used;  // reused by every fit (one per rim point and side)
-  auto fit_side = [&](const Vec3& v, const Vec3& t, Side& s, PatchId patch) -> bool {
+  auto fit_side = [&](const Vec3& v, const Vec3& t, Side& s, PatchId patch) -> Fit {
     near.clear();
     const PatchId only[1] = {patch};
     keel.gather_indices(v, reach, std::span<const PatchId>(only, 1), near);
@@ -110,9 +113,9 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
       half_n[away < mid ? 0 : 1] += u.area * u.normal;
       used.push_back(i);
     }
-    if (!(sum_a >= o.min_area_rel * e * e) || !(sum_a > 0.0)) return false;
-    if (!(half_n[0].norm() > 0.0 && half_n[1].norm() > 0.0)) return false;
-    if (half_n[0].normalized().dot(half_n[1].normalized()) < flat) return false;
+    if (!(sum_a >= o.min_area_rel * e * e) || !(sum_a > 0.0)) return Fit::Small;
+    if (!(half_n[0].norm() > 0.0 && half_n[1].norm() > 0.0)) return Fit::Narrow;
+    if (half_n[0].normalized().dot(half_n[1].normalized()) < flat) return Fit::Bent;
     const Vec3 n = sum_n.normalized();
     double off = 0.0;
     for (const std::int32_t i : used) {
@@ -121,7 +124,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     }
     s.plane.normal = n;
     s.plane.offset = off / sum_a;
-    return true;
+    return Fit::Ok;
   };
 
   // Points of recovered edges with their neighbours along recovered edges; the ends of
@@ -166,6 +169,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     if (fa == kInvalid || fb == kInvalid) continue;
     bool ok = true;
     const FaceId faces[2] = {fa, fb};
+    Fit fit[2] = {Fit::Small, Fit::Small};
     for (int k = 0; k < 2 && ok; ++k) {
       Side& s = rim.side[k];
       s.n = face_normal(complex, m, faces[k]);
@@ -174,10 +178,24 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
       u.normalize();
       if ((face_centroid(complex, m, faces[k]) - v).dot(u) < 0.0) u = -u;
       s.u = u;
-      ok = fit_side(v, rim.t, s, copies[0].patch);
+      fit[k] = fit_side(v, rim.t, s, copies[0].patch);
+      // Only a narrow side is replaced: not one with too little keel (a feature lower
+      // than the strip), nor a bent one (a fillet, a curved side).
+      ok = fit[k] == Fit::Ok || (o.one_side && fit[k] == Fit::Narrow);
     }
     if (!ok) continue;
+    if (fit[0] != Fit::Ok && fit[1] != Fit::Ok) continue;
+    // One side only (session 13): the other side's plane is its face at the edge through
+    // the point, so the point slides along that face onto the accepted far plane.
+    bool one_sided = false;
+    for (int k = 0; k < 2; ++k)
+      if (fit[k] != Fit::Ok) {
+        rim.side[k].plane.normal = rim.side[k].n;
+        rim.side[k].plane.offset = rim.side[k].n.dot(v);
+        one_sided = true;
+      }
     if (!(rim.side[0].plane.normal.dot(rim.side[1].plane.normal) < o.cos_theta)) continue;
+    rep.one_sided += one_sided;
     rims.push_back(rim);
   }
   rep.fitted = rims.size();

@@ -60,18 +60,31 @@ struct RimFarPlaneOptions {
   int passes = 2;             ///< Gauss-Seidel passes of the flip-safe moves
   int bisection_steps = 12;   ///< halvings of the flip-preventing binary search
   double min_area = 0.0;      ///< smallest area a moved triangle may keep (model units^2)
+  // ---- task vol13 (session 13): one-sided rims ----
+  /// When one side's far plane is accepted and the other side is narrow (at least
+  /// min_area_rel ||e||^2 of keel in its strip, but none in one of the strip's halves: the
+  /// side ends within far_rel ||e||, e.g. a flange's edge face), that other side's plane is
+  /// its face at the edge through the point: the point slides along that face onto the
+  /// accepted plane (the rest of the rule unchanged). A side with less keel (a feature
+  /// lower than the strip) or a bent one (halves not flat: a fillet, a curved side) is
+  /// never replaced (measured: replacing bent sides too made a new flipped triangle on
+  /// rounded64 shallow_prism, replacing those with too little keel one on forming_plate).
+  /// docs/recover-notes.md "One-sided far-keel rim planes (session 13, task vol13)".
+  bool one_side = false;
 };
 
 /// What move_rims_to_far_planes() did.
 struct RimFarPlaneReport {
   std::size_t edge_points = 0;  ///< chain points of recovered edges (two edge neighbours)
-  std::size_t fitted = 0;       ///< of those, with both far planes accepted
+  std::size_t fitted = 0;       ///< of those, with both far planes accepted (or one, one_side)
   std::size_t moves = 0, clamped = 0, blocked = 0;  ///< summed over passes
   double mean_move = 0.0;       ///< mean length of the planned edge-point moves (x ||e||)
+  std::size_t one_sided = 0;    ///< of `fitted`, with one far plane (RimFarPlaneOptions::one_side)
 };
 
-/// Moves the points described in the file comment. Pre-condition: `state` is aligned with
-/// the complex (sharp points, recorded and input normals). Only sharp points move.
+/// Moves the points described in the file comment (and RimFarPlaneOptions::one_side).
+/// Pre-condition: `state` is aligned with the complex (sharp points, recorded and input
+/// normals). Only sharp points move.
 /// Throws InvalidInput for bad options.
 RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecoveringState& state,
                                           const RimFarPlaneOptions& options);

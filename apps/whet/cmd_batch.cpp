@@ -74,6 +74,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "edge_ring_curved_free", r.edge_ring_curved_free);
   take(o, "edge_ring_cone_deg", r.edge_ring_cone_deg);
   take(o, "rim_far_planes_move_rel", r.rim_far_planes_move_rel);
+  take(o, "rim_far_planes_one_side", r.rim_far_planes_one_side);
   take(o, "collapse_keeps_corners", r.collapse_keeps_corners);
   take(o, "collapse_pseudo_sharp_rel", r.collapse_pseudo_sharp_rel);
   take(o, "collapse_corner_share", r.collapse_corner_share);

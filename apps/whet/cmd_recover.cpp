@@ -90,6 +90,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
       {"rim_far_planes_move_rel", o.rim_far_planes_move_rel},
+      {"rim_far_planes_one_side", o.rim_far_planes_one_side},
       {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
       {"tau_min_agreeing", o.recognition.tau_min_agreeing},
       {"collapse_keeps_corners", o.collapse_keeps_corners},
@@ -118,7 +119,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["needle_collapse"]["slivers_collapsed"] = r.needle_slivers.collapsed;
   j["rim_far_planes"] = {{"edge_points", r.rim_far_planes.edge_points}, {"fitted", r.rim_far_planes.fitted},
                          {"moves", r.rim_far_planes.moves}, {"clamped", r.rim_far_planes.clamped},
-                         {"blocked", r.rim_far_planes.blocked}, {"mean_move_rel", r.rim_far_planes.mean_move}};
+                         {"blocked", r.rim_far_planes.blocked}, {"mean_move_rel", r.rim_far_planes.mean_move},
+                         {"one_sided", r.rim_far_planes.one_sided}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
@@ -301,6 +303,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "of the keel 3-6 mean edges beside the edge meet, at most this far (x mean edge; "
                   "default 1; 0 = off; not on noisy input)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--rim-far-planes-one-side", o.rim_far_planes_one_side,
+                  "--rim-far-planes also moves a rim point with one side's far plane when the other side "
+                  "is narrower than 6 mean edges (but holds keel): the point slides along that "
+                  "side's face onto the far plane (default true; false = both planes needed)");
   sub->add_option("--collapse-keeps-corners", o.collapse_keeps_corners,
                   "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around "
                   "both ends (a rebuilt corner beside a point of its crease) instead of merging at the "
