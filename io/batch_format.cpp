@@ -97,7 +97,8 @@ const std::map<std::string, Section>& option_table() {
                     {"collapse_pseudo_sharp_rel", number(0.0)},
                     {"collapse_corner_share", number(0.0, 1.0)},
                     {"collapse_needle_rel", number(0.0)},
-                    {"sharpen_undo_junction_crossings", boolean()}};
+                    {"sharpen_undo_junction_crossings", boolean()},
+                    {"edge_ring_held_guard", boolean()}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

@@ -2,6 +2,7 @@
 #include "recover/recover_warnings.h"
 #include "recover/isolated_face_hold.h"
 #include "recover/geometry_hold_outcome.h"
+#include "recover/held_ring_guard.h"
 #include "recover/scale_groups.h"
 #include "recover/needle_edges.h"
 
@@ -350,6 +351,7 @@ class Recoverer {
                       Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
     const CompactionMaps maps = complex_.garbage_collection();
     state_.compact(maps);
+    if (!held_.empty()) held_ = compact_by_map(held_, maps.point_map, char{0});
     reference_ = compact_by_map(reference_, maps.point_map,
                                 Vec3::Constant(std::numeric_limits<double>::quiet_NaN()).eval());
   }
@@ -419,6 +421,10 @@ class Recoverer {
     // Noise scatters the face normals: opposite faces are everywhere, so no thin wall is
     // told from them (the noise bends every surface, as for the edge-ring sharpening).
     if (report_.noisy) g.thin_wall_lock = 0.0;
+    // hold13: the forced hold's points, for the edge-ring guard (at the input positions)
+    if (options_.edge_ring_held_guard && g.hold_turn_full_deg > 0.0)
+      held_ = forced_hold_points(complex_, state_.sharp_point, report_.params.sigma_c, g.passes,
+                                 g.hold_turn_full_deg, g.hold_turn_free_deg);
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     // frf11: the region hold decided by its outcome (recover/geometry_hold_outcome.h), when
@@ -427,6 +433,7 @@ class Recoverer {
       const std::vector<char> mask = hold_check_mask(complex_, state_, field, hold_check_options(), &report_.hold_check);
       if (report_.hold_check.held_points > 0) {
         g.hold_mask = mask;
+        if (options_.edge_ring_held_guard) held_ = mask;  // hold13
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
     }
@@ -565,6 +572,13 @@ class Recoverer {
     // there (mm_sandwich at 96^3: 6 -> 34 crossing pairs, 4 of which the untangling could
     // not undo); such moves go back, the others stay.
     report_.edge_ring.crossings_undone = undo_crossing_moves(complex_, before, 4, options_.threads);
+    // hold13: beside a held region, a keel point's move must not make a sharp edge
+    // (recover/held_ring_guard.h); the reach: the edge ring's rings past the apex ring
+    if (!held_.empty()) {
+      const std::vector<char> near = points_within_rings(complex_, held_, options_.edge_ring_rings + 1);
+      report_.edge_ring_held_undone =
+          undo_new_sharp_edges(complex_, before, options_.recognition.cos_theta, near);
+    }
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("edge-ring sharpening");
   }
@@ -681,6 +695,7 @@ class Recoverer {
   RecoverReport report_;
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
+  std::vector<char> held_;  // per PointId: kept by the region hold (hold13's edge-ring guard)
   HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
   double total_steps_ = 1.0;

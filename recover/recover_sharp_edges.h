@@ -295,6 +295,14 @@ struct RecoverOptions {
   /// keel-sliver collapse's bent rule (session 12, rim12)".
   double keel_collapse_fold_turn_deg = 30.0;
   double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
+  // ---- task hold13 (session 13): the edge-ring sharpening beside held regions ----
+  /// Within edge_ring_rings + 1 edge rings of a point the region hold kept (the outcome
+  /// check's or the forced hold's), an edge-ring move that makes an edge of the moved
+  /// point's faces sharp (cos_theta) is taken back (recover/held_ring_guard.h): the held
+  /// side keeps marching cubes' 0.1 ||e|| slivers, which such a move turns by 45-60
+  /// degrees. Freeform mc64r f1 0.931 -> 0.994, mc64s 0.970 -> 0.998; docs/recover-notes.md
+  /// "The edge-ring sharpening beside held regions (session 13, hold13)".
+  bool edge_ring_held_guard = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -369,6 +377,9 @@ struct RecoverReport {
   /// first; the per-step reports above (slivers ... post_filter) are then the largest
   /// group's. Empty when the model was recovered as one.
   std::vector<RecoverScaleGroupSummary> scale_groups;
+  /// Edge-ring moves taken back beside held regions (RecoverOptions::edge_ring_held_guard,
+  /// hold13; counted after the edge-ring sharpening's crossing check).
+  std::size_t edge_ring_held_undone = 0;
 };
 
 /// Recovers single-wide sharp edges and corners on `complex` in place (the paper's whole

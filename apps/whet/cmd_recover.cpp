@@ -96,7 +96,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel},
       {"collapse_corner_share", o.collapse_corner_share},
       {"collapse_needle_rel", o.collapse_needle_rel},
-      {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings}};
+      {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings},
+      {"edge_ring_held_guard", o.edge_ring_held_guard}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -112,7 +113,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["edge_ring"] = {{"candidates", r.edge_ring.candidates}, {"curved", r.edge_ring.curved},
                     {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
                     {"blocked", r.edge_ring.blocked},
-                    {"crossings_undone", r.edge_ring.crossings_undone}};
+                    {"crossings_undone", r.edge_ring.crossings_undone},
+                    {"held_guard_undone", r.edge_ring_held_undone}};
   // EdgeCollapse after the final sliver clean-up, and the clean-up of what it left.
   j["needle_collapse"] = collapse_json(r.needle_collapse);
   j["needle_collapse"]["slivers_collapsed"] = r.needle_slivers.collapsed;
@@ -324,6 +326,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--sharpen-undo-junction-crossings", o.sharpen_undo_junction_crossings,
                   "After each round's VertexSharpen, moves that made triangles of two different patches "
                   "intersect go back (default true; false = not done)");
+  sub->add_option("--edge-ring-held-guard", o.edge_ring_held_guard,
+                  "Within --edge-ring-rings + 1 rings of a point the region hold kept, an edge-ring move "
+                  "that makes an edge of the moved point's faces sharp goes back (default true; false = "
+                  "not done)");
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
