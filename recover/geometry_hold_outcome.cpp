@@ -168,16 +168,24 @@ std::vector<char> hold_check_mask(const PatchComplex& complex, const MeshRecover
   const HermiteCollection held(std::move(units), 2.0 * options.params.sigma_c);
   const std::vector<HoldOutcomeRegion> out =
       hold_outcome(complex, state, region_of, rep.candidate_regions, held, filtered, options);
+  // hold13: the regions of fewer than pool_min_points points (all of them when every
+  // candidate is that small) do not pool and follow the pooled decision
+  std::vector<char> small(out.size(), 0);
+  for (std::size_t r = 0; r < prof.regions.size(); ++r)
+    if (cand[r] >= 0) small[static_cast<std::size_t>(cand[r])] = prof.regions[r].points < options.pool_min_points;
+  const bool all_small = std::all_of(small.begin(), small.end(), [](char s) { return s != 0; });
   double sum_held = 0.0, sum_filtered = 0.0;
-  for (const HoldOutcomeRegion& o : out) {
-    sum_held += o.held_length;
-    sum_filtered += o.filtered_length;
+  for (std::size_t r = 0; r < out.size(); ++r) {
+    if (small[r] && !all_small) continue;
+    sum_held += out[r].held_length;
+    sum_filtered += out[r].filtered_length;
   }
   rep.pooled_ratio = sum_filtered > 0.0 ? sum_held / sum_filtered : 0.0;
   const bool pooled_ok = sum_held > 0.0 && sum_held >= options.min_ratio * sum_filtered;
   std::vector<char> take(out.size(), 0);
   for (std::size_t r = 0; r < out.size(); ++r) {
-    take[r] = pooled_ok && out[r].held_length > 0.0 && out[r].held_length >= options.min_ratio * out[r].filtered_length;
+    take[r] = pooled_ok && (small[r] || (out[r].held_length > 0.0 &&
+                                         out[r].held_length >= options.min_ratio * out[r].filtered_length));
   }
   for (std::size_t r = 0; r < out.size() && !keel.empty(); ++r)
     if (take[r] && keel[r].share() >= options.gate_max_share) {

@@ -45,6 +45,14 @@ struct HoldOutcomeOptions {
   double gate_right_deg = 0.0;
   double gate_max_share = 0.25;
   double mean_edge = 0.0;  ///< ||e|| (model units); needed when the gate is on
+  // ---- task hold13 (session 13): small regions follow the pooled decision ----
+  /// Candidate regions of fewer points than this do not enter the pooled ratio and are held
+  /// exactly when the pooled test passes (the far-keel gate permitting), whatever their own
+  /// ratio: a few points alone form too little sharp length to judge (sn48 freeform: 48
+  /// regions of 1-14 points, held length 0 in most, next to its two 379-point creases).
+  /// When no candidate has this many points, all are pooled and all follow the pooled
+  /// decision. 0 = every region pools and is judged on its own too (frf11, kgt12).
+  std::size_t pool_min_points = 0;
 };
 
 /// Per candidate region: the sharp-edge length the rounds form (model units) against the
@@ -62,7 +70,7 @@ struct HoldCheckReport {
   std::size_t held_regions = 0;       ///< candidates that passed (their units are the input's)
   std::size_t rejected_regions = 0;   ///< candidates that did not (the filtered units stay)
   std::size_t held_points = 0;        ///< points of the held regions
-  double pooled_ratio = 0.0;          ///< held / filtered sharp length over all candidates
+  double pooled_ratio = 0.0;          ///< held / filtered sharp length over the pooled candidates (pool_min_points)
   /// Candidates refused by the far-keel gate (kgt12): those that passed the length test but
   /// not the gate; every candidate when the pooled share refuses them all, in which case the
   /// probe is not run and pooled_ratio stays 0. Gated regions count as rejected too.
@@ -86,7 +94,8 @@ std::vector<HoldOutcomeRegion> hold_outcome(const PatchComplex& complex, const M
 /// held units and `filtered` (geometry recovering's units without a hold, in face order)
 /// as the other, and returns per PointId 1 for the points of the regions to hold
 /// (GeometryRecoveringOptions::hold_mask): held length > 0, at least min_ratio of the
-/// filtered length in the region and pooled over the candidates, and, with the far-keel
+/// filtered length in the region (not asked of regions under options.pool_min_points) and
+/// pooled over the candidates (those of at least pool_min_points points), and, with the far-keel
 /// gate on (options.gate_right_deg > 0), a right-angle share (far_keel_right_share) below
 /// options.gate_max_share in the region and pooled over the candidates' points. Empty when
 /// there is no candidate. The complex is not changed.

@@ -450,6 +450,7 @@ class Recoverer {
     h.rounds = options_.geometry_hold_check_rounds;
     h.gate_right_deg = options_.geometry_hold_gate_deg;  // kgt12
     h.gate_max_share = options_.geometry_hold_gate_share;
+    h.pool_min_points = options_.geometry_hold_pool_min_points;  // hold13
     h.mean_edge = report_.mean_edge;
     h.params = report_.params;
     h.sharpen_passes = options_.sharpen_passes;

@@ -262,7 +262,7 @@ struct RecoverOptions {
   /// blends. Not on noisy input. docs/recover-notes.md "The region hold decided
   /// by its outcome (session 11, frf11)".
   double geometry_hold_check_deg = 70.0;  // kgt12: on by default with the far-keel gate (was 0)
-  double geometry_hold_check_ratio = 0.5;
+  double geometry_hold_check_ratio = 0.35;  // hold13: was 0.5 (with geometry_hold_pool_min_points below)
   int geometry_hold_check_rounds = 2;  ///< rounds of the check's mesh recovering
   // ---- task spr11 (session 11): the straddle slide ----
   /// Geometry recovering's straddle slide (GeometryRecoveringOptions::straddle_slide_cone_deg,
@@ -303,6 +303,14 @@ struct RecoverOptions {
   /// degrees. Freeform mc64r f1 0.931 -> 0.994, mc64s 0.970 -> 0.998; docs/recover-notes.md
   /// "The edge-ring sharpening beside held regions (session 13, hold13)".
   bool edge_ring_held_guard = true;
+  /// The outcome check's small regions (HoldOutcomeOptions::pool_min_points): candidates of
+  /// fewer points than this neither enter the pooled ratio nor need their own, and are held
+  /// exactly when the pooled test passes (far-keel gate permitting); with it the length test
+  /// asks geometry_hold_check_ratio 0.35 (was 0.5). Surface nets at 48^3 cut freeform's
+  /// creases into 2 regions of 379 points (ratio 0.44) and 48 of 1-14 (mostly 0; pooled
+  /// 0.36, rejected): now held, f1 0.314 -> 0.879; rounded freeform pools 0.10-0.13 (rd48,
+  /// rd64r), rejected as before. 0 = every region judged on its own too (as before).
+  std::size_t geometry_hold_pool_min_points = 20;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -107,7 +107,8 @@ TEST_CASE("whet recover --geometry-hold check: the option, its report and its ba
                          log) == 0);
   const auto j = nlohmann::json::parse(test::slurp(report));
   CHECK(j.at("parameters").at("geometry_hold_check_deg").get<double>() == 70.0);
-  CHECK(j.at("parameters").at("geometry_hold_check_ratio").get<double>() == 0.5);
+  CHECK(j.at("parameters").at("geometry_hold_check_ratio").get<double>() == 0.35);  // hold13 (was 0.5)
+  CHECK(j.at("parameters").at("geometry_hold_pool_min_points").get<std::size_t>() == 20);
   CHECK(j.at("hold_check").at("candidate_regions").get<std::size_t>() >= 1);  // its 57-degree crease
   CHECK(j.at("hold_check").at("held_regions").get<std::size_t>() + j.at("hold_check").at("rejected_regions").get<std::size_t>() ==
         j.at("hold_check").at("candidate_regions").get<std::size_t>());
@@ -138,4 +139,48 @@ TEST_CASE("whet recover --geometry-hold check: the option, its report and its ba
   CHECK(check_batch_options(good, "/defaults").empty());
   const nlohmann::json bad_key = {{"recover", {{"geometry_hold_check_ratio", -1.0}}}};
   CHECK(!check_batch_options(bad_key, "/defaults").empty());
+}
+
+TEST_CASE("recover: the outcome check holds surface-nets freeform at 48^3 (small regions follow the pool)") {
+  // bench/other_samplers.sh's sn48: surface nets cut freeform's creases into two regions of
+  // 379 points (held / filtered length 0.44) and 48 of 1-14 points (mostly 0; pooled over
+  // all 0.36, rejected at 0.5 until session 13). hold13: the small regions neither pool nor
+  // need their own ratio, and the ratio is 0.35.
+  ResamplingOptions sn;
+  sn.extractor = GridExtractor::SurfaceNets;
+  const test::SweepInput in = test::sweep_input("freeform", 48, sn);
+  RecoverOptions before;  // the rule of sessions 11-12
+  before.geometry_hold_pool_min_points = 0;
+  before.geometry_hold_check_ratio = 0.5;
+  const test::Recovered a = test::recover_and_compare(in.input, in.truth);
+  const test::Recovered b = test::recover_and_compare(in.input, in.truth, before);
+  CHECK(b.report.hold_check.held_regions == 0);
+  CHECK(b.report.hold_check.pooled_ratio < 0.4);  // measured 0.36
+  CHECK(a.report.hold_check.held_regions > 2);
+  CHECK(a.report.hold_check.pooled_ratio > 0.4);  // measured 0.44 (the two creases)
+  CHECK(a.report.hold_check.gated_regions == 0);
+  // measured (20000 samples): f1 0.314 -> 0.879, e_mean 1.88x -> 1.00x the input's,
+  // hausdorff 3.43x -> 0.90x
+  CHECK(b.quality.f1 < 0.4);
+  CHECK(a.quality.f1 > 0.85);
+  CHECK(a.quality.e_mean < 0.6 * b.quality.e_mean);
+  CHECK(a.quality.hausdorff < 0.5 * b.quality.hausdorff);
+  CHECK(a.quality.input->new_flipped == 0);
+  CHECK(a.quality.input->new_self_intersections == 0);
+  CHECK(a.quality.input->topology_kept);
+}
+
+TEST_CASE("recover: rounded freeform stays unheld with the small-region rule (sweep rd48)") {
+  ResamplingOptions rounded;
+  rounded.rounded = true;
+  const PatchComplex input = PatchComplex::from_soup(test::sweep_input("freeform", 48, rounded).input);
+  RecoverOptions off;
+  off.geometry_hold_check_deg = 0.0;
+  PatchComplex a = input, b = input;
+  const RecoverReport ra = recover_sharp_edges(a, RecoverOptions{});
+  recover_sharp_edges(b, off);
+  CHECK(ra.hold_check.candidate_regions > 0);
+  CHECK(ra.hold_check.held_regions == 0);
+  CHECK(ra.hold_check.pooled_ratio < 0.2);  // measured 0.10
+  CHECK(a.positions() == b.positions());
 }

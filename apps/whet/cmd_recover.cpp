@@ -97,7 +97,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"collapse_corner_share", o.collapse_corner_share},
       {"collapse_needle_rel", o.collapse_needle_rel},
       {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings},
-      {"edge_ring_held_guard", o.edge_ring_held_guard}};
+      {"edge_ring_held_guard", o.edge_ring_held_guard},
+      {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -362,8 +363,12 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--geometry-hold-ratio", o.geometry_hold_check_ratio,
                   "With --geometry-hold check: a candidate is held when its input faces form at least this "
                   "share of the sharp length the filtered units form, in the region and over all "
-                  "candidates (default 0.5)")
+                  "candidates (default 0.35)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--geometry-hold-pool-min", o.geometry_hold_pool_min_points,
+                  "With --geometry-hold check: candidate regions of fewer points than this do not enter the "
+                  "pooled ratio and are held exactly when the pooled test passes (default 20; 0 = every region "
+                  "is also judged on its own)");
   sub->add_option("--geometry-hold-gate", o.geometry_hold_gate_deg,
                   "With --geometry-hold check: a region is not held when its far keel (two flat sides "
                   "3-6 mean edges away) turns by at least this (degrees) at --geometry-hold-gate-share of "
