@@ -262,7 +262,7 @@ struct RecoverOptions {
   /// blends. Not on noisy input. docs/recover-notes.md "The region hold decided
   /// by its outcome (session 11, frf11)".
   double geometry_hold_check_deg = 70.0;  // kgt12: on by default with the far-keel gate (was 0)
-  double geometry_hold_check_ratio = 0.5;
+  double geometry_hold_check_ratio = 0.35;  // hold13: was 0.5 (with geometry_hold_pool_min_points below)
   int geometry_hold_check_rounds = 2;  ///< rounds of the check's mesh recovering
   // ---- task spr11 (session 11): the straddle slide ----
   /// Geometry recovering's straddle slide (GeometryRecoveringOptions::straddle_slide_cone_deg,
@@ -314,6 +314,22 @@ struct RecoverOptions {
   /// of the truth's, normal error 3.021 -> 2.800 deg;
   /// docs/recover-notes.md "One-sided far-keel rim planes (session 13, task vol13)".
   bool rim_far_planes_one_side = true;
+  // ---- task hold13 (session 13): the edge-ring sharpening beside held regions ----
+  /// Within edge_ring_rings + 1 edge rings of a point the region hold kept (the outcome
+  /// check's or the forced hold's), an edge-ring move that makes an edge of the moved
+  /// point's faces sharp (cos_theta) is taken back (recover/held_ring_guard.h): the held
+  /// side keeps marching cubes' 0.1 ||e|| slivers, which such a move turns by 45-60
+  /// degrees. Freeform mc64r f1 0.931 -> 0.994, mc64s 0.970 -> 0.998; docs/recover-notes.md
+  /// "The edge-ring sharpening beside held regions (session 13, hold13)".
+  bool edge_ring_held_guard = true;
+  /// The outcome check's small regions (HoldOutcomeOptions::pool_min_points): candidates of
+  /// fewer points than this neither enter the pooled ratio nor need their own, and are held
+  /// exactly when the pooled test passes (far-keel gate permitting); with it the length test
+  /// asks geometry_hold_check_ratio 0.35 (was 0.5). Surface nets at 48^3 cut freeform's
+  /// creases into 2 regions of 379 points (ratio 0.44) and 48 of 1-14 (mostly 0; pooled
+  /// 0.36, rejected): now held, f1 0.314 -> 0.879; rounded freeform pools 0.10-0.13 (rd48,
+  /// rd64r), rejected as before. 0 = every region judged on its own too (as before).
+  std::size_t geometry_hold_pool_min_points = 20;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -388,6 +404,9 @@ struct RecoverReport {
   /// first; the per-step reports above (slivers ... post_filter) are then the largest
   /// group's. Empty when the model was recovered as one.
   std::vector<RecoverScaleGroupSummary> scale_groups;
+  /// Edge-ring moves taken back beside held regions (RecoverOptions::edge_ring_held_guard,
+  /// hold13; counted after the edge-ring sharpening's crossing check).
+  std::size_t edge_ring_held_undone = 0;
 };
 
 /// Recovers single-wide sharp edges and corners on `complex` in place (the paper's whole

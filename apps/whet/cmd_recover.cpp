@@ -98,7 +98,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel},
       {"collapse_corner_share", o.collapse_corner_share},
       {"collapse_needle_rel", o.collapse_needle_rel},
-      {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings}};
+      {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings},
+      {"edge_ring_held_guard", o.edge_ring_held_guard},
+      {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -114,7 +116,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["edge_ring"] = {{"candidates", r.edge_ring.candidates}, {"curved", r.edge_ring.curved},
                     {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
                     {"blocked", r.edge_ring.blocked},
-                    {"crossings_undone", r.edge_ring.crossings_undone}};
+                    {"crossings_undone", r.edge_ring.crossings_undone},
+                    {"held_guard_undone", r.edge_ring_held_undone}};
   // EdgeCollapse after the final sliver clean-up, and the clean-up of what it left.
   j["needle_collapse"] = collapse_json(r.needle_collapse);
   j["needle_collapse"]["slivers_collapsed"] = r.needle_slivers.collapsed;
@@ -331,6 +334,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--sharpen-undo-junction-crossings", o.sharpen_undo_junction_crossings,
                   "After each round's VertexSharpen, moves that made triangles of two different patches "
                   "intersect go back (default true; false = not done)");
+  sub->add_option("--edge-ring-held-guard", o.edge_ring_held_guard,
+                  "Within --edge-ring-rings + 1 rings of a point the region hold kept, an edge-ring move "
+                  "that makes an edge of the moved point's faces sharp goes back (default true; false = "
+                  "not done)");
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
@@ -368,8 +375,12 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--geometry-hold-ratio", o.geometry_hold_check_ratio,
                   "With --geometry-hold check: a candidate is held when its input faces form at least this "
                   "share of the sharp length the filtered units form, in the region and over all "
-                  "candidates (default 0.5)")
+                  "candidates (default 0.35)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--geometry-hold-pool-min", o.geometry_hold_pool_min_points,
+                  "With --geometry-hold check: candidate regions of fewer points than this do not enter the "
+                  "pooled ratio and are held exactly when the pooled test passes (default 20; 0 = every region "
+                  "is also judged on its own)");
   sub->add_option("--geometry-hold-gate", o.geometry_hold_gate_deg,
                   "With --geometry-hold check: a region is not held when its far keel (two flat sides "
                   "3-6 mean edges away) turns by at least this (degrees) at --geometry-hold-gate-share of "
