@@ -87,6 +87,7 @@ const std::map<std::string, Section>& option_table() {
                     {"keel_collapse_bent_rel", number(0.0)},
                     {"keel_collapse_fold_turn_deg", number(0.0, 180.0)},
                     {"keel_collapse_fold_recorded_deg", number(0.0, 180.0)},
+                    {"keel_collapse_side_flat_deg", number(0.0, 90.0)},
                     {"edge_ring_passes", integer(-1e9)},
                     {"edge_ring_rings", integer(1)},
                     {"edge_ring_curved_full", number(0.0)},

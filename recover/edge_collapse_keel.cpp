@@ -49,6 +49,9 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       !std::isfinite(options.fold_recorded_deg))
     throw InvalidInput("collapse_keel_slivers: fold_turn_deg and fold_recorded_deg must be finite and >= 0 (got " +
                        std::to_string(options.fold_turn_deg) + ", " + std::to_string(options.fold_recorded_deg) + ")");
+  if (!(options.side_flat_deg >= 0.0 && options.side_flat_deg <= 90.0))
+    throw InvalidInput("collapse_keel_slivers: side_flat_deg must be in [0, 90] (got " +
+                       std::to_string(options.side_flat_deg) + ")");
   KeelCollapseReport rep;
   // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
   // held parts of the model, e.g. next to an open boundary, keep their input edges).
@@ -132,6 +135,53 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     });
     return ok;
   };
+  // The side guard of the longer collapses (options.side_flat_deg, header): p's fan is
+  // flat and removing p into q moves the surface at p towards the faces across the
+  // crease at q.
+  const double side_flat_cos = std::cos(options.side_flat_deg * deg);
+  auto sinks_to_other_side = [&](PointId p, PointId q) {
+    Vec3 own = Vec3::Zero();
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      own += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+    });
+    if (!(own.norm() > 0.0)) return false;
+    own.normalize();
+    bool flat = true;
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      if (triangle_normal(complex.position(t[0]), complex.position(t[1]), complex.position(t[2])).dot(own) <
+          side_flat_cos)
+        flat = false;
+    });
+    if (!flat) return false;
+    const Vec3& x = complex.position(q);
+    const Vec3& xp = complex.position(p);
+    // The side of p's plane (through q) the faces across the crease lie on.
+    double other = 0.0;
+    for_each_face_around(complex, q, [&](FaceRef, const Tri& t) {
+      if (t[0] == p || t[1] == p || t[2] == p) return;
+      const Vec3& a = complex.position(t[0]);
+      const Vec3& b = complex.position(t[1]);
+      const Vec3& c = complex.position(t[2]);
+      const Vec3 cr = triangle_cross(a, b, c);
+      const double l = cr.norm();
+      if (l > 0.0 && cr.dot(own) / l < options.cos_theta) other += 0.5 * l * ((a + b + c) / 3.0 - x).dot(own);
+    });
+    if (other == 0.0) return false;
+    // p's area-weighted signed distance to the triangles that replace its fan; the
+    // surface at p moves by minus that.
+    double num = 0.0, den = 0.0;
+    for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
+      if (t[0] == q || t[1] == q || t[2] == q) return;
+      const Vec3 after = triangle_cross(t[0] == p ? x : complex.position(t[0]), t[1] == p ? x : complex.position(t[1]),
+                                        t[2] == p ? x : complex.position(t[2]));
+      num += after.dot(xp - x);
+      den += after.norm();
+    });
+    if (!(den > 0.0)) return false;
+    const double move = -num / den;
+    return (other > 0.0 ? move : -move) > 0.0;
+  };
+  const bool side_guard = options.side_flat_deg > 0.0 && static_cast<bool>(options.side_at);
   using Item = std::tuple<double, PointId, PointId>;  // length, removed point, kept edge point
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   for (PointId q = 0; q < complex.points_size(); ++q) {
@@ -155,6 +205,11 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     }
     if (!keeps_orientation(p, q, l > options.max_length)) {
       ++(folded ? rep.refused_fold : rep.refused_flip);
+      continue;
+    }
+    if (side_guard && l > options.max_length && (options.side_at(p) || options.side_at(q)) &&
+        sinks_to_other_side(p, q)) {
+      ++rep.refused_side;
       continue;
     }
     if (guard.creates_intersection(complex, p, q)) {

@@ -51,6 +51,23 @@ struct KeelCollapseOptions {
   /// (session 12, rim12)".
   double fold_turn_deg = 0.0;
   double fold_recorded_deg = 60.0;
+  // ---- task fe13 (session 13): the side guard of the longer collapses ----
+  /// A collapse longer than max_length (the bent rule) with p or q in `side_at` is refused
+  /// when p's fan is flat (each face around p within side_flat_deg of their area-weighted
+  /// normal) and removing p moves the surface there towards the other side of the crease
+  /// at q: p lies outside the triangles that replace its fan (area-weighted signed
+  /// distance > 0) on the side of p's plane away from the faces across the crease at q
+  /// (the faces around q turning by more than acos(cos_theta) from p's fan), or inside
+  /// them on theirs. The bent rule takes away a strip the sampler bent towards the blend,
+  /// i.e. towards the other side, so its useful collapses move the surface away from it;
+  /// beside a recovered crease that lies inside a flat side (freeform mc64's end faces:
+  /// crease points 0.09 ||e|| inside their planes) it fans the low crease point over up
+  /// to 2 ||e|| of the flat face instead. recover_sharp_edges() sets side_at to the points
+  /// the region hold kept (crease-sampled obtuse regions; rounded blends are held almost
+  /// nowhere, and their flat faces beside slightly low rims need these collapses).
+  /// 0 = off. docs/recover-notes.md "Freeform's e_mean at mc64 (session 13, fe13)".
+  double side_flat_deg = 0.0;
+  std::function<bool(PointId)> side_at;  ///< empty: no point (the guard is off)
 };
 
 /// What collapse_keel_slivers() did.
@@ -62,6 +79,7 @@ struct KeelCollapseReport {
   std::size_t refused_intersection = 0;  ///< a surviving triangle would pass through another
   std::size_t bent = 0;                  ///< collapses of edges longer than max_length (bent input)
   std::size_t refused_fold = 0;          ///< a longer collapse would fold a surviving triangle (fold_turn_deg)
+  std::size_t refused_side = 0;          ///< a longer collapse would sink a flat side towards the other (side_flat_deg)
 };
 
 /// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
@@ -74,14 +92,15 @@ struct KeelCollapseReport {
 /// recorded normals of `state` belong to the sharpening and the last strip beside an
 /// edge has long left them) or keeps an area below min_area, and no surviving triangle
 /// passes through one it did not pass through (CollapseIntersectionGuard), and, for the
-/// longer collapses, none folds (options.fold_turn_deg). p's
+/// longer collapses, none folds (options.fold_turn_deg) and none sinks a flat side
+/// towards the other side of the crease (options.side_flat_deg). p's
 /// sharp-region edges in `state` move to q. It may leave caps (an angle above
 /// cap_min_angle_deg) only among sharp points, e.g. along an edge (a point beside several
 /// edge points collapsed into a middle one): the final MeshSlicing + EdgeCollapse of
 /// recover_sharp_edges() remove those; other caps are refused. Leaves deleted elements:
 /// garbage_collection() and state.compact() afterwards. Throws InvalidInput when
-/// options.cell is not > 0 or max_length / min_area / fold_turn_deg / fold_recorded_deg are
-/// negative or not finite.
+/// options.cell is not > 0 or max_length / min_area / fold_turn_deg / fold_recorded_deg /
+/// side_flat_deg are negative or not finite, or side_flat_deg is above 90.
 KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
                                          const KeelCollapseOptions& options);
 

@@ -110,6 +110,9 @@ void check_options(const RecoverOptions& o) {
   if (!(o.keel_collapse_bent_rel >= 0.0) || !std::isfinite(o.keel_collapse_bent_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_bent_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.keel_collapse_bent_rel));
+  if (!(o.keel_collapse_side_flat_deg >= 0.0 && o.keel_collapse_side_flat_deg <= 90.0))
+    throw InvalidInput("RecoverOptions.keel_collapse_side_flat_deg must be in [0, 90] (0 = off), got " +
+                       std::to_string(o.keel_collapse_side_flat_deg));
   if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
     throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.rim_far_planes_move_rel));
@@ -350,6 +353,7 @@ class Recoverer {
                       Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
     const CompactionMaps maps = complex_.garbage_collection();
     state_.compact(maps);
+    if (!held_.empty()) held_ = compact_by_map(held_, maps.point_map, char{0});
     reference_ = compact_by_map(reference_, maps.point_map,
                                 Vec3::Constant(std::numeric_limits<double>::quiet_NaN()).eval());
   }
@@ -361,7 +365,11 @@ class Recoverer {
   void carry_references(std::vector<MeshSlicingSplit>& splits) {
     const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     reference_.resize(static_cast<std::size_t>(complex_.points_size()), none);
+    if (!held_.empty()) held_.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const MeshSlicingSplit& s : splits) {
+      if (!held_.empty())  // a split point of a held edge is held (the keel collapse's side guard)
+        held_[static_cast<std::size_t>(s.point)] =
+            held_[static_cast<std::size_t>(s.a)] || held_[static_cast<std::size_t>(s.b)];
       const Vec3& ra = reference_[static_cast<std::size_t>(s.a)];
       const Vec3& rb = reference_[static_cast<std::size_t>(s.b)];
       reference_[static_cast<std::size_t>(s.point)] = (1.0 - s.t) * ra + s.t * rb;
@@ -419,6 +427,9 @@ class Recoverer {
     // Noise scatters the face normals: opposite faces are everywhere, so no thin wall is
     // told from them (the noise bends every surface, as for the edge-ring sharpening).
     if (report_.noisy) g.thin_wall_lock = 0.0;
+    // fe13: a forced region hold declares the input crease-sampled; the keel collapse's
+    // side guard then applies at every point (the check's mask below otherwise).
+    side_everywhere_ = g.hold_turn_full_deg > 0.0 && options_.keel_collapse_side_flat_deg > 0.0;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     // frf11: the region hold decided by its outcome (recover/geometry_hold_outcome.h), when
@@ -426,6 +437,7 @@ class Recoverer {
     if (options_.geometry_hold_check_deg > 0.0 && !(g.hold_turn_full_deg > 0.0) && !report_.noisy) {
       const std::vector<char> mask = hold_check_mask(complex_, state_, field, hold_check_options(), &report_.hold_check);
       if (report_.hold_check.held_points > 0) {
+        if (options_.keel_collapse_side_flat_deg > 0.0) held_ = mask;  // for the keel collapse's side guard
         g.hold_mask = mask;
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
@@ -600,6 +612,15 @@ class Recoverer {
     k.cap_min_angle_deg = options_.cap_min_angle_deg;
     k.fold_turn_deg = options_.keel_collapse_fold_turn_deg;
     k.fold_recorded_deg = options_.keel_collapse_fold_recorded_deg;
+    // fe13: the side guard at the points the region hold kept.
+    if (side_everywhere_) {
+      k.side_flat_deg = options_.keel_collapse_side_flat_deg;
+      k.side_at = [](PointId) { return true; };
+    } else if (!held_.empty()) {
+      held_.resize(static_cast<std::size_t>(complex_.points_size()), 0);
+      k.side_flat_deg = options_.keel_collapse_side_flat_deg;
+      k.side_at = [&](PointId p) { return held_[static_cast<std::size_t>(p)] != 0; };
+    }
     // The longer limit where the input surface beside the edge bends (the edge-ring
     // sharpening's test, the same limits); not on noisy input, whose noise bends it
     // everywhere.
@@ -679,6 +700,10 @@ class Recoverer {
   const RecoverOptions& options_;
   MeshRecoveringState state_;
   RecoverReport report_;
+  /// Per point: kept by the region hold (its mask, carried through compactions and
+  /// splits); empty when nothing was held or the keel collapse's side guard is off.
+  std::vector<char> held_;
+  bool side_everywhere_ = false;  ///< the region hold was forced: the side guard at every point
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
   HermiteCollection input_units_;  // the input's triangles, for the fold repair

@@ -295,6 +295,15 @@ struct RecoverOptions {
   /// keel-sliver collapse's bent rule (session 12, rim12)".
   double keel_collapse_fold_turn_deg = 30.0;
   double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
+  // ---- task fe13 (session 13): the keel-sliver collapse's side guard ----
+  /// KeelCollapseOptions::side_flat_deg (degrees; 0 = off): at the points the region hold
+  /// kept (geometry_hold_check_deg), a bent-rule collapse is refused when the removed
+  /// point's fan is flat within this and the collapse moves the surface there towards the
+  /// other side of the crease; with the hold forced (geometry_hold_turn_full_deg), at
+  /// every point. Freeform mc64 e_mean 1.050x -> 1.009x the input's (f1 and
+  /// hausdorff unchanged); docs/recover-notes.md "Freeform's e_mean at mc64 (session 13,
+  /// fe13)".
+  double keel_collapse_side_flat_deg = 5.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.

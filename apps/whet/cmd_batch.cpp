@@ -68,6 +68,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "keel_collapse_bent_rel", r.keel_collapse_bent_rel);
   take(o, "keel_collapse_fold_turn_deg", r.keel_collapse_fold_turn_deg);
   take(o, "keel_collapse_fold_recorded_deg", r.keel_collapse_fold_recorded_deg);
+  take(o, "keel_collapse_side_flat_deg", r.keel_collapse_side_flat_deg);  // fe13
   take(o, "edge_ring_passes", r.edge_ring_passes);
   take(o, "edge_ring_rings", r.edge_ring_rings);
   take(o, "edge_ring_curved_full", r.edge_ring_curved_full);

@@ -86,6 +86,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"keel_collapse_rel", whet::keel_collapse_rel(o)}, {"keel_collapse_bent_rel", o.keel_collapse_bent_rel},
       {"keel_collapse_fold_turn_deg", o.keel_collapse_fold_turn_deg},
       {"keel_collapse_fold_recorded_deg", o.keel_collapse_fold_recorded_deg},
+      {"keel_collapse_side_flat_deg", o.keel_collapse_side_flat_deg},
       {"edge_ring_passes", whet::edge_ring_passes(o)}, {"edge_ring_rings", o.edge_ring_rings},
       {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
       {"edge_ring_cone_deg", o.edge_ring_cone_deg},
@@ -125,7 +126,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                         {"refused_flip", r.keel_collapse.refused_flip},
                         {"refused_intersection", r.keel_collapse.refused_intersection},
                         {"bent", r.keel_collapse.bent},
-                        {"refused_fold", r.keel_collapse.refused_fold}};
+                        {"refused_fold", r.keel_collapse.refused_fold},
+                        {"refused_side", r.keel_collapse.refused_side}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
@@ -262,6 +264,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--keel-collapse-fold-recorded", o.keel_collapse_fold_recorded_deg,
                   "The fold guard's angle (degrees) from the recorded normal (default 60)")
       ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--keel-collapse-side", o.keel_collapse_side_flat_deg,
+                  "The keel-sliver collapse's side guard: at points the region hold kept, a collapse under the "
+                  "longer limit is refused when the removed point's faces are flat within this (degrees) and it "
+                  "moves the surface there towards the other side of the crease (default 5; 0 = off)")
+      ->check(CLI::Range(0.0, 90.0));
   sub->add_option("--edge-ring-passes", o.edge_ring_passes,
                   "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points "
                   "beside a recovered edge whose input surface bends (default: the final VertexSharpen's "
