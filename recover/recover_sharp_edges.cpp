@@ -112,6 +112,9 @@ void check_options(const RecoverOptions& o) {
   if (!(o.keel_collapse_bent_rel >= 0.0) || !std::isfinite(o.keel_collapse_bent_rel))
     throw InvalidInput("RecoverOptions.keel_collapse_bent_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.keel_collapse_bent_rel));
+  if (!(o.keel_collapse_side_flat_deg >= 0.0 && o.keel_collapse_side_flat_deg <= 90.0))
+    throw InvalidInput("RecoverOptions.keel_collapse_side_flat_deg must be in [0, 90] (0 = off), got " +
+                       std::to_string(o.keel_collapse_side_flat_deg));
   if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
     throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.rim_far_planes_move_rel));
@@ -364,7 +367,11 @@ class Recoverer {
   void carry_references(std::vector<MeshSlicingSplit>& splits) {
     const Vec3 none = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
     reference_.resize(static_cast<std::size_t>(complex_.points_size()), none);
+    if (!held_.empty()) held_.resize(static_cast<std::size_t>(complex_.points_size()), 0);
     for (const MeshSlicingSplit& s : splits) {
+      if (!held_.empty())  // a split point of a held edge is held
+        held_[static_cast<std::size_t>(s.point)] =
+            held_[static_cast<std::size_t>(s.a)] || held_[static_cast<std::size_t>(s.b)];
       const Vec3& ra = reference_[static_cast<std::size_t>(s.a)];
       const Vec3& rb = reference_[static_cast<std::size_t>(s.b)];
       reference_[static_cast<std::size_t>(s.point)] = (1.0 - s.t) * ra + s.t * rb;
@@ -426,6 +433,9 @@ class Recoverer {
     if (options_.edge_ring_held_guard && g.hold_turn_full_deg > 0.0)
       held_ = forced_hold_points(complex_, state_.sharp_point, report_.params.sigma_c, g.passes,
                                  g.hold_turn_full_deg, g.hold_turn_free_deg);
+    // fe13: a forced region hold declares the input crease-sampled; the keel collapse's
+    // side guard then applies at every point (the check's mask below otherwise).
+    side_everywhere_ = g.hold_turn_full_deg > 0.0 && options_.keel_collapse_side_flat_deg > 0.0;
     HermiteCollection field =
         recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
     // frf11: the region hold decided by its outcome (recover/geometry_hold_outcome.h), when
@@ -433,8 +443,9 @@ class Recoverer {
     if (options_.geometry_hold_check_deg > 0.0 && !(g.hold_turn_full_deg > 0.0) && !report_.noisy) {
       const std::vector<char> mask = hold_check_mask(complex_, state_, field, hold_check_options(), &report_.hold_check);
       if (report_.hold_check.held_points > 0) {
+        // for the keel collapse's side guard (fe13) and the edge-ring guard (hold13)
+        if (options_.keel_collapse_side_flat_deg > 0.0 || options_.edge_ring_held_guard) held_ = mask;
         g.hold_mask = mask;
-        if (options_.edge_ring_held_guard) held_ = mask;  // hold13
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
     }
@@ -576,7 +587,7 @@ class Recoverer {
     report_.edge_ring.crossings_undone = undo_crossing_moves(complex_, before, 4, options_.threads);
     // hold13: beside a held region, a keel point's move must not make a sharp edge
     // (recover/held_ring_guard.h); the reach: the edge ring's rings past the apex ring
-    if (!held_.empty()) {
+    if (options_.edge_ring_held_guard && !held_.empty()) {
       const std::vector<char> near = points_within_rings(complex_, held_, options_.edge_ring_rings + 1);
       report_.edge_ring_held_undone =
           undo_new_sharp_edges(complex_, before, options_.recognition.cos_theta, near);
@@ -617,6 +628,15 @@ class Recoverer {
     k.cap_min_angle_deg = options_.cap_min_angle_deg;
     k.fold_turn_deg = options_.keel_collapse_fold_turn_deg;
     k.fold_recorded_deg = options_.keel_collapse_fold_recorded_deg;
+    // fe13: the side guard at the points the region hold kept.
+    if (side_everywhere_) {
+      k.side_flat_deg = options_.keel_collapse_side_flat_deg;
+      k.side_at = [](PointId) { return true; };
+    } else if (options_.keel_collapse_side_flat_deg > 0.0 && !held_.empty()) {
+      held_.resize(static_cast<std::size_t>(complex_.points_size()), 0);
+      k.side_flat_deg = options_.keel_collapse_side_flat_deg;
+      k.side_at = [&](PointId p) { return held_[static_cast<std::size_t>(p)] != 0; };
+    }
     // The longer limit where the input surface beside the edge bends (the edge-ring
     // sharpening's test, the same limits); not on noisy input, whose noise bends it
     // everywhere.
@@ -696,9 +716,13 @@ class Recoverer {
   const RecoverOptions& options_;
   MeshRecoveringState state_;
   RecoverReport report_;
+  /// Per point: kept by the region hold (its mask, or the forced hold's points; carried
+  /// through compactions and splits) for the keel collapse's side guard (fe13) and the
+  /// edge-ring guard (hold13); empty when nothing was held or both guards are off.
+  std::vector<char> held_;
+  bool side_everywhere_ = false;  ///< the region hold was forced: the side guard at every point
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
-  std::vector<char> held_;  // per PointId: kept by the region hold (hold13's edge-ring guard)
   HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
   double total_steps_ = 1.0;

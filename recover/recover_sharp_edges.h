@@ -330,6 +330,15 @@ struct RecoverOptions {
   /// 0.36, rejected): now held, f1 0.314 -> 0.879; rounded freeform pools 0.10-0.13 (rd48,
   /// rd64r), rejected as before. 0 = every region judged on its own too (as before).
   std::size_t geometry_hold_pool_min_points = 20;
+  // ---- task fe13 (session 13): the keel-sliver collapse's side guard ----
+  /// KeelCollapseOptions::side_flat_deg (degrees; 0 = off): at the points the region hold
+  /// kept (geometry_hold_check_deg), a bent-rule collapse is refused when the removed
+  /// point's fan is flat within this and the collapse moves the surface there towards the
+  /// other side of the crease; with the hold forced (geometry_hold_turn_full_deg), at
+  /// every point. Freeform mc64 e_mean 1.050x -> 1.009x the input's (f1 and
+  /// hausdorff unchanged); docs/recover-notes.md "Freeform's e_mean at mc64 (session 13,
+  /// fe13)".
+  double keel_collapse_side_flat_deg = 5.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.
