@@ -30,8 +30,10 @@ TEST_CASE("recover: the keel-sliver collapse's side guard keeps freeform's end f
   CHECK(RecoverOptions{}.keel_collapse_side_flat_deg > 0.0);  // on by default
   CHECK(off.report.keel_collapse.refused_side == 0);
   CHECK(on.report.keel_collapse.refused_side >= 1);
-  CHECK(off.quality.e_mean > 1.03 * input_e_mean);  // 1.050 measured
-  CHECK(on.quality.e_mean < 1.02 * input_e_mean);   // 1.009 measured
+  // On fe13's branch: off 1.050x the input's, on 1.009x. Merged with vol13's one-sided rim
+  // planes (which move freeform's crease onto its end planes): off 0.931x, on 0.905x.
+  CHECK(off.quality.e_mean > 1.015 * on.quality.e_mean);
+  CHECK(on.quality.e_mean <= input_e_mean);
   CHECK(on.quality.hausdorff <= off.quality.hausdorff + 1e-5);
   CHECK(on.quality.f1 >= off.quality.f1 - 0.001);
   CHECK(on.quality.input->new_flipped == 0);
