@@ -44,9 +44,15 @@ PatchComplex flat_grid(int n) {
 TEST_CASE("recover: the edge-ring guard keeps held freeform's side free of sliver edges (sweep mc64r)") {
   // bench/other_samplers.sh's mc64r: rotated 17 degrees about (1, 2, 3), marching cubes at 64^3
   const test::SweepInput in = test::sweep_input("freeform", 64, ResamplingOptions{}, Vec3(1.0, 2.0, 3.0), 17.0);
-  RecoverOptions off;
+  // The guard alone: fe13's keel-collapse side guard (also at held points, later in the
+  // pipeline) is off in both runs. With both on (the defaults) the result is f1 0.990,
+  // e_mean 1.07e-4, hausdorff 0.00181 against 0.927 / 1.05e-4 / 0.00177 with this guard
+  // off (session 13 merge, docs/decisions.md).
+  RecoverOptions on;
+  on.keel_collapse_side_flat_deg = 0.0;
+  RecoverOptions off = on;
   off.edge_ring_held_guard = false;
-  const test::Recovered a = test::recover_and_compare(in.input, in.truth);
+  const test::Recovered a = test::recover_and_compare(in.input, in.truth, on);
   const test::Recovered b = test::recover_and_compare(in.input, in.truth, off);
   REQUIRE(a.report.hold_check.held_regions >= 2);  // the two creases are held either way
   REQUIRE(b.report.hold_check.held_regions == a.report.hold_check.held_regions);
