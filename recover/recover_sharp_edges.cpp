@@ -115,6 +115,12 @@ void check_options(const RecoverOptions& o) {
   if (!(o.keel_collapse_side_flat_deg >= 0.0 && o.keel_collapse_side_flat_deg <= 90.0))
     throw InvalidInput("RecoverOptions.keel_collapse_side_flat_deg must be in [0, 90] (0 = off), got " +
                        std::to_string(o.keel_collapse_side_flat_deg));
+  if (!(o.sharpen_held_own_side_deg >= 0.0 && o.sharpen_held_own_side_deg <= 180.0))  // ff14
+    throw InvalidInput("RecoverOptions.sharpen_held_own_side_deg must be in [0, 180] (0 = off), got " +
+                       std::to_string(o.sharpen_held_own_side_deg));
+  if (!(o.sharpen_held_flat_deg >= 0.0 && o.sharpen_held_flat_deg <= 180.0))
+    throw InvalidInput("RecoverOptions.sharpen_held_flat_deg must be in [0, 180] (0 = every held point), got " +
+                       std::to_string(o.sharpen_held_flat_deg));
   if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
     throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
                        std::to_string(o.rim_far_planes_move_rel));
@@ -430,7 +436,8 @@ class Recoverer {
     // told from them (the noise bends every surface, as for the edge-ring sharpening).
     if (report_.noisy) g.thin_wall_lock = 0.0;
     // hold13: the forced hold's points, for the edge-ring guard (at the input positions)
-    if (options_.edge_ring_held_guard && g.hold_turn_full_deg > 0.0)
+    if ((options_.edge_ring_held_guard || options_.sharpen_held_own_side_deg > 0.0 ||
+         !options_.keel_collapse_held_bent) && g.hold_turn_full_deg > 0.0)  // and ff14's
       held_ = forced_hold_points(complex_, state_.sharp_point, report_.params.sigma_c, g.passes,
                                  g.hold_turn_full_deg, g.hold_turn_free_deg);
     // fe13: a forced region hold declares the input crease-sampled; the keel collapse's
@@ -444,7 +451,9 @@ class Recoverer {
       const std::vector<char> mask = hold_check_mask(complex_, state_, field, hold_check_options(), &report_.hold_check);
       if (report_.hold_check.held_points > 0) {
         // for the keel collapse's side guard (fe13) and the edge-ring guard (hold13)
-        if (options_.keel_collapse_side_flat_deg > 0.0 || options_.edge_ring_held_guard) held_ = mask;
+        if (options_.keel_collapse_side_flat_deg > 0.0 || options_.edge_ring_held_guard ||
+            options_.sharpen_held_own_side_deg > 0.0 || !options_.keel_collapse_held_bent)  // ff14
+          held_ = mask;
         g.hold_mask = mask;
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
@@ -497,6 +506,13 @@ class Recoverer {
     v.min_area = min_area_;
     v.converged_step = options_.sharpen_converged_rel * report_.mean_edge;
     v.threads = options_.threads;
+    // ff14: the held points off the chamfer on their own side's units
+    if (options_.sharpen_held_own_side_deg > 0.0 && !held_.empty()) {
+      held_.resize(static_cast<std::size_t>(complex_.points_size()), 0);
+      v.own_side_points = held_;
+      v.own_side_cone_deg = options_.sharpen_held_own_side_deg;
+      v.own_side_flat_deg = options_.sharpen_held_flat_deg;
+    }
     return vertex_sharpen(complex_, field, state_, v);
   }
 
@@ -645,6 +661,14 @@ class Recoverer {
     if (bent_rel > keel_rel && !report_.noisy) {
       k.bent_max_length = bent_rel * report_.mean_edge;
       k.bent = [&](PointId p) { return edge_ring_point_weight(complex_, state_, input_units_, p, e) > 0.0; };
+      // ff14: not at the points the region hold kept (crease-sampled, not bent by a blend)
+      if (!options_.keel_collapse_held_bent && !held_.empty()) {
+        held_.resize(static_cast<std::size_t>(complex_.points_size()), 0);
+        k.bent = [&](PointId p) {
+          return !held_[static_cast<std::size_t>(p)] &&
+                 edge_ring_point_weight(complex_, state_, input_units_, p, e) > 0.0;
+        };
+      }
     }
     report_.keel_collapse = collapse_keel_slivers(complex_, state_, k);
     compact();

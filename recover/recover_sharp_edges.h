@@ -339,6 +339,22 @@ struct RecoverOptions {
   /// hausdorff unchanged); docs/recover-notes.md "Freeform's e_mean at mc64 (session 13,
   /// fe13)".
   double keel_collapse_side_flat_deg = 5.0;
+  // ---- task ff14 (session 14): the held band on its own side ----
+  /// VertexSharpenOptions::own_side_cone_deg / own_side_flat_deg (degrees; 0 = off): a sharp
+  /// point the region hold kept whose input faces all lie within sharpen_held_flat_deg of
+  /// their mean normal (off the chamfer: on one side of the crease) is moved by Eq. 4
+  /// against the units within sharpen_held_own_side_deg of that normal only, in every
+  /// VertexSharpen of the rounds and the final one; the other side's planes no longer pull
+  /// the held band's outer points onto their extension. Freeform mc48 (sweep) f1 0.831 ->
+  /// 0.977 with keel_collapse_held_bent false; docs/recover-notes.md "The held band on its
+  /// own side (session 14, ff14)".
+  double sharpen_held_own_side_deg = 15.0;
+  double sharpen_held_flat_deg = 10.0;  ///< degrees; see sharpen_held_own_side_deg
+  /// The keel-sliver collapse's longer (bent) limit also at points the region hold kept
+  /// (true, as before) or not there (false): a held region is crease-sampled, its keel was
+  /// not bent towards a blend, and the bent collapses chord its curved side (freeform mc48
+  /// e_mean 1.16x -> 1.05x the input's with the own-side VertexSharpen).
+  bool keel_collapse_held_bent = false;
 };
 
 /// Counts of one round of the mesh-recovering loop.

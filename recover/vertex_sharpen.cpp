@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -132,12 +133,34 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   VertexSharpenReport rep;
   std::vector<PointId> movers;
   std::vector<std::vector<PatchId>> support;
+  std::vector<Vec3> own_normal;  // ff14: zero = every unit
+  const bool own_side = options.own_side_cone_deg > 0.0 && !options.own_side_points.empty();
+  const double own_cos = std::cos(options.own_side_cone_deg * std::numbers::pi / 180.0);
+  const double flat_cos = std::cos(options.own_side_flat_deg * std::numbers::pi / 180.0);
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!state.is_sharp_point(p)) continue;
     const PointKind k = complex.kind(p);
     if (k == PointKind::Unused || k == PointKind::Boundary) continue;
     movers.push_back(p);
     support.push_back(support_patches(complex, p));
+    Vec3 n = Vec3::Zero();
+    if (own_side && static_cast<std::size_t>(p) < options.own_side_points.size() &&
+        options.own_side_points[static_cast<std::size_t>(p)]) {
+      std::vector<Vec3> fn;
+      for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
+        const Vec3 m = state.input_normal_of(f);
+        fn.push_back(m);
+        n += m * triangle_area(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      });
+      if (n.norm() > 0.0) {
+        n.normalize();
+        if (options.own_side_flat_deg > 0.0)
+          for (const Vec3& m : fn)
+            if (!(m.dot(n) >= flat_cos)) n = Vec3::Zero();
+      } else n = Vec3::Zero();
+    }
+    own_normal.push_back(n);
+    rep.own_side += !n.isZero(0.0);
   }
   const double radius = 2.0 * options.params.sigma_c;
   // The prediction of a mover depends on its own position only (the units are fixed),
@@ -173,10 +196,17 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
           anchored[k] = 1;
         }
         scratch.clear();
+        const bool own = !own_normal[k].isZero(0.0);
         for (const std::int32_t i : candidates[k]) {
           const HermiteUnit& u = units[static_cast<std::size_t>(i)];
-          if ((u.center - v).squaredNorm() < r2) scratch.push_back(u);
+          if ((u.center - v).squaredNorm() < r2 && (!own || u.normal.dot(own_normal[k]) >= own_cos))
+            scratch.push_back(u);
         }
+        if (own && scratch.empty())  // no unit on its own side: every unit, as before
+          for (const std::int32_t i : candidates[k]) {
+            const HermiteUnit& u = units[static_cast<std::size_t>(i)];
+            if ((u.center - v).squaredNorm() < r2) scratch.push_back(u);
+          }
         has_target[k] = 0;
         if (scratch.empty()) continue;
         target[k] = bilateral_predict(v, scratch, options.params);

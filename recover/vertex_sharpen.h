@@ -92,6 +92,15 @@ struct VertexSharpenOptions {
   /// Stop early after a pass in which no point moved further than this (model units;
   /// 0 = always run every pass, the paper's fixed count).
   double converged_step = 0.0;
+  // ---- task ff14 (session 14): held points on their own side ----
+  /// Per point (may be shorter than the point count: missing = 0): points whose Eq. 4 uses
+  /// only the units whose normal is within own_side_cone_deg of the point's input normal
+  /// (the area-weighted input normals of its faces); all units when none is that close.
+  std::span<const char> own_side_points{};
+  double own_side_cone_deg = 0.0;  ///< degrees; 0 = off
+  /// Only points whose input faces all lie within this of their mean normal (degrees; 0 =
+  /// every own_side_points point).
+  double own_side_flat_deg = 0.0;
 };
 
 /// What VertexSharpen did (summed over passes).
@@ -101,6 +110,9 @@ struct VertexSharpenReport {
   std::size_t blocked = 0;   ///< vertices that could not move at all
   double last_max_step = 0;  ///< largest displacement in the last pass (model units)
   int passes_run = 0;        ///< passes made (fewer than asked when converged early)
+  /// Movers that used only their own side's units (VertexSharpenOptions::own_side_points;
+  /// counted once per call, not per pass; ff14).
+  std::size_t own_side = 0;
 };
 
 /// Sec. 4.2: moves each sharp point `options.passes` times (Gauss-Seidel order) to Eq. 4

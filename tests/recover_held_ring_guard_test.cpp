@@ -50,6 +50,11 @@ TEST_CASE("recover: the edge-ring guard keeps held freeform's side free of slive
   // off (session 13 merge, docs/decisions.md).
   RecoverOptions on;
   on.keel_collapse_side_flat_deg = 0.0;
+  // ff14's own-side VertexSharpen at held points and its bent rule skipped there (session
+  // 14) remove most of the same edges before the edge ring: off in both runs too. With
+  // every default on: off precision 0.930, f1 0.964; on f1 0.997.
+  on.sharpen_held_own_side_deg = 0.0;
+  on.keel_collapse_held_bent = true;
   RecoverOptions off = on;
   off.edge_ring_held_guard = false;
   const test::Recovered a = test::recover_and_compare(in.input, in.truth, on);

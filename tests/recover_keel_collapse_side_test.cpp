@@ -23,10 +23,16 @@ TEST_CASE("recover: the keel-sliver collapse's side guard keeps freeform's end f
   q.samples = 20000;
   q.count_self_intersections = false;
   const double input_e_mean = compare_quality(input, truth, q).e_mean;
-  RecoverOptions o;
+  // The guard alone: ff14's options (session 14) off in both runs -- without the bent rule
+  // at held points the guard has fewer collapses to judge (all defaults: off 7.90e-5,
+  // on 7.87e-5).
+  RecoverOptions base;
+  base.sharpen_held_own_side_deg = 0.0;
+  base.keel_collapse_held_bent = true;
+  RecoverOptions o = base;
   o.keel_collapse_side_flat_deg = 0.0;
   const test::Recovered off = test::recover_and_compare(input, truth, o);
-  const test::Recovered on = test::recover_and_compare(input, truth);
+  const test::Recovered on = test::recover_and_compare(input, truth, base);
   CHECK(RecoverOptions{}.keel_collapse_side_flat_deg > 0.0);  // on by default
   CHECK(off.report.keel_collapse.refused_side == 0);
   CHECK(on.report.keel_collapse.refused_side >= 1);

@@ -84,6 +84,9 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "sharpen_undo_junction_crossings", r.sharpen_undo_junction_crossings);
   take(o, "edge_ring_held_guard", r.edge_ring_held_guard);  // hold13
   take(o, "geometry_hold_pool_min_points", r.geometry_hold_pool_min_points);
+  take(o, "sharpen_held_own_side_deg", r.sharpen_held_own_side_deg);  // ff14
+  take(o, "sharpen_held_flat_deg", r.sharpen_held_flat_deg);
+  take(o, "keel_collapse_held_bent", r.keel_collapse_held_bent);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

@@ -101,7 +101,10 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"collapse_needle_rel", o.collapse_needle_rel},
       {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings},
       {"edge_ring_held_guard", o.edge_ring_held_guard},
-      {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points}};
+      {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points},
+      {"sharpen_held_own_side_deg", o.sharpen_held_own_side_deg},
+      {"sharpen_held_flat_deg", o.sharpen_held_flat_deg},
+      {"keel_collapse_held_bent", o.keel_collapse_held_bent}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -162,6 +165,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   for (const auto& rr : r.rounds)
     rounds.push_back({{"sharpen", {{"moves", rr.sharpen.moves}, {"clamped", rr.sharpen.clamped},
                                    {"blocked", rr.sharpen.blocked},
+                                   {"own_side", rr.sharpen.own_side},
                                    {"last_max_step", rr.sharpen.last_max_step},
                                    {"junction_crossings_undone", rr.sharpen_crossings_undone}}},
                       {"slicing", {{"caps", rr.slicing.caps}, {"sliced", rr.slicing.sliced}}},
@@ -171,7 +175,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["cleanup"] = {{"slicing", {{"caps", r.cleanup.slicing.caps}, {"sliced", r.cleanup.slicing.sliced}}},
                   {"collapse", collapse_json(r.cleanup.collapse)}};
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
-                        {"blocked", r.final_sharpen.blocked}};
+                        {"blocked", r.final_sharpen.blocked},
+                        {"own_side", r.final_sharpen.own_side}};
   j["untangle"] = {{"pairs_before", r.untangle.pairs_before},
                    {"pairs_after", r.untangle.pairs_after}, {"moves", r.untangle.moves},
                    {"unfold", {{"folded_before", r.untangle.unfold.folded_before},
@@ -345,6 +350,18 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Within --edge-ring-rings + 1 rings of a point the region hold kept, an edge-ring move "
                   "that makes an edge of the moved point's faces sharp goes back (default true; false = "
                   "not done)");
+  sub->add_option("--sharpen-held-own-side", o.sharpen_held_own_side_deg,
+                  "VertexSharpen: a sharp point the region hold kept whose input faces are flat within "
+                  "--sharpen-held-flat uses only the units within this (degrees) of its input normal "
+                  "(default 15; 0 = off)")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--sharpen-held-flat", o.sharpen_held_flat_deg,
+                  "With --sharpen-held-own-side: a held point is on one side when all its input faces lie "
+                  "within this (degrees) of their mean normal (default 10; 0 = every held point)")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--keel-collapse-held-bent", o.keel_collapse_held_bent,
+                  "The keel-sliver collapse's longer limit (--keel-collapse-bent) also at points the region "
+                  "hold kept (default false: not there)");
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
