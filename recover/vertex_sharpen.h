@@ -115,11 +115,11 @@ struct VertexSharpenReport {
   std::size_t own_side = 0;
 };
 
-/// Sec. 4.2: moves each sharp point `options.passes` times (Gauss-Seidel order) to Eq. 4
-/// evaluated on the Hermite units of `field` within 2 sigma_c of it, from the patches
-/// around it (Sec. 2.1), with flip prevention. Points on an open patch boundary do not
-/// move. Never flips a triangle against its recorded normal. Pre-condition:
-/// state.sharp_point and state.recorded_normal are sized for the complex.
+/// Sec. 4.2: moves each sharp point `options.passes` times (Gauss-Seidel order) to Eq. 4 on
+/// the Hermite units of `field` within 2 sigma_c of it, from the patches around it (Sec.
+/// 2.1; an own_side_points point: its own side's units only), with flip prevention. Points
+/// on an open patch boundary do not move. Never flips a triangle against its recorded
+/// normal. Pre-condition: state.sharp_point and state.recorded_normal are sized for the complex.
 VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollection& field,
                                    const MeshRecoveringState& state,
                                    const VertexSharpenOptions& options);
