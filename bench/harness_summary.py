@@ -23,5 +23,8 @@ for v, rs in by.items():
         if gi.get('new_flipped', 0): flag.append(f"FLIP+{gi['new_flipped']}")
         if gi.get('new_self_intersections', 0): flag.append(f"SI+{gi['new_self_intersections']}")
         if not gi.get('topology_kept', True): flag.append("TOPO")
+        # si14: contacts of triangles that share points (absent in older files)
+        if gi.get('new_shared_point_crossings', 0): flag.append(f"SP+{gi['new_shared_point_crossings']}")
+        if gi.get('new_edge_folds', 0): flag.append(f"FOLD+{gi['new_edge_folds']}")
         print(f"  {r['model']:18s} f1 {g['f1']:.3f} nerr {g['normal_err_deg']:.3f} ({ne:.2f}x) "
               f"em {em:.2f}x hd {hd:.2f}x slr {g['sharp_len_ratio']:.2f} vol {g.get('volume_ratio',0):.4f} {' '.join(flag)}")

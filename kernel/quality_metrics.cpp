@@ -19,6 +19,7 @@
 #include "kernel/measures.h"
 #include "kernel/parallel.h"
 #include "kernel/patch_complex.h"
+#include "kernel/shared_point_crossings.h"
 #include "kernel/triangle_intersection.h"
 
 namespace whet {
@@ -413,6 +414,12 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
   std::vector<std::pair<FaceId, FaceId>> result_pairs;
   if (options.count_self_intersections)
     r.self_intersections = count_self_intersections(result, threads, original_in ? &result_pairs : nullptr);
+  SharedContacts result_contacts;  // si14
+  if (options.count_self_intersections) {
+    result_contacts = find_shared_contacts(result, options.fold_wedge_deg, threads);
+    r.shared_point_crossings = result_contacts.point_crossings.size();
+    r.edge_folds = result_contacts.edge_folds.size();
+  }
   std::size_t skinny = 0;
   const double skinny_rad = options.skinny_angle_deg * kPi / 180.0;
   for (std::size_t f = 0; f < result.triangles.size(); ++f) {
@@ -463,6 +470,20 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
                                         ? r.self_intersections - in.self_intersections_input
                                         : 0;
       }
+      // si14: the same for the contacts between triangles that share points.
+      const SharedContacts input_contacts = find_shared_contacts(original, options.fold_wedge_deg, threads);
+      in.shared_point_crossings_input = input_contacts.point_crossings.size();
+      in.edge_folds_input = input_contacts.edge_folds.size();
+      const bool same = original.triangles.size() == result.triangles.size();
+      const auto fresh_count = [&](const std::vector<std::pair<FaceId, FaceId>>& res,
+                                   const std::vector<std::pair<FaceId, FaceId>>& inp) -> std::size_t {
+        if (!same) return res.size() > inp.size() ? res.size() - inp.size() : 0;
+        std::vector<std::pair<FaceId, FaceId>> fresh;
+        std::set_difference(res.begin(), res.end(), inp.begin(), inp.end(), std::back_inserter(fresh));
+        return fresh.size();
+      };
+      in.new_shared_point_crossings = fresh_count(result_contacts.point_crossings, input_contacts.point_crossings);
+      in.new_edge_folds = fresh_count(result_contacts.edge_folds, input_contacts.edge_folds);
     }
     r.input = std::move(in);
   }
@@ -537,7 +558,8 @@ std::string quality_report_json(const QualityReport& r) {
     << ",\"gt_feature_length\":" << num(r.gt_feature_length)
     << ",\"recall_samples\":" << r.recall_samples << ",\"precision_samples\":" << r.precision_samples
     << ",\"degenerate_triangles\":" << r.degenerate_triangles
-    << ",\"patches\":" << patches_json(r.patches);
+    << ",\"patches\":" << patches_json(r.patches)
+    << ",\"shared_point_crossings\":" << r.shared_point_crossings << ",\"edge_folds\":" << r.edge_folds;
   if (r.input) {
     const InputComparison& in = *r.input;
     o << ",\"input\":{\"topology_kept\":" << (in.topology_kept ? "true" : "false")
@@ -545,6 +567,9 @@ std::string quality_report_json(const QualityReport& r) {
       << ",\"flipped_by_correspondence\":" << (in.flipped_by_correspondence ? "true" : "false")
       << ",\"self_intersections_input\":" << in.self_intersections_input
       << ",\"new_self_intersections\":" << in.new_self_intersections
+      << ",\"shared_point_crossings_input\":" << in.shared_point_crossings_input
+      << ",\"new_shared_point_crossings\":" << in.new_shared_point_crossings
+      << ",\"edge_folds_input\":" << in.edge_folds_input << ",\"new_edge_folds\":" << in.new_edge_folds
       << ",\"patches\":" << patches_json(in.input_patches) << "}";
   }
   o << "}";
@@ -575,6 +600,8 @@ std::string quality_report_table(const QualityReport& r) {
   row("sharp_len_ratio", fixed(r.sharp_len_ratio));
   row("self_intersections", std::to_string(r.self_intersections),
       r.degenerate_triangles ? std::to_string(r.degenerate_triangles) + " degenerate triangles not tested" : "");
+  row("shared_pt_crossings", std::to_string(r.shared_point_crossings), "pairs sharing one point");
+  row("edge_folds", std::to_string(r.edge_folds), "pairs sharing an edge, folded");
   row("volume_ratio", r.volume_ratio ? fixed(*r.volume_ratio) : "n/a");
   row("skinny_frac", fixed(r.skinny_frac));
   row("triangles", std::to_string(r.result_triangles), "GT " + std::to_string(r.gt_triangles));
@@ -596,6 +623,9 @@ std::string quality_report_table(const QualityReport& r) {
             (in.flipped_by_correspondence ? " (by triangle order)" : " (by count difference)"));
     row("new_self_intersect", std::to_string(in.new_self_intersections),
         "input had " + std::to_string(in.self_intersections_input));
+    row("new_shared_pt_cross", std::to_string(in.new_shared_point_crossings),
+        "input had " + std::to_string(in.shared_point_crossings_input));
+    row("new_edge_folds", std::to_string(in.new_edge_folds), "input had " + std::to_string(in.edge_folds_input));
   }
   return o.str();
 }

@@ -31,6 +31,11 @@ struct QualityOptions {
   double skinny_angle_deg = 10.0;             ///< skinny: smallest angle under this
   bool count_self_intersections = true;       ///< the exact pair test (the costly part)
   unsigned threads = 0;                       ///< 0: std::thread::hardware_concurrency()
+  // ---- task si14 (session 14): contacts between triangles that share points ----
+  /// Edge fold (kernel/shared_point_crossings.h): two triangles sharing an edge whose
+  /// half-planes make a wedge under this (degrees, [0, 180)). Counted with the
+  /// self-intersections (count_self_intersections).
+  double fold_wedge_deg = 10.0;
 };
 inline constexpr std::uint64_t kBackSeedXor = 0x9E3779B97F4A7C15ull;
 
@@ -60,6 +65,11 @@ struct InputComparison {
   /// Pairs intersecting in RESULT and not in ORIGINAL (by triangle index pairs when the
   /// counts match, else max(0, RESULT - ORIGINAL)).
   std::size_t new_self_intersections = 0;
+  // ---- task si14 (session 14): contacts between triangles that share points ----
+  std::size_t shared_point_crossings_input = 0;
+  std::size_t new_shared_point_crossings = 0;  ///< as new_self_intersections
+  std::size_t edge_folds_input = 0;
+  std::size_t new_edge_folds = 0;              ///< as new_self_intersections
 };
 
 /// Every figure of metrics.md. Lengths with _rel are divided by gt_diagonal.
@@ -92,6 +102,13 @@ struct QualityReport {
   // topology of RESULT
   std::vector<PatchSummary> patches;
   std::optional<InputComparison> input;
+  // ---- task si14 (session 14): contacts between triangles that share points ----
+  /// Pairs of RESULT triangles sharing exactly one point that intersect (exact; the
+  /// self-intersection rule, a shared point alone touches): find_shared_contacts().
+  std::size_t shared_point_crossings = 0;
+  /// Pairs sharing an edge that lie within QualityOptions::fold_wedge_deg of each other
+  /// or overlap exactly: find_shared_contacts().
+  std::size_t edge_folds = 0;
 };
 
 /// Welds a soup on exactly equal coordinates (-0 == +0): points visited in index order,
