@@ -102,7 +102,8 @@ const std::map<std::string, Section>& option_table() {
                     {"collapse_needle_rel", number(0.0)},
                     {"sharpen_undo_junction_crossings", boolean()},
                     {"edge_ring_held_guard", boolean()},
-                    {"geometry_hold_pool_min_points", integer(0)}};
+                    {"geometry_hold_pool_min_points", integer(0)},
+                    {"keel_collapse_shared_point", integer(0, 2)}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

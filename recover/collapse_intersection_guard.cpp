@@ -34,6 +34,13 @@ bool shares_point(const Tri& a, const Tri& b) {
   return false;
 }
 
+int shared_points(const Tri& a, const Tri& b) {
+  int n = 0;
+  for (const PointId p : a)
+    for (const PointId q : b) n += p == q;
+  return n;
+}
+
 bool same_face(FaceRef a, FaceRef b) { return a.patch == b.patch && a.face == b.face; }
 
 // floor(x) as an integer, clamped far inside the int64 range (a cell index of a point
@@ -222,6 +229,7 @@ bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex
     Corners old_c, new_c;
     Vec3 lo, hi;
     bool old_ok;
+    PatchId patch;
   };
   std::vector<FaceRef> changing;
   for_each_face_around(complex, from, [&](FaceRef f, const Tri&) { changing.push_back(f); });
@@ -244,6 +252,7 @@ bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex
   for (std::size_t i = 0; i < changing.size(); ++i) {
     const FaceRef f = changing[i];
     Moved m;
+    m.patch = f.patch;
     m.before = complex.face_points(f);
     if (i < around_from && std::find(m.before.begin(), m.before.end(), to) != m.before.end())
       continue;  // removed
@@ -275,8 +284,14 @@ bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex
     const Vec3& olo = obox.lo;
     const Vec3& ohi = obox.hi;
     bool checked_degenerate = false;
+    // si14: may a pair sharing exactly one point with this candidate be tested?
+    const auto skip_shared = [&](const Moved& m, const Tri& t) {
+      const bool test_one = shared_point_ == SharedPoint::All ||
+                            (shared_point_ == SharedPoint::AcrossPatches && m.patch != g.patch);
+      return test_one ? shared_points(t, other) > 1 : shares_point(t, other);
+    };
     for (const Moved& m : moved) {
-      if (shares_point(m.after, other)) continue;
+      if (skip_shared(m, m.after)) continue;
       if ((olo.array() > m.hi.array()).any() || (ohi.array() < m.lo.array()).any()) continue;
       if (!checked_degenerate) {
         if (is_degenerate_triangle(oc[0], oc[1], oc[2])) return false;
@@ -284,7 +299,7 @@ bool CollapseIntersectionGuard::creates_intersection(const PatchComplex& complex
       }
       if (!triangles_intersect(m.new_c, oc)) continue;
       // Already through each other before the collapse: not this collapse's doing.
-      if (m.old_ok && !shares_point(m.before, other) && triangles_intersect(m.old_c, oc)) continue;
+      if (m.old_ok && !skip_shared(m, m.before) && triangles_intersect(m.old_c, oc)) continue;
       found = true;
       return true;
     }

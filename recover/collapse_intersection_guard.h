@@ -46,6 +46,13 @@ class CollapseIntersectionGuard {
 
   static constexpr std::int64_t kMaxCellsPerFace = 4096;
 
+  // ---- task si14 (session 14): crossings beyond a shared point ----
+  /// Which pairs that share exactly one point are tested too (triangles_intersect: a
+  /// shared point alone is touching, so such a pair intersects only beyond it). Pairs
+  /// sharing an edge are never tested. Default None (as count_self_intersections).
+  enum class SharedPoint { None, AcrossPatches, All };
+  void set_shared_point_crossings(SharedPoint which) { shared_point_ = which; }
+
  private:
   struct CellHash {
     std::size_t operator()(const std::array<std::int64_t, 3>& c) const noexcept;
@@ -56,6 +63,7 @@ class CollapseIntersectionGuard {
   void for_each_candidate(const PatchComplex& complex, const Vec3& lo, const Vec3& hi, Fn&& fn);
 
   double cell_, inv_cell_;
+  SharedPoint shared_point_ = SharedPoint::None;
   void build_initial(const PatchComplex& complex);
 
   // The faces before any collapse, binned by box centre (CSR over cells).

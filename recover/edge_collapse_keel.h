@@ -68,6 +68,12 @@ struct KeelCollapseOptions {
   /// 0 = off. docs/recover-notes.md "Freeform's e_mean at mc64 (session 13, fe13)".
   double side_flat_deg = 0.0;
   std::function<bool(PointId)> side_at;  ///< empty: no point (the guard is off)
+  // ---- task si14 (session 14): crossings beyond a shared point ----
+  /// The intersection guard's shared-point test (CollapseIntersectionGuard::
+  /// set_shared_point_crossings): 0 = pairs sharing a point are not tested (as before),
+  /// 1 = a pair of two different patches sharing exactly one point is tested, 2 = every
+  /// pair sharing exactly one point is tested.
+  int shared_point_crossings = 0;
 };
 
 /// What collapse_keel_slivers() did.

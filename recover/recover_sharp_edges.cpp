@@ -646,6 +646,7 @@ class Recoverer {
       k.bent_max_length = bent_rel * report_.mean_edge;
       k.bent = [&](PointId p) { return edge_ring_point_weight(complex_, state_, input_units_, p, e) > 0.0; };
     }
+    k.shared_point_crossings = options_.keel_collapse_shared_point;  // si14
     report_.keel_collapse = collapse_keel_slivers(complex_, state_, k);
     compact();
     report_.seconds.collapse += seconds_since(t0);

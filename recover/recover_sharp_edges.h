@@ -339,6 +339,16 @@ struct RecoverOptions {
   /// hausdorff unchanged); docs/recover-notes.md "Freeform's e_mean at mc64 (session 13,
   /// fe13)".
   double keel_collapse_side_flat_deg = 5.0;
+  // ---- task si14 (session 14): the keel-sliver collapse's crossings beyond a shared point ----
+  /// KeelCollapseOptions::shared_point_crossings: 0 = off, 1 = the collapse's
+  /// intersection guard also refuses a collapse that makes a triangle cross one of
+  /// another patch it shares a single point with (a crossing no count sees, which the
+  /// final MeshSlicing turns into a counted pair), 2 = of any patch. 1: random mc64 seed
+  /// 3 rand_mm_4 and seed 4 rand_mm_1 1 -> 0 new self-intersecting pairs, seed 2
+  /// rand_mm_4 2 -> 0 shared-point crossings; 2 adds new flips on single-patch models
+  /// (si13: unseen sn64 pyramid 0 -> 3). docs/recover-notes.md "Shared-point crossings,
+  /// counted and prevented (session 14, si14)".
+  int keel_collapse_shared_point = 1;
 };
 
 /// Counts of one round of the mesh-recovering loop.

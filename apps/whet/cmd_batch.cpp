@@ -84,6 +84,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "sharpen_undo_junction_crossings", r.sharpen_undo_junction_crossings);
   take(o, "edge_ring_held_guard", r.edge_ring_held_guard);  // hold13
   take(o, "geometry_hold_pool_min_points", r.geometry_hold_pool_min_points);
+  take(o, "keel_collapse_shared_point", r.keel_collapse_shared_point);  // si14
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

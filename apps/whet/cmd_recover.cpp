@@ -101,7 +101,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"collapse_needle_rel", o.collapse_needle_rel},
       {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings},
       {"edge_ring_held_guard", o.edge_ring_held_guard},
-      {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points}};
+      {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points},
+      {"keel_collapse_shared_point", o.keel_collapse_shared_point}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -345,6 +346,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Within --edge-ring-rings + 1 rings of a point the region hold kept, an edge-ring move "
                   "that makes an edge of the moved point's faces sharp goes back (default true; false = "
                   "not done)");
+  sub->add_option("--keel-collapse-shared-point", o.keel_collapse_shared_point,
+                  "The keel-sliver collapse's intersection guard also refuses a collapse that makes a triangle "
+                  "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
+                  "0 = such pairs are not tested")
+      ->check(CLI::Range(0, 2));
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
