@@ -670,6 +670,7 @@ class Recoverer {
         };
       }
     }
+    k.shared_point_crossings = options_.keel_collapse_shared_point;  // si14
     report_.keel_collapse = collapse_keel_slivers(complex_, state_, k);
     compact();
     report_.seconds.collapse += seconds_since(t0);

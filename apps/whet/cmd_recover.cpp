@@ -104,7 +104,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points},
       {"sharpen_held_own_side_deg", o.sharpen_held_own_side_deg},
       {"sharpen_held_flat_deg", o.sharpen_held_flat_deg},
-      {"keel_collapse_held_bent", o.keel_collapse_held_bent}};
+      {"keel_collapse_held_bent", o.keel_collapse_held_bent},
+      {"keel_collapse_shared_point", o.keel_collapse_shared_point}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -362,6 +363,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--keel-collapse-held-bent", o.keel_collapse_held_bent,
                   "The keel-sliver collapse's longer limit (--keel-collapse-bent) also at points the region "
                   "hold kept (default false: not there)");
+  sub->add_option("--keel-collapse-shared-point", o.keel_collapse_shared_point,
+                  "The keel-sliver collapse's intersection guard also refuses a collapse that makes a triangle "
+                  "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
+                  "0 = such pairs are not tested")
+      ->check(CLI::Range(0, 2));
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
