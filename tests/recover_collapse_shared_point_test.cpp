@@ -6,6 +6,7 @@
 
 #include "kernel/patch_complex.h"
 #include "recover/collapse_intersection_guard.h"
+#include "tests/point_lookup.h"
 #include "tests/test_shapes.h"
 
 using namespace whet;
@@ -19,12 +20,7 @@ namespace {
 MeshSoup grid_and_upright_triangle() {
   MeshSoup s;
   test::LatticePoints P(s, 1.0);
-  for (int i = -2; i < 2; ++i)
-    for (int j = -2; j < 2; ++j) {
-      const auto a = P(i, j, 0), b = P(i + 1, j, 0), c = P(i + 1, j + 1, 0), d = P(i, j + 1, 0);
-      if (!(i == 0 && j == 0)) s.triangles.push_back({a, b, c});
-      s.triangles.push_back({a, c, d});
-    }
+  test::add_grid_with_cut_triangle(s, P);
   s.triangle_patch.assign(s.triangles.size(), 0);
   const auto n = static_cast<std::int32_t>(s.positions.size());
   s.positions.emplace_back(0.7, 0.56, 1.0);
@@ -36,10 +32,7 @@ MeshSoup grid_and_upright_triangle() {
 }
 
 PointId point_at(const PatchComplex& c, double x, double y) {
-  for (PointId p = 0; p < c.points_size(); ++p)
-    if (c.position(p).x() == x && c.position(p).y() == y && c.position(p).z() == 0.0) return p;
-  FAIL("no point at the given position");
-  return kInvalid;
+  return test::required_point_at(c, Vec3(x, y, 0.0));
 }
 
 }  // namespace

@@ -138,4 +138,15 @@ inline MeshSoup torus_soup(int n = 12, int m = 8, double R = 2.0, double r = 0.7
   return s;
 }
 
+/// The square [-2,2]^2 at z = 0 in unit quads (two triangles each, CCW seen from +z) with
+/// the triangle (0,0)-(1,0)-(1,1) left out: a hole for the collapse-guard tests.
+inline void add_grid_with_cut_triangle(MeshSoup& s, LatticePoints& P) {
+  for (int i = -2; i < 2; ++i)
+    for (int j = -2; j < 2; ++j) {
+      const auto a = P(i, j, 0), b = P(i + 1, j, 0), c = P(i + 1, j + 1, 0), d = P(i, j + 1, 0);
+      if (!(i == 0 && j == 0)) s.triangles.push_back({a, b, c});
+      s.triangles.push_back({a, c, d});
+    }
+}
+
 }  // namespace whet::test
