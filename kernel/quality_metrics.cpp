@@ -277,6 +277,21 @@ std::size_t count_self_intersections(const MeshSoup& soup, unsigned threads,
   return count;
 }
 
+namespace {
+
+// Triangle pairs of the result that the input did not have: by triangle index when the two
+// triangle lists correspond (same count), else the count difference (at least 0). Both
+// lists sorted.
+std::size_t pairs_not_in_input(const std::vector<std::pair<FaceId, FaceId>>& result,
+                               const std::vector<std::pair<FaceId, FaceId>>& input, bool corresponding) {
+  if (!corresponding) return result.size() > input.size() ? result.size() - input.size() : 0;
+  std::vector<std::pair<FaceId, FaceId>> fresh;
+  std::set_difference(result.begin(), result.end(), input.begin(), input.end(), std::back_inserter(fresh));
+  return fresh.size();
+}
+
+}  // namespace
+
 std::vector<char> flipped_triangles(const MeshSoup& mesh, const MeshSoup& gt, unsigned threads) {
   const MeshSoup gt_surface = surface_only(gt);
   const TriangleBvh bvh(gt_surface.positions, gt_surface.triangles);
@@ -460,30 +475,15 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
     if (options.count_self_intersections) {
       std::vector<std::pair<FaceId, FaceId>> input_pairs;
       in.self_intersections_input = count_self_intersections(original, threads, &input_pairs);
-      if (original.triangles.size() == result.triangles.size()) {
-        std::vector<std::pair<FaceId, FaceId>> fresh;
-        std::set_difference(result_pairs.begin(), result_pairs.end(), input_pairs.begin(),
-                            input_pairs.end(), std::back_inserter(fresh));
-        in.new_self_intersections = fresh.size();
-      } else {
-        in.new_self_intersections = r.self_intersections > in.self_intersections_input
-                                        ? r.self_intersections - in.self_intersections_input
-                                        : 0;
-      }
+      const bool corresponding = original.triangles.size() == result.triangles.size();
+      in.new_self_intersections = pairs_not_in_input(result_pairs, input_pairs, corresponding);
       // si14: the same for the contacts between triangles that share points.
       const SharedContacts input_contacts = find_shared_contacts(original, options.fold_wedge_deg, threads);
       in.shared_point_crossings_input = input_contacts.point_crossings.size();
       in.edge_folds_input = input_contacts.edge_folds.size();
-      const bool same = original.triangles.size() == result.triangles.size();
-      const auto fresh_count = [&](const std::vector<std::pair<FaceId, FaceId>>& res,
-                                   const std::vector<std::pair<FaceId, FaceId>>& inp) -> std::size_t {
-        if (!same) return res.size() > inp.size() ? res.size() - inp.size() : 0;
-        std::vector<std::pair<FaceId, FaceId>> fresh;
-        std::set_difference(res.begin(), res.end(), inp.begin(), inp.end(), std::back_inserter(fresh));
-        return fresh.size();
-      };
-      in.new_shared_point_crossings = fresh_count(result_contacts.point_crossings, input_contacts.point_crossings);
-      in.new_edge_folds = fresh_count(result_contacts.edge_folds, input_contacts.edge_folds);
+      in.new_shared_point_crossings =
+          pairs_not_in_input(result_contacts.point_crossings, input_contacts.point_crossings, corresponding);
+      in.new_edge_folds = pairs_not_in_input(result_contacts.edge_folds, input_contacts.edge_folds, corresponding);
     }
     r.input = std::move(in);
   }
