@@ -86,6 +86,8 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.min_area_rel must be finite and >= 0");
   if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
     throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
+  if (!(o.slot_hold_share >= 0.0 && o.slot_hold_share <= 1.0))  // sw15
+    throw InvalidInput("RecoverOptions.slot_hold_share must be in [0, 1]");
   check_side_lock(geometry_options(o), "RecoverOptions");
   if (!(o.geometry_hold_check_deg >= 0.0 && o.geometry_hold_check_deg <= 180.0))
     throw InvalidInput("RecoverOptions.geometry_hold_check_deg must be in [0, 180] (0 = off)");
@@ -455,6 +457,31 @@ class Recoverer {
             options_.sharpen_held_own_side_deg > 0.0 || !options_.keel_collapse_held_bent)  // ff14
           held_ = mask;
         g.hold_mask = mask;
+        field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
+      }
+    }
+    // sw15: narrow slots held by their outcome (recover/slot_hold_outcome.h); not on noisy
+    // input (noise puts opposite faces in every support)
+    if (options_.slot_hold_share > 0.0 && !report_.noisy) {
+      SlotOutcomeOptions so;
+      so.min_collapse_share = options_.slot_hold_share;
+      so.params = report_.params;
+      so.sharpen_passes = options_.sharpen_passes;
+      so.relaxation_passes = options_.relaxation_passes;
+      so.relaxation_lambda = options_.relaxation_lambda;
+      so.bisection_steps = options_.bisection_steps;
+      so.min_area = min_area_;
+      so.min_normal_cos = options_.min_normal_cos;
+      const std::vector<char> mask =
+          slot_hold_outcome_mask(complex_, state_, field, report_.mean_edge, so, &report_.slot_hold);
+      if (report_.slot_hold.held_points > 0) {
+        for (std::size_t p = 0; p < mask.size(); ++p)
+          if (mask[p]) state_.sharp_point[p] = 0;
+        for (auto it = state_.sharp_edges.begin(); it != state_.sharp_edges.end();) {
+          const auto a = static_cast<std::size_t>(*it >> 32), b = static_cast<std::size_t>(*it & 0xffffffffu);
+          if ((a < mask.size() && mask[a]) || (b < mask.size() && mask[b])) it = state_.sharp_edges.erase(it);
+          else ++it;
+        }
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
     }

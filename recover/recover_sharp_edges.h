@@ -24,6 +24,7 @@
 #include "recover/recognition.h"
 #include "recover/rim_far_planes.h"
 #include "recover/sliver_cleanup.h"
+#include "recover/slot_hold_outcome.h"
 #include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
 
@@ -365,6 +366,14 @@ struct RecoverOptions {
   /// (si13: unseen sn64 pyramid 0 -> 3). docs/recover-notes.md "Shared-point crossings,
   /// counted and prevented (session 14, si14)".
   int keel_collapse_shared_point = 1;
+  // ---- task sw15 (session 15): narrow slots held by their outcome ----
+  /// SlotOutcomeOptions::min_collapse_share (0 = off): after geometry recovering, a
+  /// candidate slot (two faces of a point's patch facing each other across at most 2.5
+  /// ||e||) whose wall points a trial (relaxation + one VertexSharpen on a copy) moves half
+  /// way to its middle is held (its sharp points unmarked, the slot's mouth excepted), and
+  /// geometry recovering runs again. Not on noisy input. recover/slot_hold_outcome.h;
+  /// docs/recover-notes.md "Slots held by their outcome (session 15, sw15)".
+  double slot_hold_share = 0.45;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -411,6 +420,7 @@ struct RecoverReport {
   std::size_t held_isolated_corners = 0;
   GeometryRecoveringReport geometry;
   HoldCheckReport hold_check;  ///< the region hold's outcome check (frf11)
+  SlotOutcomeReport slot_hold;  ///< narrow slots held by their outcome (sw15)
   LaplacianRelaxationReport relaxation;
   std::vector<RecoverRoundReport> rounds;
   VertexSharpenReport final_sharpen;

@@ -105,7 +105,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"sharpen_held_own_side_deg", o.sharpen_held_own_side_deg},
       {"sharpen_held_flat_deg", o.sharpen_held_flat_deg},
       {"keel_collapse_held_bent", o.keel_collapse_held_bent},
-      {"keel_collapse_shared_point", o.keel_collapse_shared_point}};
+      {"keel_collapse_shared_point", o.keel_collapse_shared_point},
+      {"slot_hold_share", o.slot_hold_share}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -160,6 +161,11 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                      {"pooled_ratio", r.hold_check.pooled_ratio},
                      {"gated_regions", r.hold_check.gated_regions},
                      {"right_share", r.hold_check.right_share}};
+  j["slot_hold"] = {{"candidate_slots", r.slot_hold.candidate_slots},  // sw15
+                    {"held_slots", r.slot_hold.held_slots},
+                    {"candidate_points", r.slot_hold.candidate_points},
+                    {"held_points", r.slot_hold.held_points},
+                    {"max_share", r.slot_hold.max_share}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
   nlohmann::json rounds = nlohmann::json::array();
@@ -368,6 +374,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
                   "0 = such pairs are not tested")
       ->check(CLI::Range(0, 2));
+  sub->add_option("--slot-hold", o.slot_hold_share,
+                  "Hold a narrow slot (walls within 2.5 mean edges) when a trial VertexSharpen moves at least this "
+                  "share of its wall points half way to its middle: its sharp points are unmarked, its mouth's rims "
+                  "excepted (default 0.45; 0 = off; not on noisy input)")
+      ->check(CLI::Range(0.0, 1.0));  // sw15
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
