@@ -88,7 +88,6 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "sharpen_held_flat_deg", r.sharpen_held_flat_deg);
   take(o, "keel_collapse_held_bent", r.keel_collapse_held_bent);
   take(o, "keel_collapse_shared_point", r.keel_collapse_shared_point);  // si14
-  take(o, "untangle_shared_point", r.untangle_shared_point);  // sp15
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

@@ -105,8 +105,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"sharpen_held_own_side_deg", o.sharpen_held_own_side_deg},
       {"sharpen_held_flat_deg", o.sharpen_held_flat_deg},
       {"keel_collapse_held_bent", o.keel_collapse_held_bent},
-      {"keel_collapse_shared_point", o.keel_collapse_shared_point},
-      {"untangle_shared_point", o.untangle_shared_point}};  // sp15
+      {"keel_collapse_shared_point", o.keel_collapse_shared_point}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -369,9 +368,6 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
                   "0 = such pairs are not tested")
       ->check(CLI::Range(0, 2));
-  sub->add_option("--untangle-shared-point", o.untangle_shared_point,
-                  "The untangling also repairs, and its fold repair also refuses to make, a crossing of two "
-                  "triangles that share a single point (default true)");
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
