@@ -392,7 +392,6 @@ class Recoverer {
     UntangleOptions u;
     u.min_area = min_area_;
     u.threads = options_.threads;
-    u.shared_point_pairs = options_.untangle_shared_point;  // sp15
     if (options_.untangle) {
       // Folds against the input surface first (they move few points), then crossings.
       UnfoldReport folds;
@@ -401,7 +400,6 @@ class Recoverer {
         f.radius = report_.mean_edge;
         f.min_area = min_area_;
         f.threads = options_.threads;
-        f.shared_point_pairs = options_.untangle_shared_point;  // sp15
         folds = unfold_triangles(complex_, state_, reference_, input_units_, f);
       }
       report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);

@@ -365,11 +365,6 @@ struct RecoverOptions {
   /// (si13: unseen sn64 pyramid 0 -> 3). docs/recover-notes.md "Shared-point crossings,
   /// counted and prevented (session 14, si14)".
   int keel_collapse_shared_point = 1;
-  // ---- task sp15 (session 15): the untangling's crossings beyond a shared point ----
-  /// UntangleOptions::shared_point_pairs and UnfoldOptions::shared_point_pairs: the
-  /// untangling also repairs, and its fold repair also refuses to make, a crossing of two
-  /// triangles sharing exactly one point (kernel/shared_point_crossings.h).
-  bool untangle_shared_point = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -44,11 +44,9 @@ class PairFinder {
   // With `face_patch` (one patch per soup face), only pairs of two patches are looked for:
   // most overlapping boxes are neighbours in one patch, and their exact tests are most of
   // the cost.
-  // With `shared_point`, pairs sharing exactly one point are tested too (sp15).
   PairFinder(const MeshSoup& soup, std::vector<char> moved_point, int threads,
-             const std::vector<PatchId>* face_patch = nullptr, bool shared_point = false)
-      : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads), face_patch_(face_patch),
-        shared_point_(shared_point) {
+             const std::vector<PatchId>* face_patch = nullptr)
+      : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads), face_patch_(face_patch) {
     const std::size_t n = soup_.triangles.size();
     degenerate_.assign(n, 0);
     for (std::size_t f = 0; f < n; ++f) degenerate_[f] = is_degenerate(static_cast<FaceId>(f));
@@ -122,18 +120,13 @@ class PairFinder {
       if (moved_point_[static_cast<std::size_t>(p)]) return true;
     return false;
   }
-  // Triangles that share a point are not counted (count_self_intersections' rule),
-  // unless shared_point_ is set and they share exactly one: then they are tested with the
-  // same exact predicate, which treats the shared point alone as touching (a crossing
-  // beyond the shared point, kernel/shared_point_crossings.h). Pairs sharing an edge never.
+  // Triangles that share a point are never counted (count_self_intersections' rule).
   bool intersect(FaceId a, FaceId b) const {
     const Tri& ta = soup_.triangles[static_cast<std::size_t>(a)];
     const Tri& tb = soup_.triangles[static_cast<std::size_t>(b)];
-    int shared = 0;
     for (const PointId x : ta)
       for (const PointId y : tb)
-        if (x == y) ++shared;
-    if (shared > (shared_point_ ? 1 : 0)) return false;
+        if (x == y) return false;
     return triangles_intersect({pos(ta[0]), pos(ta[1]), pos(ta[2])}, {pos(tb[0]), pos(tb[1]), pos(tb[2])});
   }
 
@@ -170,7 +163,6 @@ class PairFinder {
   std::vector<char> moved_point_;
   int threads_;
   const std::vector<PatchId>* face_patch_;
-  bool shared_point_ = false;
   AabbTree tree_;
   std::vector<char> degenerate_, dirty_;
   std::vector<FaceId> dirty_list_;
@@ -328,7 +320,7 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
   MeshSoup soup = soup_by_point_id(complex);
   std::vector<char> moved(soup.positions.size(), 0);
   for (PointId p = 0; p < complex.points_size(); ++p) moved[static_cast<std::size_t>(p)] = has_reference(p);
-  PairFinder finder(soup, std::move(moved), options.threads, nullptr, options.shared_point_pairs);
+  PairFinder finder(soup, std::move(moved), options.threads);
   auto pairs = finder.all_pairs();
   rep.pairs_before = pairs.size();
   for (int round = 0; round < options.rounds && !pairs.empty(); ++round) {
@@ -425,7 +417,7 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
       movable[static_cast<std::size_t>(p)] = x.allFinite() && x != complex.position(p);
     }
     soup = soup_by_point_id(complex);
-    finder = std::make_unique<PairFinder>(soup, movable, options.threads, nullptr, options.shared_point_pairs);
+    finder = std::make_unique<PairFinder>(soup, movable, options.threads);
     allowed = pairs = finder->all_pairs();
   }
   for (int round = 0; round < options.rounds && !folded.empty(); ++round) {

@@ -28,11 +28,6 @@ struct UnfoldOptions {
   double repaired_cos = 0.5;
   /// For the search for crossings a repair must not add; the result does not depend on it.
   int threads = 1;
-  // sp15 (session 15): crossings beyond a shared point.
-  /// Also a crossing that a repair must not add: two triangles sharing exactly one point
-  /// that intersect beyond it (exact, the shared_point_crossings rule of
-  /// kernel/shared_point_crossings.h); pairs sharing an edge are never tested.
-  bool shared_point_pairs = false;
 };
 
 /// What unfold_triangles() did.
@@ -50,11 +45,6 @@ struct UntangleOptions {
   int bisection_steps = 6;
   double min_area = 0.0;    ///< smallest area a moved triangle may keep (model units^2)
   int threads = 1;          ///< for the intersection search; the result does not depend on it
-  // sp15 (session 15): crossings beyond a shared point.
-  /// Also repair pairs of triangles sharing exactly one point that intersect beyond it
-  /// (exact, the shared_point_crossings rule of kernel/shared_point_crossings.h) and
-  /// have a moved point; pairs sharing an edge are never tested.
-  bool shared_point_pairs = false;
 };
 
 /// What untangle_self_intersections() did.
