@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -204,7 +202,6 @@ std::vector<char> slot_hold_outcome_mask(const PatchComplex& complex, const Mesh
     ++walls[static_cast<std::size_t>(slot_of[k])];
     if (std::abs(s1) <= 0.5 * std::abs(s0)) ++collapsed[static_cast<std::size_t>(slot_of[k])];
   }
-  const bool debug = std::getenv("WHET_SLOT_DEBUG") != nullptr;
   std::vector<char> held(size.size(), 0);
   for (std::size_t s = 0; s < size.size(); ++s) {
     if (!cand[s]) continue;
@@ -212,14 +209,12 @@ std::vector<char> slot_hold_outcome_mask(const PatchComplex& complex, const Mesh
     rep.max_share = std::max(rep.max_share, share);
     held[s] = walls[s] > 0 && share >= options.min_collapse_share;
     if (held[s]) ++rep.held_slots;
-    if (debug) {
-      std::vector<double> g;
-      for (std::size_t k = 0; k < n; ++k)
-        if (slot_of[k] == static_cast<std::int32_t>(s)) g.push_back(pair[k].gap / mean_edge);
-      std::nth_element(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(g.size() / 2), g.end());
-      std::fprintf(stderr, "SLOT cand %zu points %zu walls %zu collapsed %zu share %.3f median_gap %.3f held %d\n", s,
-                   size[s], walls[s], collapsed[s], share, g[g.size() / 2], int(held[s]));
-    }
+    std::vector<double> gaps;
+    for (std::size_t k = 0; k < n; ++k)
+      if (slot_of[k] == static_cast<std::int32_t>(s)) gaps.push_back(pair[k].gap / mean_edge);
+    const auto mid = gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2);
+    std::nth_element(gaps.begin(), mid, gaps.end());
+    rep.candidates.push_back({size[s], walls[s], collapsed[s], share, *mid, held[s] != 0});
   }
   std::vector<char> mask(n, 0);
   std::vector<PointId> front;

@@ -59,6 +59,16 @@ struct SlotOutcomeOptions {
   double min_normal_cos = 0.4;
 };
 
+/// One candidate slot's trial outcome (the held decision's evidence).
+struct SlotCandidate {
+  std::size_t points = 0;       ///< sharp points of the candidate
+  std::size_t wall_points = 0;  ///< of them on a wall (|s| >= 0.5 at the input)
+  std::size_t collapsed = 0;    ///< wall points the trial moved half way to the middle plane
+  double share = 0.0;           ///< collapsed / wall_points
+  double median_gap_rel = 0.0;  ///< the points' median gap over ||e||
+  bool held = false;
+};
+
 /// What slot_hold_outcome_mask() found.
 struct SlotOutcomeReport {
   std::size_t candidate_slots = 0;
@@ -66,6 +76,7 @@ struct SlotOutcomeReport {
   std::size_t candidate_points = 0;
   std::size_t held_points = 0;   ///< points in the mask (the held slots and their rings)
   double max_share = 0.0;        ///< the largest collapse share over the candidates
+  std::vector<SlotCandidate> candidates;  ///< one per candidate slot, in point order
 };
 
 /// Per PointId 1 for the sharp points to unmark: the held slots' points (see

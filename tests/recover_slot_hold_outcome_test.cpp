@@ -57,6 +57,18 @@ TEST_CASE("recover: two_grooves at surface nets 48^3 is held by the slot outcome
   CHECK(rc.slot_hold.held_slots >= 1);
   CHECK(rc.slot_hold.held_points > 0);
   CHECK(rc.slot_hold.max_share >= RecoverOptions{}.slot_hold_share);
+  // the per-candidate evidence agrees with the totals
+  REQUIRE(rc.slot_hold.candidates.size() == rc.slot_hold.candidate_slots);
+  std::size_t held = 0;
+  for (const SlotCandidate& s : rc.slot_hold.candidates) {
+    CHECK(s.collapsed <= s.wall_points);
+    CHECK(s.wall_points <= s.points);
+    CHECK(s.median_gap_rel > 0.0);
+    CHECK(s.median_gap_rel <= SlotOutcomeOptions{}.max_gap_rel);
+    CHECK(s.held == (s.share >= RecoverOptions{}.slot_hold_share));
+    held += s.held ? 1u : 0u;
+  }
+  CHECK(held == rc.slot_hold.held_slots);
   const QualityReport qc = compare_quality(c.to_soup(), truth, q, &input);
   REQUIRE(qc.input.has_value());
   CHECK(qc.input->new_flipped == 0);

@@ -165,7 +165,15 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                     {"held_slots", r.slot_hold.held_slots},
                     {"candidate_points", r.slot_hold.candidate_points},
                     {"held_points", r.slot_hold.held_points},
-                    {"max_share", r.slot_hold.max_share}};
+                    {"max_share", r.slot_hold.max_share},
+                    {"candidates", nlohmann::json::array()}};
+  for (const whet::SlotCandidate& c : r.slot_hold.candidates)
+    j["slot_hold"]["candidates"].push_back({{"points", c.points},
+                                            {"wall_points", c.wall_points},
+                                            {"collapsed", c.collapsed},
+                                            {"share", c.share},
+                                            {"median_gap_rel", c.median_gap_rel},
+                                            {"held", c.held}});
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
   nlohmann::json rounds = nlohmann::json::array();
