@@ -17,6 +17,7 @@
 #include "recover/edge_collapse.h"
 #include "recover/recover_sharp_edges.h"
 #include "tests/point_lookup.h"
+#include "tests/scene_sampling.h"
 #include "tests/test_shapes.h"
 
 using namespace whet;
@@ -85,16 +86,11 @@ TEST_CASE("recover: thin_rib at surface nets 64^3: no new flipped triangle at th
   // merged 0.44 ||e|| along the end face's rim, and a side triangle then lay nearer the
   // end face (94.8 degrees against the GT).
   const auto models = unseen_models();
-  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "thin_rib"; });
-  REQUIRE(it != models.end());
-  const ImplicitScene& scene = it->scene;
-  const Bounds b = scene_bounds(scene);
-  MultiMaterialOptions opt;
-  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
-  const MeshSoup input = surface_nets_multi_label(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+  const BundledModel& rib = test::model_named(models, "thin_rib");
+  const MeshSoup input = test::sample_scene_sn(rib.scene, 64);
   PatchComplex pc = PatchComplex::from_soup(input);
   auto flipped = [&](const MeshSoup& s) {
-    const std::vector<char> f = flipped_triangles(weld_exact(s), weld_exact(it->ground_truth));
+    const std::vector<char> f = flipped_triangles(weld_exact(s), weld_exact(rib.ground_truth));
     return std::count(f.begin(), f.end(), 1);
   };
   REQUIRE(flipped(pc.to_soup()) == 0);

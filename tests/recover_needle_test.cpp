@@ -14,21 +14,14 @@
 #include "kernel/shape_generators.h"
 #include "kernel/surface_nets.h"
 #include "recover/recover_sharp_edges.h"
+#include "tests/scene_sampling.h"
 
 using namespace whet;
 
 TEST_CASE("recover: no new flipped needle on two_grooves at surface nets 64^3 (EdgeCollapse after the sliver clean-up)") {
   // Sampled as the quality harness's sn64 variant does.
   const std::vector<BundledModel> models = bundled_models();
-  const BundledModel* tg = nullptr;
-  for (const BundledModel& m : models)
-    if (m.name == "two_grooves") tg = &m;
-  REQUIRE(tg != nullptr);
-  const Bounds b = scene_bounds(tg->scene);
-  MultiMaterialOptions mo;
-  mo.label_function = [&](const Vec3& p) { return tg->scene.label_at(p); };
-  const MeshSoup input =
-      surface_nets_multi_label(sample_scene_labels(tg->scene, grid_for_bounds(b.min, b.max, 64, 2)), mo);
+  const MeshSoup input = test::sample_scene_sn(test::model_named(models, "two_grooves").scene, 64);
   const MeshSoup truth = read_mesh(std::string(WHET_SOURCE_DIR) + "/models/gt/two_grooves.obj");
   PatchComplex c = PatchComplex::from_soup(input);
   // The thin-wall lock (on by default since session 9) keeps the rib's top from drifting,

@@ -17,6 +17,7 @@
 #include "kernel/surface_nets.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/slot_hold_outcome.h"
+#include "tests/scene_sampling.h"
 
 using namespace whet;
 
@@ -24,14 +25,7 @@ namespace {
 
 MeshSoup two_grooves_surface_nets(int res) {
   const std::vector<BundledModel> models = bundled_models();
-  const BundledModel* tg = nullptr;
-  for (const BundledModel& m : models)
-    if (m.name == "two_grooves") tg = &m;
-  REQUIRE(tg != nullptr);
-  const Bounds b = scene_bounds(tg->scene);
-  MultiMaterialOptions mo;
-  mo.label_function = [&](const Vec3& p) { return tg->scene.label_at(p); };
-  return surface_nets_multi_label(sample_scene_labels(tg->scene, grid_for_bounds(b.min, b.max, res, 2)), mo);
+  return test::sample_scene_sn(test::model_named(models, "two_grooves").scene, res);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include "recover/recover_sharp_edges.h"
 #include "sampled_fields.h"
 #include "tests/recovery_case.h"
+#include "tests/scene_sampling.h"
 
 namespace {
 using namespace whet;
@@ -36,11 +37,7 @@ MeshSoup shallow_prism_sn64() {
   std::ifstream in(kUnseen + "shallow_prism.json");
   REQUIRE(in);
   const nlohmann::json j = nlohmann::json::parse(in);
-  const ImplicitScene scene = parse_implicit_scene(j.at("ground_truth").at("implicit"));
-  const Bounds b = scene_bounds(scene);
-  MultiMaterialOptions opt;
-  opt.label_function = [&](const Vec3& p) { return scene.label_at(p); };
-  return surface_nets_multi_label(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, 64, 2)), opt);
+  return test::sample_scene_sn(parse_implicit_scene(j.at("ground_truth").at("implicit")), 64);
 }
 
 QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverReport& rep) {

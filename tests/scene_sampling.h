@@ -1,7 +1,8 @@
 #pragma once
 // A generated model sampled as the quality harness samples it (labels on
 // grid_for_bounds(bounds, cells, margin 2), multi-material marching cubes with the exact
-// label function), for tests that need the harness's own input of one model.
+// label function; or multi-label surface nets, as the sn variants), for tests that need the
+// harness's own input of one model.
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "kernel/implicit.h"
 #include "kernel/multi_material.h"
 #include "kernel/shape_generators.h"
+#include "kernel/surface_nets.h"
 
 namespace whet::test {
 
@@ -28,6 +30,14 @@ inline MeshSoup sample_scene_mc(const ImplicitScene& scene, int cells) {
   MultiMaterialOptions mm;
   mm.label_function = [&](const Vec3& p) { return scene.label_at(p); };
   return extract_multi_material(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, cells, 2)), mm);
+}
+
+/// `scene` by multi-label surface nets at `cells` cells along the longest side, as the harness's sn variants.
+inline MeshSoup sample_scene_sn(const ImplicitScene& scene, int cells) {
+  const Bounds b = scene_bounds(scene);
+  MultiMaterialOptions mm;
+  mm.label_function = [&](const Vec3& p) { return scene.label_at(p); };
+  return surface_nets_multi_label(sample_scene_labels(scene, grid_for_bounds(b.min, b.max, cells, 2)), mm);
 }
 
 }  // namespace whet::test
