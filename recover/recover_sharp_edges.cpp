@@ -463,31 +463,40 @@ class Recoverer {
     // sw15: narrow slots held by their outcome (recover/slot_hold_outcome.h); not on noisy
     // input (noise puts opposite faces in every support)
     if (options_.slot_hold_share > 0.0 && !report_.noisy) {
-      SlotOutcomeOptions so;
-      so.min_collapse_share = options_.slot_hold_share;
-      so.params = report_.params;
-      so.sharpen_passes = options_.sharpen_passes;
-      so.relaxation_passes = options_.relaxation_passes;
-      so.relaxation_lambda = options_.relaxation_lambda;
-      so.bisection_steps = options_.bisection_steps;
-      so.min_area = min_area_;
-      so.min_normal_cos = options_.min_normal_cos;
       const std::vector<char> mask =
-          slot_hold_outcome_mask(complex_, state_, field, report_.mean_edge, so, &report_.slot_hold);
+          slot_hold_outcome_mask(complex_, state_, field, report_.mean_edge, slot_outcome_options(), &report_.slot_hold);
       if (report_.slot_hold.held_points > 0) {
-        for (std::size_t p = 0; p < mask.size(); ++p)
-          if (mask[p]) state_.sharp_point[p] = 0;
-        for (auto it = state_.sharp_edges.begin(); it != state_.sharp_edges.end();) {
-          const auto a = static_cast<std::size_t>(*it >> 32), b = static_cast<std::size_t>(*it & 0xffffffffu);
-          if ((a < mask.size() && mask[a]) || (b < mask.size() && mask[b])) it = state_.sharp_edges.erase(it);
-          else ++it;
-        }
+        unmark_sharp_points(mask);
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
     }
     report_.seconds.geometry = seconds_since(t0);
     progress("geometry recovering");
     return field;
+  }
+
+  // The slot hold's settings (sw15): its share and the pipeline's own trial options.
+  SlotOutcomeOptions slot_outcome_options() const {
+    SlotOutcomeOptions so;
+    so.min_collapse_share = options_.slot_hold_share;
+    so.params = report_.params;
+    so.sharpen_passes = options_.sharpen_passes;
+    so.relaxation_passes = options_.relaxation_passes;
+    so.relaxation_lambda = options_.relaxation_lambda;
+    so.bisection_steps = options_.bisection_steps;
+    so.min_area = min_area_;
+    so.min_normal_cos = options_.min_normal_cos;
+    return so;
+  }
+
+  // The points of `mask` (per PointId) leave the sharp region, with every sharp edge at them.
+  void unmark_sharp_points(const std::vector<char>& mask) {
+    for (std::size_t p = 0; p < mask.size(); ++p)
+      if (mask[p]) state_.sharp_point[p] = 0;
+    std::erase_if(state_.sharp_edges, [&](std::uint64_t key) {
+      const auto a = static_cast<std::size_t>(key >> 32), b = static_cast<std::size_t>(key & 0xffffffffu);
+      return (a < mask.size() && mask[a]) || (b < mask.size() && mask[b]);
+    });
   }
 
   // The hold check's settings: its limits and the pipeline's own mesh-recovering options.
