@@ -394,6 +394,8 @@ class Recoverer {
     UntangleOptions u;
     u.min_area = min_area_;
     u.threads = options_.threads;
+    u.shared_point_pairs = options_.untangle_shared_point;  // sp15
+    u.undo_new_pairs = options_.untangle_shared_point;  // sp15b
     if (options_.untangle) {
       // Folds against the input surface first (they move few points), then crossings.
       UnfoldReport folds;
@@ -402,6 +404,7 @@ class Recoverer {
         f.radius = report_.mean_edge;
         f.min_area = min_area_;
         f.threads = options_.threads;
+        f.shared_point_pairs = options_.untangle_shared_point;  // sp15
         folds = unfold_triangles(complex_, state_, reference_, input_units_, f);
       }
       report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);

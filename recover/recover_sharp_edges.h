@@ -374,6 +374,11 @@ struct RecoverOptions {
   /// geometry recovering runs again. Not on noisy input. recover/slot_hold_outcome.h;
   /// docs/recover-notes.md "Slots held by their outcome (session 15, sw15)".
   double slot_hold_share = 0.45;
+  // ---- task sp15 (session 15): the untangling's crossings beyond a shared point ----
+  /// UntangleOptions::shared_point_pairs and UnfoldOptions::shared_point_pairs: the
+  /// untangling also repairs, and its fold repair also refuses to make, a crossing of two
+  /// triangles sharing exactly one point (kernel/shared_point_crossings.h).
+  bool untangle_shared_point = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -44,9 +44,11 @@ class PairFinder {
   // With `face_patch` (one patch per soup face), only pairs of two patches are looked for:
   // most overlapping boxes are neighbours in one patch, and their exact tests are most of
   // the cost.
+  // With `shared_point`, pairs sharing exactly one point are tested too (sp15).
   PairFinder(const MeshSoup& soup, std::vector<char> moved_point, int threads,
-             const std::vector<PatchId>* face_patch = nullptr)
-      : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads), face_patch_(face_patch) {
+             const std::vector<PatchId>* face_patch = nullptr, bool shared_point = false)
+      : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads), face_patch_(face_patch),
+        shared_point_(shared_point) {
     const std::size_t n = soup_.triangles.size();
     degenerate_.assign(n, 0);
     for (std::size_t f = 0; f < n; ++f) degenerate_[f] = is_degenerate(static_cast<FaceId>(f));
@@ -120,13 +122,18 @@ class PairFinder {
       if (moved_point_[static_cast<std::size_t>(p)]) return true;
     return false;
   }
-  // Triangles that share a point are never counted (count_self_intersections' rule).
+  // Triangles that share a point are not counted (count_self_intersections' rule),
+  // unless shared_point_ is set and they share exactly one: then they are tested with the
+  // same exact predicate, which treats the shared point alone as touching (a crossing
+  // beyond the shared point, kernel/shared_point_crossings.h). Pairs sharing an edge never.
   bool intersect(FaceId a, FaceId b) const {
     const Tri& ta = soup_.triangles[static_cast<std::size_t>(a)];
     const Tri& tb = soup_.triangles[static_cast<std::size_t>(b)];
+    int shared = 0;
     for (const PointId x : ta)
       for (const PointId y : tb)
-        if (x == y) return false;
+        if (x == y) ++shared;
+    if (shared > (shared_point_ ? 1 : 0)) return false;
     return triangles_intersect({pos(ta[0]), pos(ta[1]), pos(ta[2])}, {pos(tb[0]), pos(tb[1]), pos(tb[2])});
   }
 
@@ -163,6 +170,7 @@ class PairFinder {
   std::vector<char> moved_point_;
   int threads_;
   const std::vector<PatchId>* face_patch_;
+  bool shared_point_ = false;
   AabbTree tree_;
   std::vector<char> degenerate_, dirty_;
   std::vector<FaceId> dirty_list_;
@@ -320,15 +328,22 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
   MeshSoup soup = soup_by_point_id(complex);
   std::vector<char> moved(soup.positions.size(), 0);
   for (PointId p = 0; p < complex.points_size(); ++p) moved[static_cast<std::size_t>(p)] = has_reference(p);
-  PairFinder finder(soup, std::move(moved), options.threads);
+  PairFinder finder(soup, std::move(moved), options.threads, nullptr, options.shared_point_pairs);
   auto pairs = finder.all_pairs();
   rep.pairs_before = pairs.size();
+  // With undo_new_pairs (sp15b): the points a round may still move, where each was at
+  // the round's start, and how often undo_new_crossings halved its move.
+  const auto n = static_cast<std::size_t>(complex.points_size());
+  std::vector<char> movable(options.undo_new_pairs ? n : 0, 1);
+  std::vector<Vec3> start_of_round(options.undo_new_pairs ? n : 0);
+  std::vector<int> halved(options.undo_new_pairs ? n : 0, 0);
   for (int round = 0; round < options.rounds && !pairs.empty(); ++round) {
     std::vector<PointId> points;
     for (const auto& [a, b] : pairs)
       for (const FaceId f : {a, b})
         for (const PointId p : soup.triangles[static_cast<std::size_t>(f)])
-          if (has_reference(p)) points.push_back(p);
+          if (has_reference(p) && (!options.undo_new_pairs || movable[static_cast<std::size_t>(p)]))
+            points.push_back(p);
     std::sort(points.begin(), points.end());
     points.erase(std::unique(points.begin(), points.end()), points.end());
     if (points.empty()) break;
@@ -340,13 +355,20 @@ UntangleReport untangle_self_intersections(PatchComplex& complex, const MeshReco
       const Vec3 half = 0.5 * (complex.position(p) + ref[static_cast<std::size_t>(p)]);
       const Vec3 x = flip_safe_position(complex, state, p, half, options.min_area, options.bisection_steps);
       if (x == complex.position(p)) continue;
+      if (options.undo_new_pairs) start_of_round[static_cast<std::size_t>(p)] = complex.position(p);
       complex.set_position(p, x);
       soup.positions[static_cast<std::size_t>(p)] = x;
       ++rep.moves;
       moved_now.push_back(p);
     }
     if (moved_now.empty()) break;
-    pairs = finder.update(moved_now, pairs);
+    if (options.undo_new_pairs) {
+      const std::vector<Pair> allowed = pairs;  // sorted, as the finder returns them
+      rep.moves -= undo_new_crossings(complex, soup, finder, allowed, pairs, moved_now, start_of_round, movable,
+                                      options.undo_halvings, halved);
+    } else {
+      pairs = finder.update(moved_now, pairs);
+    }
   }
   rep.pairs_after = pairs.size();
   return rep;
@@ -417,7 +439,7 @@ UnfoldReport unfold_triangles(PatchComplex& complex, const MeshRecoveringState& 
       movable[static_cast<std::size_t>(p)] = x.allFinite() && x != complex.position(p);
     }
     soup = soup_by_point_id(complex);
-    finder = std::make_unique<PairFinder>(soup, movable, options.threads);
+    finder = std::make_unique<PairFinder>(soup, movable, options.threads, nullptr, options.shared_point_pairs);
     allowed = pairs = finder->all_pairs();
   }
   for (int round = 0; round < options.rounds && !folded.empty(); ++round) {

@@ -28,6 +28,11 @@ struct UnfoldOptions {
   double repaired_cos = 0.5;
   /// For the search for crossings a repair must not add; the result does not depend on it.
   int threads = 1;
+  // sp15 (session 15): crossings beyond a shared point.
+  /// Also a crossing that a repair must not add: two triangles sharing exactly one point
+  /// that intersect beyond it (exact, the shared_point_crossings rule of
+  /// kernel/shared_point_crossings.h); pairs sharing an edge are never tested.
+  bool shared_point_pairs = false;
 };
 
 /// What unfold_triangles() did.
@@ -45,6 +50,19 @@ struct UntangleOptions {
   int bisection_steps = 6;
   double min_area = 0.0;    ///< smallest area a moved triangle may keep (model units^2)
   int threads = 1;          ///< for the intersection search; the result does not depend on it
+  // sp15 (session 15): crossings beyond a shared point.
+  /// Also repair pairs of triangles sharing exactly one point that intersect beyond it
+  /// (exact, the shared_point_crossings rule of kernel/shared_point_crossings.h) and
+  /// have a moved point; pairs sharing an edge are never tested.
+  bool shared_point_pairs = false;
+  // sp15b (session 15): the crossing repair guarded like the fold repair.
+  /// After each round, a point of a pair that was not present at the round's start (the
+  /// pairs this repair looks at, shared-point ones included with shared_point_pairs) goes
+  /// half way back to where the round found it, up to `undo_halvings` times, then all the
+  /// way, and is not moved again (undo_new_crossings, as in unfold_triangles()): the
+  /// repair never adds a pair, and one that fails leaves the crossing where it was.
+  bool undo_new_pairs = false;
+  int undo_halvings = 0;  ///< >= 0; see undo_new_pairs
 };
 
 /// What untangle_self_intersections() did.

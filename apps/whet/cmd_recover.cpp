@@ -106,7 +106,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"sharpen_held_flat_deg", o.sharpen_held_flat_deg},
       {"keel_collapse_held_bent", o.keel_collapse_held_bent},
       {"keel_collapse_shared_point", o.keel_collapse_shared_point},
-      {"slot_hold_share", o.slot_hold_share}};
+      {"slot_hold_share", o.slot_hold_share},
+      {"untangle_shared_point", o.untangle_shared_point}};  // sp15
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -387,6 +388,9 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "share of its wall points half way to its middle: its sharp points are unmarked, its mouth's rims "
                   "excepted (default 0.45; 0 = off; not on noisy input)")
       ->check(CLI::Range(0.0, 1.0));  // sw15
+  sub->add_option("--untangle-shared-point", o.untangle_shared_point,
+                  "The untangling also repairs, and its fold repair also refuses to make, a crossing of two "
+                  "triangles that share a single point (default true)");
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
