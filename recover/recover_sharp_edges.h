@@ -377,7 +377,10 @@ struct RecoverOptions {
   // ---- task sp15 (session 15): the untangling's crossings beyond a shared point ----
   /// UntangleOptions::shared_point_pairs and UnfoldOptions::shared_point_pairs: the
   /// untangling also repairs, and its fold repair also refuses to make, a crossing of two
-  /// triangles sharing exactly one point (kernel/shared_point_crossings.h).
+  /// triangles sharing exactly one point (kernel/shared_point_crossings.h); with it also
+  /// UntangleOptions::undo_new_pairs (sp15b): a crossing-repair round's move that adds a
+  /// pair is undone, so the repair never adds one. docs/recover-notes.md "Shared-point
+  /// crossings in the untangling, second attempt (session 15, sp15b)".
   bool untangle_shared_point = true;
 };
 

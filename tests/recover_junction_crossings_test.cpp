@@ -13,9 +13,10 @@ TEST_CASE("recover: no new self-intersection at mm_l_bracket's junctions, rotate
   // The input of bench/other_samplers.sh's mc64r variant (bench/sampler_variants --res 64
   // --rotate 1,2,3,17).
   const test::SweepInput sweep = test::sweep_input("mm_l_bracket", 64, {}, Vec3(1, 2, 3), 17.0);
-  auto new_pairs = [&](bool undo, RecoverReport* rep_out) {
+  auto new_pairs = [&](bool undo, RecoverReport* rep_out, bool untangle_shared_point = false) {
     RecoverOptions o;
     o.sharpen_undo_junction_crossings = undo;
+    o.untangle_shared_point = untangle_shared_point;
     const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
     CHECK(r.report.topology_unchanged);
     if (rep_out) *rep_out = r.report;
@@ -25,9 +26,13 @@ TEST_CASE("recover: no new self-intersection at mm_l_bracket's junctions, rotate
   };
   // Without: patch 0's sheet and patch 3's, one plane on either side of a junction, slid
   // over each other by round 1's VertexSharpen (7 pairs); the untangling leaves one.
+  // (The untangling as it was before sp15b; with RecoverOptions::untangle_shared_point, the
+  // default since, the crossing repair undoes moves that add a pair and leaves 3 of the 7:
+  // the junction undo is needed all the more.)
   CHECK(new_pairs(false, nullptr) == 1);
+  CHECK(new_pairs(false, nullptr, true) == 3);
   RecoverReport rep;
-  CHECK(new_pairs(true, &rep) == 0);
+  CHECK(new_pairs(true, &rep, true) == 0);
   REQUIRE(!rep.rounds.empty());
   CHECK(rep.rounds.front().sharpen_crossings_undone > 0);
 }

@@ -390,7 +390,8 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
       ->check(CLI::Range(0.0, 1.0));  // sw15
   sub->add_option("--untangle-shared-point", o.untangle_shared_point,
                   "The untangling also repairs, and its fold repair also refuses to make, a crossing of two "
-                  "triangles that share a single point (default true)");
+                  "triangles that share a single point; its crossing repair undoes a move that adds a pair "
+                  "(default true)");  // sp15, sp15b
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
