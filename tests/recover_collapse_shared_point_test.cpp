@@ -13,24 +13,6 @@ using namespace whet;
 
 namespace {
 
-// Patch 0: the square [-2,2]^2 at z = 0 in unit quads with the triangle (0,0)-(1,0)-(1,1)
-// cut out. Patch 1: one upright triangle on the point (0,0,0) whose trace on z = 0 runs
-// from there to (0.7, 0.56) inside the hole: before any collapse it has only that point in
-// common with patch 0.
-MeshSoup grid_and_upright_triangle() {
-  MeshSoup s;
-  test::LatticePoints P(s, 1.0);
-  test::add_grid_with_cut_triangle(s, P);
-  s.triangle_patch.assign(s.triangles.size(), 0);
-  const auto n = static_cast<std::int32_t>(s.positions.size());
-  s.positions.emplace_back(0.7, 0.56, 1.0);
-  s.positions.emplace_back(0.7, 0.56, -1.0);
-  s.triangles.push_back({P(0, 0, 0), n, n + 1});
-  s.triangle_patch.push_back(1);
-  s.patches = {PatchInfo{"grid", "outside", "a"}, PatchInfo{"fin", "a", "b"}};
-  return s;
-}
-
 PointId point_at(const PatchComplex& c, double x, double y) {
   return test::required_point_at(c, Vec3(x, y, 0.0));
 }
@@ -38,7 +20,7 @@ PointId point_at(const PatchComplex& c, double x, double y) {
 }  // namespace
 
 TEST_CASE("recover: the collapse guard's shared-point test refuses a crossing beyond the one shared point") {
-  const PatchComplex c = PatchComplex::from_soup(grid_and_upright_triangle());
+  const PatchComplex c = PatchComplex::from_soup(test::grid_and_upright_triangle());
   REQUIRE(c.num_patches() == 2);
   // Collapsing (1,0) into (1,1) turns (0,-1) (1,0) (0,0) into (0,-1) (1,1) (0,0), which
   // covers (0.5, 0.4) of the hole, where the upright triangle passes: the two share (0,0)

@@ -21,23 +21,6 @@ using namespace whet;
 
 namespace {
 
-// Patch 0: the square [-2,2]^2 at z = 0 in unit quads with the triangle (0,0)-(1,0)-(1,1)
-// cut out. Patch 1: one upright triangle on (0,0,0) whose trace on z = 0 runs from there
-// to (0.7, 0.56) inside the hole: it shares only that point with patch 0.
-MeshSoup grid_and_upright_triangle() {
-  MeshSoup s;
-  test::LatticePoints P(s, 1.0);
-  test::add_grid_with_cut_triangle(s, P);
-  s.triangle_patch.assign(s.triangles.size(), 0);
-  const auto n = static_cast<std::int32_t>(s.positions.size());
-  s.positions.emplace_back(0.7, 0.56, 1.0);
-  s.positions.emplace_back(0.7, 0.56, -1.0);
-  s.triangles.push_back({P(0, 0, 0), n, n + 1});
-  s.triangle_patch.push_back(1);
-  s.patches = {PatchInfo{"grid", "outside", "a"}, PatchInfo{"fin", "a", "b"}};
-  return s;
-}
-
 std::size_t shared_point_crossings(const PatchComplex& c) {
   MeshSoup s;
   s.positions = c.positions();
@@ -56,7 +39,7 @@ struct Result {
 // then covers the upright triangle's trace (slope 0.8 < 0.85), a crossing beyond (0,0) that
 // no counted pair sees; its reference is where it was.
 Result untangled(bool shared_point_pairs) {
-  PatchComplex c = PatchComplex::from_soup(grid_and_upright_triangle());
+  PatchComplex c = PatchComplex::from_soup(test::grid_and_upright_triangle());
   REQUIRE(c.num_patches() == 2);
   const std::vector<Vec3> reference = c.positions();
   MeshRecoveringState state;

@@ -149,4 +149,21 @@ inline void add_grid_with_cut_triangle(MeshSoup& s, LatticePoints& P) {
     }
 }
 
+/// Patch 0: add_grid_with_cut_triangle's holed grid. Patch 1: one upright triangle on the
+/// point (0,0,0) whose trace on z = 0 runs from there to (0.7, 0.56) inside the hole: it has
+/// only that point in common with patch 0 (the shared-point crossing tests' fin).
+inline MeshSoup grid_and_upright_triangle() {
+  MeshSoup s;
+  LatticePoints P(s, 1.0);
+  add_grid_with_cut_triangle(s, P);
+  s.triangle_patch.assign(s.triangles.size(), 0);
+  const auto n = static_cast<std::int32_t>(s.positions.size());
+  s.positions.emplace_back(0.7, 0.56, 1.0);
+  s.positions.emplace_back(0.7, 0.56, -1.0);
+  s.triangles.push_back({P(0, 0, 0), n, n + 1});
+  s.triangle_patch.push_back(1);
+  s.patches = {PatchInfo{"grid", "outside", "a"}, PatchInfo{"fin", "a", "b"}};
+  return s;
+}
+
 }  // namespace whet::test
