@@ -107,7 +107,8 @@ const std::map<std::string, Section>& option_table() {
                     {"sharpen_held_flat_deg", number(0.0, 180.0)},
                     {"keel_collapse_held_bent", boolean()},
                     {"keel_collapse_shared_point", integer(0, 2)},
-                    {"slot_hold_share", number(0.0, 1.0)}};
+                    {"slot_hold_share", number(0.0, 1.0)},
+                    {"untangle_shared_point", boolean()}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

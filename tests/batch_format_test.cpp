@@ -198,3 +198,29 @@ TEST_CASE("batch: shards partition the jobs and merged reports cover each job on
   CHECK_THROWS_WITH_AS(whet::merge_batch_reports({reports[0], other}), doctest::Contains("another batch file"),
                        whet::InvalidInput);
 }
+
+TEST_CASE("batch: every recover option the published schema documents is accepted by the option table") {
+  // The schema (docs/batch.schema.json) and the option table are written by hand side by
+  // side; a key only in the schema is a documented option the runner rejects (session 15:
+  // untangle_shared_point was).
+  std::ifstream in(std::string(WHET_SOURCE_DIR) + "/docs/batch.schema.json");
+  REQUIRE(in);
+  const json schema = json::parse(in);
+  const json& recover = schema.at("$defs").at("options").at("properties").at("recover").at("properties");
+  REQUIRE(recover.size() > 10);
+  for (const auto& [key, spec] : recover.items()) {
+    if (key == "recognition" || key == "post_filter") continue;  // a section and a choice, checked below
+    json value;
+    const std::string type = spec.value("type", std::string());
+    if (type == "boolean") value = false;
+    else if (type == "integer") value = spec.value("minimum", 0);
+    else if (type == "number") value = spec.contains("minimum") ? spec.at("minimum").get<double>() : 0.0;
+    else continue;
+    const json options = {{"recover", {{key, value}}}};
+    // a value the table finds out of range is fine here (the schema gives no exclusive
+    // bounds); an unknown key is not
+    for (const std::string& e : whet::check_batch_options(options, "/options"))
+      CHECK_MESSAGE(e.find("unknown") == std::string::npos, key << ": " << e);
+  }
+  CHECK(whet::check_batch_options(json{{"recover", {{"post_filter", "never"}}}}, "/options").empty());
+}
