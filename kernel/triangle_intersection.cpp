@@ -101,6 +101,24 @@ bool chord_inside(const int s[3],
   return true;
 }
 
+/// True when exactly one corner of `u` lies on the plane of `t` (side[k] == 0, side = the
+/// corners' orientations against that plane), the other two strictly on one side, and that
+/// corner is also a corner of `t`: u meets t's plane in that point only, which lies on the
+/// boundary of both, so the contact is Touching.
+bool touches_at_shared_corner_only(const int side[3], const std::array<Vec3, 3>& u,
+                                   const std::array<Vec3, 3>& t) {
+  int on = -1;
+  for (int k = 0; k < 3; ++k) {
+    if (side[k] != 0) continue;
+    if (on >= 0) return false;  // two corners on the plane
+    on = k;
+  }
+  if (on < 0) return false;
+  if (side[(on + 1) % 3] != side[(on + 2) % 3]) return false;
+  const Vec3& x = u[static_cast<std::size_t>(on)];
+  return x == t[0] || x == t[1] || x == t[2];
+}
+
 }  // namespace
 
 bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -128,6 +146,12 @@ TriangleContact classify_triangle_pair(const std::array<Vec3, 3>& t,
   if ((st[0] > 0 && st[1] > 0 && st[2] > 0) || (st[0] < 0 && st[1] < 0 && st[2] < 0) ||
       (su[0] > 0 && su[1] > 0 && su[2] > 0) || (su[0] < 0 && su[1] < 0 && su[2] < 0))
     return TriangleContact::Disjoint;
+  // A shared corner with the rest of one triangle strictly on one side of the other's plane
+  // meets that plane at the corner alone: touching. Neighbours around a point (the
+  // untangling's and the metrics' shared-point pairs) are mostly this case; deciding it
+  // here skips the twelve orientation tests below.
+  if (touches_at_shared_corner_only(su, u, t) || touches_at_shared_corner_only(st, t, u))
+    return TriangleContact::Touching;
 
   const bool coplanar = st[0] == 0 && st[1] == 0 && st[2] == 0;
   if (coplanar) {

@@ -14,6 +14,7 @@
 #include "kernel/faces_around.h"
 #include "kernel/mesh_soup.h"
 #include "kernel/parallel.h"
+#include "kernel/predicates.h"
 #include "kernel/triangle_intersection.h"
 
 namespace whet {
@@ -134,7 +135,26 @@ class PairFinder {
       for (const PointId y : tb)
         if (x == y) ++shared;
     if (shared > (shared_point_ ? 1 : 0)) return false;
+    if (shared == 1 && meet_at_shared_point_only(ta, tb)) return false;
     return triangles_intersect({pos(ta[0]), pos(ta[1]), pos(ta[2])}, {pos(tb[0]), pos(tb[1]), pos(tb[2])});
+  }
+
+  // Two triangles sharing exactly one point index: true when the other two points of one
+  // lie strictly on one side of the other's plane, so that they meet at the shared point
+  // only (touching, not crossing). Decides most neighbours around a point with two
+  // orientation tests, where triangles_intersect would take a dozen.
+  bool meet_at_shared_point_only(const Tri& ta, const Tri& tb) const {
+    const auto one_side = [&](const Tri& plane, const Tri& other) {
+      int side = 0;
+      for (const PointId p : other) {
+        if (p == plane[0] || p == plane[1] || p == plane[2]) continue;
+        const int o = orient3d(pos(plane[0]), pos(plane[1]), pos(plane[2]), pos(p));
+        if (o == 0 || (side != 0 && o != side)) return false;
+        side = o;
+      }
+      return true;
+    };
+    return one_side(ta, tb) || one_side(tb, ta);
   }
 
   // The pairs (i < j) that the faces in `faces` (sorted) make with any other face.

@@ -122,6 +122,19 @@ TEST_CASE("predicates: triangle contacts follow the documented rule") {
     CHECK(classify(t1, t2) == C::Intersecting);
     CHECK(classify(t2, t1) == C::Intersecting);
   }
+  SUBCASE("a shared corner: touching unless the rest crosses (the shared-corner shortcut)") {
+    // The other two corners strictly on one side of base's plane: the shortcut's case.
+    CHECK(classify(base, {Vec3(0, 0, 0), Vec3(1, -1, 1), Vec3(-1, 1, 2)}) == C::Touching);
+    CHECK(classify({Vec3(1, -1, 1), Vec3(0, 0, 0), Vec3(-1, 1, 2)}, base) == C::Touching);
+    // Corners on both sides, the far edge passing through base's interior: a crossing.
+    CHECK(classify(base, {Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(0.5, 0.2, -1)}) == C::Intersecting);
+    // One far corner on base's plane inside base (two corners on the plane): a crossing,
+    // which the shortcut must leave to the full test.
+    CHECK(classify(base, {Vec3(0, 0, 0), Vec3(0.5, 0.5, 0), Vec3(1, 1, 1)}) == C::Intersecting);
+    // On the plane at the corner but not sharing it (u's corner lies inside base): no
+    // shortcut either.
+    CHECK(classify(base, {Vec3(0.5, 0.5, 0), Vec3(1, 1, 1), Vec3(0, 1, 1)}) == C::Intersecting);
+  }
   SUBCASE("degenerate triangles are refused") {
     CHECK_THROWS_AS(classify(base, {Vec3(0, 0, 1), Vec3(1, 1, 1), Vec3(2, 2, 1)}), whet::InvalidInput);
     CHECK(whet::is_degenerate_triangle(Vec3(0, 0, 1), Vec3(1, 1, 1), Vec3(2, 2, 1)));
