@@ -86,6 +86,10 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.min_area_rel must be finite and >= 0");
   if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
     throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
+  if (!(o.fold_collapse_rel >= 0.0) || !std::isfinite(o.fold_collapse_rel))
+    throw InvalidInput("RecoverOptions.fold_collapse_rel must be finite and >= 0");
+  if (!(o.fold_collapse_wedge_deg > 0.0 && o.fold_collapse_wedge_deg < 90.0))
+    throw InvalidInput("RecoverOptions.fold_collapse_wedge_deg must be in (0, 90)");
   if (!(o.slot_hold_share >= 0.0 && o.slot_hold_share <= 1.0))  // sw15
     throw InvalidInput("RecoverOptions.slot_hold_share must be in [0, 1]");
   check_side_lock(geometry_options(o), "RecoverOptions");
@@ -240,7 +244,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 14.0 + options_.rounds * 3.0;
+    total_steps_ = 15.0 + options_.rounds * 3.0;  // sf16: + the edge-fold collapse
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -266,6 +270,7 @@ class Recoverer {
     final_slivers();
     if (options_.final_cleanup) needles_after_slivers();
     untangle();
+    fold_collapse();
     post_filter();
     const auto t0 = Clock::now();
     check_output(complex_, options_.recognition.cos_theta, report_);
@@ -389,6 +394,22 @@ class Recoverer {
   }
 
   // Folds and self-intersections the operators let through go back towards the input.
+  // Edge folds the operators left (task sf16, recover/fold_collapse.h): not on noisy
+  // input, where the post-filter follows and the folds are the noise's.
+  void fold_collapse() {
+    if (options_.fold_collapse_rel > 0.0 && !report_.noisy) {
+      const auto t0 = Clock::now();
+      FoldCollapseOptions f;
+      f.max_edge_rel = options_.fold_collapse_rel;
+      f.fold_wedge_deg = options_.fold_collapse_wedge_deg;
+      f.min_area_rel = options_.min_area_rel;
+      report_.fold_collapse = collapse_edge_folds(complex_, report_.mean_edge, f);
+      if (report_.fold_collapse.collapsed > 0) compact();
+      report_.seconds.untangle += seconds_since(t0);
+    }
+    checkpoint("edge-fold collapse");
+  }
+
   void untangle() {
     const auto t0 = Clock::now();
     UntangleOptions u;

@@ -24,6 +24,7 @@
 #include "recover/recognition.h"
 #include "recover/rim_far_planes.h"
 #include "recover/sliver_cleanup.h"
+#include "recover/fold_collapse.h"
 #include "recover/slot_hold_outcome.h"
 #include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
@@ -382,6 +383,18 @@ struct RecoverOptions {
   /// pair is undone, so the repair never adds one. docs/recover-notes.md "Shared-point
   /// crossings in the untangling, second attempt (session 15, sp15b)".
   bool untangle_shared_point = true;
+  // ---- task sf16 (session 16): edge folds left by the operators ----
+  /// FoldCollapseOptions::max_edge_rel (x ||e||; 0 = off): after the untangling, two
+  /// triangles of one patch folded onto each other across their shared edge (wedge under
+  /// 10 degrees) are removed by collapsing one of their edges no longer than this into
+  /// its other end, which stays in place, when that removes folds and makes none, turns
+  /// no other triangle over and makes no new intersection. Not on noisy input.
+  /// recover/fold_collapse.h; docs/recover-notes.md "Edge folds at rounded 48^3
+  /// (session 16, sf16)".
+  double fold_collapse_rel = 1.0;
+  /// FoldCollapseOptions::fold_wedge_deg: the widest wedge (degrees, in (0, 90)) between
+  /// two triangles' half-planes that counts as a fold for the collapse.
+  double fold_collapse_wedge_deg = 10.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -460,6 +473,8 @@ struct RecoverReport {
   /// Edge-ring moves taken back beside held regions (RecoverOptions::edge_ring_held_guard,
   /// hold13; counted after the edge-ring sharpening's crossing check).
   std::size_t edge_ring_held_undone = 0;
+  /// The edge-fold collapse after the untangling (RecoverOptions::fold_collapse_rel, sf16).
+  FoldCollapseReport fold_collapse;
 };
 
 /// Recovers single-wide sharp edges and corners on `complex` in place (the paper's whole

@@ -89,6 +89,8 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "keel_collapse_held_bent", r.keel_collapse_held_bent);
   take(o, "keel_collapse_shared_point", r.keel_collapse_shared_point);  // si14
   take(o, "slot_hold_share", r.slot_hold_share);  // sw15
+  take(o, "fold_collapse_rel", r.fold_collapse_rel);  // sf16
+  take(o, "fold_collapse_wedge_deg", r.fold_collapse_wedge_deg);
   take(o, "untangle_shared_point", r.untangle_shared_point);  // sp15
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never

@@ -107,7 +107,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"keel_collapse_held_bent", o.keel_collapse_held_bent},
       {"keel_collapse_shared_point", o.keel_collapse_shared_point},
       {"slot_hold_share", o.slot_hold_share},
-      {"untangle_shared_point", o.untangle_shared_point}};  // sp15
+      {"untangle_shared_point", o.untangle_shared_point},  // sp15
+      {"fold_collapse_rel", o.fold_collapse_rel},  // sf16
+      {"fold_collapse_wedge_deg", o.fold_collapse_wedge_deg}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -162,6 +164,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                      {"pooled_ratio", r.hold_check.pooled_ratio},
                      {"gated_regions", r.hold_check.gated_regions},
                      {"right_share", r.hold_check.right_share}};
+  j["fold_collapse"] = {{"folds_before", r.fold_collapse.folds_before},  // sf16
+                        {"folds_after", r.fold_collapse.folds_after},
+                        {"collapsed", r.fold_collapse.collapsed}};
   j["slot_hold"] = {{"candidate_slots", r.slot_hold.candidate_slots},  // sw15
                     {"held_slots", r.slot_hold.held_slots},
                     {"candidate_points", r.slot_hold.candidate_points},
@@ -392,6 +397,15 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "The untangling also repairs, and its fold repair also refuses to make, a crossing of two "
                   "triangles that share a single point; its crossing repair undoes a move that adds a pair "
                   "(default true)");  // sp15, sp15b
+  sub->add_option("--fold-collapse", o.fold_collapse_rel,
+                  "After the untangling, two triangles folded onto each other across their edge are removed by "
+                  "collapsing one of their edges no longer than this x mean edge, when that removes folds and makes "
+                  "none (default 1; 0 = off; not on noisy input)")
+      ->check(CLI::NonNegativeNumber);  // sf16
+  sub->add_option("--fold-collapse-wedge", o.fold_collapse_wedge_deg,
+                  "--fold-collapse: the widest wedge (degrees) between two triangles' planes that is a fold "
+                  "(default 10)")
+      ->check(CLI::Range(0.001, 89.999));  // sf16
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
