@@ -9,6 +9,10 @@
 //                                                         recover INPUT (default options,
 //                                                         or the two keel limits), and the
 //                                                         table after every step
+//   (trace mode also: --edge-ring N, --held-inward N, --held-rings N, --near-flat DEG (the
+//   RecoverOptions of ff16), -o FILE (the result), --full STEP; EMEAN_NORMAL=1 prints the
+//   normal error by band and side after every step, EMEAN_WORST=1 the largest distances
+//   both ways after every step, which the result always gets)
 //
 // e_mean here is the same figure as `whet compare` (same sampler, seed, relative to the
 // GT diagonal) when N is the harness's 20000; the binned columns are contributions to it
@@ -147,6 +151,37 @@ void table(const whet::MeshSoup& mesh_in, const Truth& gt, const whet::TriangleB
     sgn[side][b] += (p - cp.point).dot(gt.normal[static_cast<std::size_t>(cp.face)]);
     cnt[side][b] += 1.0;
   }
+  if (std::getenv("EMEAN_NORMAL")) {  // normal error (the metric's rule) by the centroid's band and GT side
+    const double kNb[5] = {0.5, 1.0, 2.0, 5.0, 1e30};
+    double wa[2][5] = {}, aa[2][5] = {};
+    double wt = 0.0, at = 0.0;
+    for (const whet::Tri& t : mesh.triangles) {
+      const Vec3& a = mesh.positions[static_cast<std::size_t>(t[0])];
+      const Vec3& b = mesh.positions[static_cast<std::size_t>(t[1])];
+      const Vec3& c = mesh.positions[static_cast<std::size_t>(t[2])];
+      const double ar = whet::triangle_area(a, b, c);
+      if (!(ar > 0.0)) continue;
+      const Vec3 m = (a + b + c) / 3.0;
+      const whet::ClosestPoint cp = bvh.closest(m);
+      const double cs = std::clamp(whet::triangle_normal(a, b, c).dot(gt.normal[static_cast<std::size_t>(cp.face)]), -1.0, 1.0);
+      const double ang = std::acos(cs) * 180.0 / 3.14159265358979;
+      double de = 1e30;
+      for (const auto& e : gt.edges) de = std::min(de, segment_distance(m, e[0], e[1]));
+      int bb = 0;
+      while (de / me > kNb[bb]) ++bb;
+      const int sd = gt.flat[static_cast<std::size_t>(cp.face)] ? 1 : 0;
+      wa[sd][bb] += ar * ang;
+      aa[sd][bb] += ar;
+      wt += ar * ang;
+      at += ar;
+    }
+    std::printf("%-34s normal %.4f deg |", title.c_str(), wt / at);
+    const char* nm[5] = {"<=.5", ".5-1", "1-2", "2-5", ">5"};
+    for (int sd = 0; sd < 2; ++sd)
+      for (int bb = 0; bb < 5; ++bb)
+        if (aa[sd][bb] > 0) std::printf(" %s%s %.3f", sd ? "F" : "C", nm[bb], wa[sd][bb] / at);
+    std::printf("\n");
+  }
   const double n = static_cast<double>(pts.size());
   if (full) {  // the mesh's points by their distance from the GT's feature edges
     double vs[kBins] = {}, va[kBins] = {}, vc[kBins] = {}, vf[kBins] = {}, vcu[kBins] = {};
@@ -237,6 +272,40 @@ void recall_misses(const whet::MeshSoup& mesh_in, const whet::MeshSoup& gt_soup)
 
 }  // namespace
 
+// The largest distances both ways (the hausdorff's places, session 16, ff16): result
+// vertices to the GT, and the GT's area samples and vertices to the result, with their
+// positions and their distance from the GT feature edges (in ||e||).
+void worst(const whet::MeshSoup& mesh_in, const Truth& gt, const whet::TriangleBvh& bvh, double me,
+           std::size_t samples, const std::string& title) {
+  const whet::MeshSoup mesh = whet::weld_exact(mesh_in);
+  const whet::TriangleBvh rb(mesh.positions, mesh.triangles);
+  struct Hit {
+    double d;
+    Vec3 p;
+  };
+  auto edge_dist = [&](const Vec3& p) {
+    double de = 1e30;
+    for (const auto& e : gt.edges) de = std::min(de, segment_distance(p, e[0], e[1]));
+    return de / me;
+  };
+  std::vector<Hit> fw, bw;
+  for (const Vec3& p : mesh.positions) fw.push_back({bvh.closest(p).distance, p});
+  whet::QualityOptions qo;
+  std::vector<Vec3> gp = whet::area_samples(gt.soup, samples, qo.seed);
+  gp.insert(gp.end(), gt.soup.positions.begin(), gt.soup.positions.end());
+  for (const Vec3& p : gp) bw.push_back({rb.closest(p).distance, p});
+  auto top = [&](std::vector<Hit>& v, const char* nm) {
+    std::sort(v.begin(), v.end(), [](const Hit& a, const Hit& b) { return a.d > b.d; });
+    std::printf("%-34s %s:", title.c_str(), nm);
+    for (std::size_t i = 0; i < std::min<std::size_t>(6, v.size()); ++i)
+      std::printf(" %.3e@(%.3f,%.3f,%.3f;%.1fe)", v[i].d / gt.diagonal, v[i].p.x(), v[i].p.y(), v[i].p.z(),
+                  edge_dist(v[i].p));
+    std::printf("\n");
+  };
+  top(fw, "fwd");
+  top(bw, "back");
+}
+
 int run(int argc, char** argv) {
   if (argc < 3) {
     std::cerr << "emean_trace MESH GT [--me L] [--samples N] | emean_trace --trace INPUT GT [--samples N] "
@@ -258,6 +327,9 @@ int run(int argc, char** argv) {
     else if (a == "--keel" && i + 1 < argc) o.keel_collapse_rel = std::stod(argv[++i]);
     else if (a == "--edge-ring" && i + 1 < argc) o.edge_ring_passes = std::stoi(argv[++i]);
     else if (a == "--full" && i + 1 < argc) full_at = argv[++i];
+    else if (a == "--held-inward" && i + 1 < argc) o.edge_ring_held_inward = std::stoi(argv[++i]);
+    else if (a == "--held-rings" && i + 1 < argc) o.keel_collapse_held_rings = std::stoi(argv[++i]);
+    else if (a == "--near-flat" && i + 1 < argc) o.keel_collapse_near_flat_deg = std::stod(argv[++i]);
     else if (a == "-o" && i + 1 < argc) out_file = argv[++i];
 
     else {
@@ -283,12 +355,14 @@ int run(int argc, char** argv) {
   o.progress = [&](const std::string& step, double) {
     const bool full = !full_at.empty() && step.find(full_at) != std::string::npos;
     table(complex.to_soup(), gt, bvh, me, samples, step, full);
+    if (std::getenv("EMEAN_WORST")) worst(complex.to_soup(), gt, bvh, me, samples, step);
   };
   const whet::RecoverReport rep = whet::recover_sharp_edges(complex, o);
-  std::printf("keel collapse: candidates %zu collapsed %zu bent %zu refused flip %zu fold %zu\n",
+  std::printf("keel collapse: candidates %zu collapsed %zu bent %zu refused flip %zu fold %zu side %zu\n",
               rep.keel_collapse.candidates, rep.keel_collapse.collapsed, rep.keel_collapse.bent,
-              rep.keel_collapse.refused_flip, rep.keel_collapse.refused_fold);
+              rep.keel_collapse.refused_flip, rep.keel_collapse.refused_fold, rep.keel_collapse.refused_side);
   table(complex.to_soup(), gt, bvh, me, samples, "result", true);
+  worst(complex.to_soup(), gt, bvh, me, samples, "result");
   if (!out_file.empty()) whet::write_mesh(out_file, complex.to_soup());
   return 0;
 }

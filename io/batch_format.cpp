@@ -108,7 +108,10 @@ const std::map<std::string, Section>& option_table() {
                     {"keel_collapse_held_bent", boolean()},
                     {"keel_collapse_shared_point", integer(0, 2)},
                     {"slot_hold_share", number(0.0, 1.0)},
-                    {"untangle_shared_point", boolean()}};
+                    {"untangle_shared_point", boolean()},
+                    {"edge_ring_held_inward", integer(0, 2)},  // ff16
+                    {"keel_collapse_held_rings", integer(0, 16)},
+                    {"keel_collapse_near_flat_deg", number(0.0, 90.0)}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

@@ -49,6 +49,9 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       !std::isfinite(options.fold_recorded_deg))
     throw InvalidInput("collapse_keel_slivers: fold_turn_deg and fold_recorded_deg must be finite and >= 0 (got " +
                        std::to_string(options.fold_turn_deg) + ", " + std::to_string(options.fold_recorded_deg) + ")");
+  if (!(options.near_side_flat_deg >= 0.0 && options.near_side_flat_deg <= 90.0))
+    throw InvalidInput("collapse_keel_slivers: near_side_flat_deg must be in [0, 90] (got " +
+                       std::to_string(options.near_side_flat_deg) + ")");
   if (!(options.side_flat_deg >= 0.0 && options.side_flat_deg <= 90.0))
     throw InvalidInput("collapse_keel_slivers: side_flat_deg must be in [0, 90] (got " +
                        std::to_string(options.side_flat_deg) + ")");
@@ -139,7 +142,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   // flat and removing p into q moves the surface at p towards the faces across the
   // crease at q.
   const double side_flat_cos = std::cos(options.side_flat_deg * deg);
-  auto sinks_to_other_side = [&](PointId p, PointId q) {
+  auto sinks_to_other_side = [&](PointId p, PointId q, double flat_cos) {
     Vec3 own = Vec3::Zero();
     for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
       own += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
@@ -149,7 +152,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     bool flat = true;
     for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
       if (triangle_normal(complex.position(t[0]), complex.position(t[1]), complex.position(t[2])).dot(own) <
-          side_flat_cos)
+          flat_cos)
         flat = false;
     });
     if (!flat) return false;
@@ -182,6 +185,8 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     return (other > 0.0 ? move : -move) > 0.0;
   };
   const bool side_guard = options.side_flat_deg > 0.0 && static_cast<bool>(options.side_at);
+  const double near_flat_cos = std::cos(options.near_side_flat_deg * deg);
+  const bool near_guard = options.near_side_flat_deg > 0.0 && static_cast<bool>(options.near_side_at);
   using Item = std::tuple<double, PointId, PointId>;  // length, removed point, kept edge point
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   for (PointId q = 0; q < complex.points_size(); ++q) {
@@ -211,7 +216,12 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       continue;
     }
     if (side_guard && l > options.max_length && (options.side_at(p) || options.side_at(q)) &&
-        sinks_to_other_side(p, q)) {
+        sinks_to_other_side(p, q, side_flat_cos)) {
+      ++rep.refused_side;
+      continue;
+    }
+    if (near_guard && l > options.max_length && options.near_side_at(p) &&
+        sinks_to_other_side(p, q, near_flat_cos)) {
       ++rep.refused_side;
       continue;
     }

@@ -74,6 +74,13 @@ struct KeelCollapseOptions {
   /// 1 = a pair of two different patches sharing exactly one point is tested, 2 = every
   /// pair sharing exactly one point is tested.
   int shared_point_crossings = 0;
+  // ---- task ff16 (session 16): the side guard beside held regions ----
+  /// A second set for the side guard (side_flat_deg's test with its own flatness limit):
+  /// a collapse longer than max_length with p in `near_side_at` is refused when p's
+  /// fan is within near_side_flat_deg of flat and removing p moves the surface there
+  /// towards the other side of the crease at q. 0 = off.
+  double near_side_flat_deg = 0.0;
+  std::function<bool(PointId)> near_side_at;  ///< empty: no point
 };
 
 /// What collapse_keel_slivers() did.

@@ -25,6 +25,8 @@ void check_options(const EdgeRingSharpenOptions& o) {
   if (!(o.curved_full >= 0.0) || !(o.curved_free > o.curved_full) || !std::isfinite(o.curved_free))
     fail("curved_full and curved_free must satisfy 0 <= full < free, got " + std::to_string(o.curved_full) +
          " and " + std::to_string(o.curved_free));
+  if (o.inward_mode < 0 || o.inward_mode > 2)
+    fail("inward_mode must be 0, 1 or 2, got " + std::to_string(o.inward_mode));
   if (!(o.cone_deg > 0.0 && o.cone_deg <= 180.0))
     fail("cone_deg must be in (0, 180], got " + std::to_string(o.cone_deg));
 }
@@ -139,7 +141,19 @@ EdgeRingSharpenReport sharpen_edge_ring(PatchComplex& complex, const HermiteColl
       if (own.empty()) continue;
       const Vec3 predicted = bilateral_predict(v, own, options.params);
       if (!predicted.allFinite() || predicted == v) continue;
-      const Vec3 target = v + m.weight * (predicted - v);
+      Vec3 target = v + m.weight * (predicted - v);
+      if (options.inward_mode != 0 && static_cast<std::size_t>(m.point) < options.inward_points.size() &&
+          options.inward_points[static_cast<std::size_t>(m.point)]) {
+        const double out = (target - v).dot(m.normal);
+        if (out > 0.0) {
+          if (options.inward_mode == 2) {
+            ++rep.inward_held;
+            continue;
+          }
+          target -= out * m.normal;
+          ++rep.inward_held;
+        }
+      }
       const Vec3 x = flip_safe_position(complex, state, m.point, target, options.min_area, options.bisection_steps);
       if (x == target)
         ++rep.moves;

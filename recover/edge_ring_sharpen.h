@@ -61,6 +61,16 @@ struct EdgeRingSharpenOptions {
   /// Own side: input triangles (curvature) and Hermite units (Eq. 4) whose normal is
   /// within this of the point's input normal. In (0, 180]; 180 = every unit.
   double cone_deg = 30.0;
+  // ---- task ff16 (session 16; ff15's candidate) ----
+  /// Points (indexed by PointId; empty = none) whose move may not go outwards along the
+  /// point's input normal n: inward_mode 1 drops the step's positive component along n
+  /// (keeps its tangential part), 2 skips a step with a positive component. 0 = off.
+  /// recover_sharp_edges() marks the movers within edge_ring_rings + 1 rings of a held
+  /// point (RecoverOptions::edge_ring_held_inward): on a held convex side the units' planes
+  /// lie outside a point, and Eq. 4 on them pushes the side out (docs/recover-notes.md
+  /// "The edge ring inwards and the side guard beside held regions (session 16, ff16)").
+  std::span<const char> inward_points{};
+  int inward_mode = 0;
 };
 
 /// What sharpen_edge_ring() did.
@@ -71,6 +81,8 @@ struct EdgeRingSharpenReport {
   /// Points moved back because their move made two triangles cross (undo_crossing_moves;
   /// set by recover_sharp_edges(), which runs that check after this step).
   std::size_t crossings_undone = 0;
+  /// Steps limited to inwards (EdgeRingSharpenOptions::inward_points), summed over passes.
+  std::size_t inward_held = 0;
 };
 
 /// Moves the points described in the file comment. `field`: the Hermite units of

@@ -104,6 +104,15 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
                        "free, got " + std::to_string(o.edge_ring_curved_full) + " and " +
                        std::to_string(o.edge_ring_curved_free));
+  if (o.edge_ring_held_inward < 0 || o.edge_ring_held_inward > 2)  // ff15
+    throw InvalidInput("RecoverOptions.edge_ring_held_inward must be 0, 1 or 2, got " +
+                       std::to_string(o.edge_ring_held_inward));
+  if (o.keel_collapse_held_rings < 0)
+    throw InvalidInput("RecoverOptions.keel_collapse_held_rings must be >= 0, got " +
+                       std::to_string(o.keel_collapse_held_rings));
+  if (!(o.keel_collapse_near_flat_deg >= 0.0 && o.keel_collapse_near_flat_deg <= 90.0))  // ff16
+    throw InvalidInput("RecoverOptions.keel_collapse_near_flat_deg must be in [0, 90], got " +
+                       std::to_string(o.keel_collapse_near_flat_deg));
   if (o.edge_ring_rings < 1)
     throw InvalidInput("RecoverOptions.edge_ring_rings must be >= 1, got " + std::to_string(o.edge_ring_rings));
   if (!(o.edge_ring_cone_deg > 0.0 && o.edge_ring_cone_deg <= 180.0))
@@ -634,6 +643,12 @@ class Recoverer {
     e.bisection_steps = options_.bisection_steps;
     e.min_area = min_area_;
     e.cos_theta = options_.recognition.cos_theta;
+    std::vector<char> inward;
+    if (options_.edge_ring_held_inward != 0 && !held_.empty()) {  // ff16 (ff15's candidate)
+      inward = points_within_rings(complex_, held_, options_.edge_ring_rings + 1);
+      e.inward_points = inward;
+      e.inward_mode = options_.edge_ring_held_inward;
+    }
     const std::vector<Vec3> before = complex_.positions();
     report_.edge_ring = sharpen_edge_ring(complex_, field, state_, input_units_, e);
     // A keel point beside a junction curve can be pushed through the patch that meets
@@ -707,6 +722,18 @@ class Recoverer {
           return !held_[static_cast<std::size_t>(p)] &&
                  edge_ring_point_weight(complex_, state_, input_units_, p, e) > 0.0;
         };
+        if (options_.keel_collapse_held_rings > 0) {  // ff16: beside them
+          held_near_ = points_within_rings(complex_, held_, options_.keel_collapse_held_rings);
+          if (options_.keel_collapse_near_flat_deg > 0.0) {  // the side guard there
+            k.near_side_flat_deg = options_.keel_collapse_near_flat_deg;
+            k.near_side_at = [&](PointId p) { return held_near_[static_cast<std::size_t>(p)] != 0; };
+          } else {  // ff15: no bent collapse there
+            k.bent = [&](PointId p) {
+              return !held_near_[static_cast<std::size_t>(p)] &&
+                     edge_ring_point_weight(complex_, state_, input_units_, p, e) > 0.0;
+            };
+          }
+        }
       }
     }
     k.shared_point_crossings = options_.keel_collapse_shared_point;  // si14
@@ -784,6 +811,7 @@ class Recoverer {
   /// through compactions and splits) for the keel collapse's side guard (fe13) and the
   /// edge-ring guard (hold13); empty when nothing was held or both guards are off.
   std::vector<char> held_;
+  std::vector<char> held_near_;  // ff16: points within keel_collapse_held_rings of held_
   bool side_everywhere_ = false;  ///< the region hold was forced: the side guard at every point
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;

@@ -382,6 +382,25 @@ struct RecoverOptions {
   /// pair is undone, so the repair never adds one. docs/recover-notes.md "Shared-point
   /// crossings in the untangling, second attempt (session 15, sp15b)".
   bool untangle_shared_point = true;
+  // ---- task ff16 (session 16): the edge ring and the keel collapse beside held regions ----
+  /// EdgeRingSharpenOptions::inward_points / inward_mode for the edge ring's movers within
+  /// edge_ring_rings + 1 rings of a held point (the held-ring guard's reach): 0 = off,
+  /// 1 = the move loses its component along the point's input normal when that points
+  /// outwards, 2 = an outward move is not made. In [0, 2].
+  int edge_ring_held_inward = 1;
+  /// The keel-sliver collapse's bent rule (keel_collapse_bent_rel) for a removed point
+  /// within this many rings of a held point (not held itself: keel_collapse_held_bent):
+  /// only under the side guard of keel_collapse_near_flat_deg (0 = no rule here, as
+  /// before). >= 0.
+  int keel_collapse_held_rings = 1;
+  /// KeelCollapseOptions::near_side_flat_deg at those points (degrees, [0, 90]): a bent
+  /// collapse whose removed point's fan is within this of flat and which moves the surface
+  /// towards the other side of the crease is refused; 90 = any fan. 0 = no bent collapse
+  /// there at all (ff15's rule: sweep freeform mc48 hausdorff 0.57x -> 0.90x the input's,
+  /// bundled mc64 0.59x -> 0.755x; with 90: 0.47x and 0.59x, mc48 e_mean 1.046x -> 0.935x,
+  /// sn48 normal error 1.018x -> 0.961x). docs/recover-notes.md "The edge ring inwards and
+  /// the side guard beside held regions (session 16, ff16)".
+  double keel_collapse_near_flat_deg = 90.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.

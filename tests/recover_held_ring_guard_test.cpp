@@ -55,6 +55,10 @@ TEST_CASE("recover: the edge-ring guard keeps held freeform's side free of slive
   // every default on: off precision 0.930, f1 0.964; on f1 0.997.
   on.sharpen_held_own_side_deg = 0.0;
   on.keel_collapse_held_bent = true;
+  // ff16's inward-only edge ring and side-guarded bent rule beside held points (session 16)
+  // change the same edge ring's moves and the keel collapse after it: off in both runs too.
+  on.edge_ring_held_inward = 0;
+  on.keel_collapse_held_rings = 0;
   RecoverOptions off = on;
   off.edge_ring_held_guard = false;
   const test::Recovered a = test::recover_and_compare(in.input, in.truth, on);

@@ -90,6 +90,9 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "keel_collapse_shared_point", r.keel_collapse_shared_point);  // si14
   take(o, "slot_hold_share", r.slot_hold_share);  // sw15
   take(o, "untangle_shared_point", r.untangle_shared_point);  // sp15
+  take(o, "edge_ring_held_inward", r.edge_ring_held_inward);  // ff16
+  take(o, "keel_collapse_held_rings", r.keel_collapse_held_rings);
+  take(o, "keel_collapse_near_flat_deg", r.keel_collapse_near_flat_deg);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

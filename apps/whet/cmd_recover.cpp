@@ -107,7 +107,10 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"keel_collapse_held_bent", o.keel_collapse_held_bent},
       {"keel_collapse_shared_point", o.keel_collapse_shared_point},
       {"slot_hold_share", o.slot_hold_share},
-      {"untangle_shared_point", o.untangle_shared_point}};  // sp15
+      {"untangle_shared_point", o.untangle_shared_point},  // sp15
+      {"edge_ring_held_inward", o.edge_ring_held_inward},  // ff16
+      {"keel_collapse_held_rings", o.keel_collapse_held_rings},
+      {"keel_collapse_near_flat_deg", o.keel_collapse_near_flat_deg}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -124,7 +127,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                     {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
                     {"blocked", r.edge_ring.blocked},
                     {"crossings_undone", r.edge_ring.crossings_undone},
-                    {"held_guard_undone", r.edge_ring_held_undone}};
+                    {"held_guard_undone", r.edge_ring_held_undone},
+                    {"inward_held", r.edge_ring.inward_held}};  // ff16
   // EdgeCollapse after the final sliver clean-up, and the clean-up of what it left.
   j["needle_collapse"] = collapse_json(r.needle_collapse);
   j["needle_collapse"]["slivers_collapsed"] = r.needle_slivers.collapsed;
@@ -392,6 +396,21 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "The untangling also repairs, and its fold repair also refuses to make, a crossing of two "
                   "triangles that share a single point; its crossing repair undoes a move that adds a pair "
                   "(default true)");  // sp15, sp15b
+  sub->add_option("--edge-ring-held-inward", o.edge_ring_held_inward,
+                  "Edge-ring sharpening within its rings + 1 of a point the region hold kept: 1 = a move "
+                  "loses its outward component along the point's input normal (default), 2 = an outward "
+                  "move is not made, 0 = off")
+      ->check(CLI::Range(0, 2));  // ff16
+  sub->add_option("--keel-collapse-held-rings", o.keel_collapse_held_rings,
+                  "The keel-sliver collapse's longer limit (--keel-collapse-bent) within this many rings of a "
+                  "point the region hold kept: only with the side guard of --keel-collapse-near-flat there "
+                  "(default 1; 0 = no rule beside the held points)")
+      ->check(CLI::Range(0, 16));
+  sub->add_option("--keel-collapse-near-flat", o.keel_collapse_near_flat_deg,
+                  "With --keel-collapse-held-rings: a longer collapse there is refused when the removed point's "
+                  "fan is within this many degrees of flat and the collapse moves the surface towards the other "
+                  "side of the crease (default 90 = any fan; 0 = no longer collapse there)")
+      ->check(CLI::Range(0.0, 90.0));
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
