@@ -92,6 +92,9 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "fold_collapse_rel", r.fold_collapse_rel);  // sf16
   take(o, "fold_collapse_wedge_deg", r.fold_collapse_wedge_deg);
   take(o, "untangle_shared_point", r.untangle_shared_point);  // sp15
+  take(o, "edge_ring_held_inward", r.edge_ring_held_inward);  // ff16
+  take(o, "keel_collapse_held_rings", r.keel_collapse_held_rings);
+  take(o, "keel_collapse_near_flat_deg", r.keel_collapse_near_flat_deg);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;
