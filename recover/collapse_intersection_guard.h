@@ -82,4 +82,13 @@ class CollapseIntersectionGuard {
   std::vector<FaceRef> scratch_;
 };
 
+// ---- task sp16 (session 16) ----
+/// The options' integer form of CollapseIntersectionGuard::SharedPoint: 0 = None,
+/// 1 = AcrossPatches, 2 (or more) = All; below 0 = None.
+inline CollapseIntersectionGuard::SharedPoint to_shared_point_mode(int which) {
+  return which >= 2   ? CollapseIntersectionGuard::SharedPoint::All
+         : which == 1 ? CollapseIntersectionGuard::SharedPoint::AcrossPatches
+                      : CollapseIntersectionGuard::SharedPoint::None;
+}
+
 }  // namespace whet

@@ -240,7 +240,10 @@ EdgeCollapseReport collapse_short_edges(PatchComplex& complex, MeshRecoveringSta
     }
   rep.candidates = heap.size();
   std::optional<CollapseIntersectionGuard> guard;
-  if (options.guard_cell > 0.0 && !heap.empty()) guard.emplace(complex, options.guard_cell);
+  if (options.guard_cell > 0.0 && !heap.empty()) {
+    guard.emplace(complex, options.guard_cell);
+    guard->set_shared_point_crossings(to_shared_point_mode(options.shared_point_crossings));  // sp16
+  }
   while (!heap.empty()) {
     const auto [l, a, b] = heap.top();
     heap.pop();

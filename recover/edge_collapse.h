@@ -48,6 +48,14 @@ struct EdgeCollapseOptions {
   /// midpoint. 0: any end that fits the planes (session 10's rule, which also kept crease
   /// points beside band points: on the rounded cylinder 192 times, every one below 0.03).
   double corner_min_share = 0.0;
+  // ---- task sp16 (session 16): crossings beyond a shared point ----
+  /// With guard_cell > 0: which pairs of triangles sharing exactly one point the
+  /// intersection guard also tests (CollapseIntersectionGuard::set_shared_point_crossings):
+  /// 0 = none (as count_self_intersections), 1 = of two patches, 2 = any. A merge at a
+  /// junction can leave a triangle of one patch crossing one of another beyond the point
+  /// they now share, which no count sees. recover_sharp_edges sets it in the final
+  /// clean-ups only (RecoverOptions::final_collapse_shared_point).
+  int shared_point_crossings = 0;
 };
 
 /// What EdgeCollapse did.

@@ -203,6 +203,8 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
     throw InvalidInput("SliverCleanupOptions.min_area_rel must be finite and >= 0");
   if (!(options.cap_min_angle_deg > 90.0 && options.cap_min_angle_deg <= 180.0))
     throw InvalidInput("SliverCleanupOptions.cap_min_angle_deg must be in (90, 180]");
+  if (options.shared_point_crossings < 0 || options.shared_point_crossings > 2)
+    throw InvalidInput("SliverCleanupOptions.shared_point_crossings must be 0, 1 or 2");
   SliverCleanupReport rep;
   const double limit = options.max_edge_rel * mean_edge;
   if (limit <= 0.0) return rep;
@@ -234,6 +236,7 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
     // heap sees each edge in one configuration only), so the sweep repeats while it
     // collapses something; the refusals reported are those of the last sweep.
     CollapseIntersectionGuard guard(complex, mean_edge);
+    guard.set_shared_point_crossings(to_shared_point_mode(options.shared_point_crossings));  // sp16
     std::size_t collapsed = 0;
     for (int sweep = 0; sweep < kMaxSliverSweeps; ++sweep) {
       SliverCleanupReport r;

@@ -27,6 +27,14 @@ struct SliverCleanupOptions {
   /// to the opposite edge are first split at the apex's foot, so that the short edge
   /// apex-foot can be collapsed like any other. 180 = caps are left alone.
   double cap_min_angle_deg = 160.0;
+  // ---- task sp16 (session 16): crossings beyond a shared point ----
+  /// Which pairs of triangles sharing exactly one point the collapse's intersection guard
+  /// also tests (CollapseIntersectionGuard::set_shared_point_crossings): 0 = none (as
+  /// count_self_intersections), 1 = of two patches, 2 = any. A collapse among the tiny
+  /// triangles of a tangle can leave two of them crossing beyond the point they now
+  /// share. recover_sharp_edges sets it in the clean-ups after the mesh-recovering loop
+  /// only (RecoverOptions::final_slivers_shared_point).
+  int shared_point_crossings = 0;
 };
 
 /// What collapse_slivers() did.
