@@ -108,7 +108,9 @@ const std::map<std::string, Section>& option_table() {
                     {"keel_collapse_held_bent", boolean()},
                     {"keel_collapse_shared_point", integer(0, 2)},
                     {"slot_hold_share", number(0.0, 1.0)},
-                    {"untangle_shared_point", boolean()}};
+                    {"untangle_shared_point", boolean()},
+                    {"final_slivers_shared_point", integer(0, 2)},  // sp16
+                    {"final_collapse_shared_point", integer(0, 2)}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

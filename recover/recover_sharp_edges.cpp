@@ -321,7 +321,7 @@ class Recoverer {
     // The points of the recovered sharp edges stay: a sliver next to an edge collapses
     // into the edge, never the edge into the sliver's other end.
     const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
-    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge, &state_);
+    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, final_sliver_options(), on_edge, &state_);
     carry_references(report_.final_slivers.splits);  // its cap splits, as MeshSlicing's
     compact();
     report_.seconds.slivers += seconds_since(t0);
@@ -339,6 +339,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      c.shared_point_crossings = options_.final_collapse_shared_point;  // sp16
       mark_needles();
       report_.needle_collapse = collapse_short_edges(complex_, state_, c);
     }
@@ -348,11 +349,19 @@ class Recoverer {
     if (report_.needle_collapse.collapsed == 0) return;
     t0 = Clock::now();
     const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
-    report_.needle_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge, &state_);
+    report_.needle_slivers = collapse_slivers(complex_, report_.mean_edge, final_sliver_options(), on_edge, &state_);
     carry_references(report_.needle_slivers.splits);
     compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("sliver clean-up after EdgeCollapse");
+  }
+
+  // The clean-ups after the loop: the first one's options with the guard's shared-point
+  // test (sp16, RecoverOptions::final_slivers_shared_point).
+  SliverCleanupOptions final_sliver_options() const {
+    SliverCleanupOptions o = sliver_options_;
+    o.shared_point_crossings = options_.final_slivers_shared_point;
+    return o;
   }
 
   // Garbage collection keeping the shared state and the reference positions aligned
@@ -730,6 +739,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      c.shared_point_crossings = options_.final_collapse_shared_point;  // sp16
       mark_needles();
       report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
     }

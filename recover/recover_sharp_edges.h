@@ -382,6 +382,19 @@ struct RecoverOptions {
   /// pair is undone, so the repair never adds one. docs/recover-notes.md "Shared-point
   /// crossings in the untangling, second attempt (session 15, sp15b)".
   bool untangle_shared_point = true;
+  // ---- task sp16 (session 16): collapses after the loop and crossings beyond a shared point ----
+  /// SliverCleanupOptions::shared_point_crossings of the final sliver clean-ups (after
+  /// the mesh-recovering loop; the clean-up before recognition is unchanged): 0 = off,
+  /// 1 = pairs of two patches (with final_collapse_shared_point 1: sweep mc64s
+  /// mm_sandwich 2 -> 0 shared-point crossings), 2 = any pair (also unseen rounded64
+  /// knife_wedge 2 -> 0, but 5 new flipped triangles on sweep sn48 forming_plate).
+  /// docs/recover-notes.md "Shared-point crossings made by the final collapses (session
+  /// 16, sp16)".
+  int final_slivers_shared_point = 1;
+  /// EdgeCollapseOptions::shared_point_crossings of the final EdgeCollapse and the one
+  /// after the sliver clean-up (the rounds are unchanged): 0 = off, 1 = pairs of two
+  /// patches, 2 = any pair.
+  int final_collapse_shared_point = 1;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -90,6 +90,8 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "keel_collapse_shared_point", r.keel_collapse_shared_point);  // si14
   take(o, "slot_hold_share", r.slot_hold_share);  // sw15
   take(o, "untangle_shared_point", r.untangle_shared_point);  // sp15
+  take(o, "final_slivers_shared_point", r.final_slivers_shared_point);  // sp16
+  take(o, "final_collapse_shared_point", r.final_collapse_shared_point);
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

@@ -107,7 +107,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"keel_collapse_held_bent", o.keel_collapse_held_bent},
       {"keel_collapse_shared_point", o.keel_collapse_shared_point},
       {"slot_hold_share", o.slot_hold_share},
-      {"untangle_shared_point", o.untangle_shared_point}};  // sp15
+      {"untangle_shared_point", o.untangle_shared_point},  // sp15
+      {"final_slivers_shared_point", o.final_slivers_shared_point},  // sp16
+      {"final_collapse_shared_point", o.final_collapse_shared_point}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -392,6 +394,16 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "The untangling also repairs, and its fold repair also refuses to make, a crossing of two "
                   "triangles that share a single point; its crossing repair undoes a move that adds a pair "
                   "(default true)");  // sp15, sp15b
+  sub->add_option("--final-slivers-shared-point", o.final_slivers_shared_point,
+                  "The sliver clean-ups after the mesh-recovering loop refuse a collapse that makes a triangle "
+                  "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
+                  "0 = such pairs are not tested")
+      ->check(CLI::Range(0, 2));  // sp16
+  sub->add_option("--final-collapse-shared-point", o.final_collapse_shared_point,
+                  "The final EdgeCollapse (and the one after the sliver clean-up) refuses a collapse that makes a "
+                  "triangle cross one it shares a single point with: 1 = of another patch (default), 2 = of any "
+                  "patch, 0 = such pairs are not tested")
+      ->check(CLI::Range(0, 2));
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
