@@ -339,7 +339,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
-      c.shared_point_crossings = options_.final_collapse_shared_point;  // sp16
+      c.shared_point_crossings = final_collapse_shared_point();  // sp16
       mark_needles();
       report_.needle_collapse = collapse_short_edges(complex_, state_, c);
     }
@@ -357,12 +357,16 @@ class Recoverer {
   }
 
   // The clean-ups after the loop: the first one's options with the guard's shared-point
-  // test (sp16, RecoverOptions::final_slivers_shared_point).
+  // test (sp16, RecoverOptions::final_slivers_shared_point). Not on noisy input: its
+  // clean-ups collapse up to 0.6 ||e|| among thousands of crossings, and refusing them
+  // left more counted pairs (random seed 2 noise64 rand_mm_2: 7 -> 18).
   SliverCleanupOptions final_sliver_options() const {
     SliverCleanupOptions o = sliver_options_;
-    o.shared_point_crossings = options_.final_slivers_shared_point;
+    o.shared_point_crossings = report_.noisy ? 0 : options_.final_slivers_shared_point;
     return o;
   }
+  // The final EdgeCollapses' shared-point test (sp16), not on noisy input either.
+  int final_collapse_shared_point() const { return report_.noisy ? 0 : options_.final_collapse_shared_point; }
 
   // Garbage collection keeping the shared state and the reference positions aligned
   // (points made by splits have no reference: NaN).
@@ -739,7 +743,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
-      c.shared_point_crossings = options_.final_collapse_shared_point;  // sp16
+      c.shared_point_crossings = final_collapse_shared_point();  // sp16
       mark_needles();
       report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
     }

@@ -389,7 +389,7 @@ struct RecoverOptions {
   /// mm_sandwich 2 -> 0 shared-point crossings), 2 = any pair (also unseen rounded64
   /// knife_wedge 2 -> 0, but 5 new flipped triangles on sweep sn48 forming_plate).
   /// docs/recover-notes.md "Shared-point crossings made by the final collapses (session
-  /// 16, sp16)".
+  /// 16, sp16)". Not on noisy input (there 0, as for final_collapse_shared_point).
   int final_slivers_shared_point = 1;
   /// EdgeCollapseOptions::shared_point_crossings of the final EdgeCollapse and the one
   /// after the sliver clean-up (the rounds are unchanged): 0 = off, 1 = pairs of two

@@ -397,12 +397,12 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--final-slivers-shared-point", o.final_slivers_shared_point,
                   "The sliver clean-ups after the mesh-recovering loop refuse a collapse that makes a triangle "
                   "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
-                  "0 = such pairs are not tested")
+                  "0 = such pairs are not tested; not on noisy input")
       ->check(CLI::Range(0, 2));  // sp16
   sub->add_option("--final-collapse-shared-point", o.final_collapse_shared_point,
                   "The final EdgeCollapse (and the one after the sliver clean-up) refuses a collapse that makes a "
                   "triangle cross one it shares a single point with: 1 = of another patch (default), 2 = of any "
-                  "patch, 0 = such pairs are not tested")
+                  "patch, 0 = such pairs are not tested; not on noisy input")
       ->check(CLI::Range(0, 2));
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
