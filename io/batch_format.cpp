@@ -113,7 +113,9 @@ const std::map<std::string, Section>& option_table() {
                     {"fold_collapse_wedge_deg", number(0.0, 90.0, true, true)},
                     {"edge_ring_held_inward", integer(0, 2)},  // ff16
                     {"keel_collapse_held_rings", integer(0, 16)},
-                    {"keel_collapse_near_flat_deg", number(0.0, 90.0)}};
+                    {"keel_collapse_near_flat_deg", number(0.0, 90.0)},
+                    {"final_slivers_shared_point", integer(0, 2)},  // sp16
+                    {"final_collapse_shared_point", integer(0, 2)}};
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

@@ -335,7 +335,7 @@ class Recoverer {
     // The points of the recovered sharp edges stay: a sliver next to an edge collapses
     // into the edge, never the edge into the sliver's other end.
     const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
-    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge, &state_);
+    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, final_sliver_options(), on_edge, &state_);
     carry_references(report_.final_slivers.splits);  // its cap splits, as MeshSlicing's
     compact();
     report_.seconds.slivers += seconds_since(t0);
@@ -353,6 +353,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      c.shared_point_crossings = final_collapse_shared_point();  // sp16
       mark_needles();
       report_.needle_collapse = collapse_short_edges(complex_, state_, c);
     }
@@ -362,12 +363,24 @@ class Recoverer {
     if (report_.needle_collapse.collapsed == 0) return;
     t0 = Clock::now();
     const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
-    report_.needle_slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_, on_edge, &state_);
+    report_.needle_slivers = collapse_slivers(complex_, report_.mean_edge, final_sliver_options(), on_edge, &state_);
     carry_references(report_.needle_slivers.splits);
     compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("sliver clean-up after EdgeCollapse");
   }
+
+  // The clean-ups after the loop: the first one's options with the guard's shared-point
+  // test (sp16, RecoverOptions::final_slivers_shared_point). Not on noisy input: its
+  // clean-ups collapse up to 0.6 ||e|| among thousands of crossings, and refusing them
+  // left more counted pairs (random seed 2 noise64 rand_mm_2: 7 -> 18).
+  SliverCleanupOptions final_sliver_options() const {
+    SliverCleanupOptions o = sliver_options_;
+    o.shared_point_crossings = report_.noisy ? 0 : options_.final_slivers_shared_point;
+    return o;
+  }
+  // The final EdgeCollapses' shared-point test (sp16), not on noisy input either.
+  int final_collapse_shared_point() const { return report_.noisy ? 0 : options_.final_collapse_shared_point; }
 
   // Garbage collection keeping the shared state and the reference positions aligned
   // (points made by splits have no reference: NaN).
@@ -778,6 +791,7 @@ class Recoverer {
     {
       EdgeCollapseOptions c = edge_collapse_options();
       c.pseudo_sharp_max_length = options_.collapse_pseudo_sharp_rel * report_.mean_edge;
+      c.shared_point_crossings = final_collapse_shared_point();  // sp16
       mark_needles();
       report_.cleanup.collapse = collapse_short_edges(complex_, state_, c);
     }

@@ -112,7 +112,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"fold_collapse_wedge_deg", o.fold_collapse_wedge_deg},
       {"edge_ring_held_inward", o.edge_ring_held_inward},  // ff16
       {"keel_collapse_held_rings", o.keel_collapse_held_rings},
-      {"keel_collapse_near_flat_deg", o.keel_collapse_near_flat_deg}};
+      {"keel_collapse_near_flat_deg", o.keel_collapse_near_flat_deg},
+      {"final_slivers_shared_point", o.final_slivers_shared_point},  // sp16
+      {"final_collapse_shared_point", o.final_collapse_shared_point}};
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -425,6 +427,16 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "fan is within this many degrees of flat and the collapse moves the surface towards the other "
                   "side of the crease (default 90 = any fan; 0 = no longer collapse there)")
       ->check(CLI::Range(0.0, 90.0));
+  sub->add_option("--final-slivers-shared-point", o.final_slivers_shared_point,
+                  "The sliver clean-ups after the mesh-recovering loop refuse a collapse that makes a triangle "
+                  "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
+                  "0 = such pairs are not tested; not on noisy input")
+      ->check(CLI::Range(0, 2));  // sp16
+  sub->add_option("--final-collapse-shared-point", o.final_collapse_shared_point,
+                  "The final EdgeCollapse (and the one after the sliver clean-up) refuses a collapse that makes a "
+                  "triangle cross one it shares a single point with: 1 = of another patch (default), 2 = of any "
+                  "patch, 0 = such pairs are not tested; not on noisy input")
+      ->check(CLI::Range(0, 2));
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
