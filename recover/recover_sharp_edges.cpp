@@ -415,7 +415,6 @@ class Recoverer {
     splits.shrink_to_fit();
   }
 
-  // Folds and self-intersections the operators let through go back towards the input.
   // Edge folds the operators left (task sf16, recover/fold_collapse.h): not on noisy
   // input, where the post-filter follows and the folds are the noise's.
   void fold_collapse() {
@@ -432,6 +431,7 @@ class Recoverer {
     checkpoint("edge-fold collapse");
   }
 
+  // Folds and self-intersections the operators let through go back towards the input.
   void untangle() {
     const auto t0 = Clock::now();
     UntangleOptions u;
