@@ -12,15 +12,9 @@
 // the final collapses (session 16, sp16)".
 #include <doctest/doctest.h>
 
-#include <filesystem>
 #include <string>
 
-#include <unistd.h>
-
-#include "io/mesh_io.h"
 #include "kernel/errors.h"
-#include "io/model_io.h"
-#include "kernel/grid.h"
 #include "kernel/measures.h"
 #include "kernel/resampling.h"
 #include "recover/edge_collapse.h"
@@ -33,27 +27,9 @@ using namespace whet;
 namespace {
 
 /// The sweep's mc64s input of a bundled model (bench/sampler_variants --res 64 --shift
-/// 0.37,0.21,0.5): the ground truth's signed distance on 64 cells, 3-cell margin, the
-/// grid's origin moved by that many cells, extracted, written as OBJ and read back with
-/// exact welding as `whet recover` reads it.
+/// 0.37,0.21,0.5), read back with exact welding as `whet recover` reads it.
 test::SweepInput shifted_mc64(const std::string& name) {
-  const LoadedModel model = load_model(std::string(WHET_SOURCE_DIR) + "/models/gt/" + name + ".obj");
-  test::SweepInput out;
-  out.truth = model.complex.to_soup();
-  REQUIRE(out.truth.labelled());
-  const BoundingBox bb = bounding_box(out.truth);
-  GridSpec spec = grid_for_bounds(bb.min, bb.max, 64, 3);
-  spec.origin += Vec3(0.37, 0.21, 0.5) * spec.spacing;
-  const MeshSoup sampled = resample_labelled_mesh(out.truth, spec, ResamplingOptions{});
-  const std::filesystem::path file = std::filesystem::temp_directory_path() /
-                                     ("whet_sp16_" + name + "_" + std::to_string(::getpid()) + ".obj");
-  SaveOptions save;
-  save.materials = model.materials;
-  save_model(file, PatchComplex::from_soup(sampled), save);
-  out.input = weld_exact(load_model(file).complex.to_soup());
-  std::filesystem::remove(file);
-  std::filesystem::remove(std::filesystem::path(file).replace_extension(".mtl"));
-  return out;
+  return test::sweep_input(name, 64, ResamplingOptions{}, Vec3::UnitZ(), 0.0, Vec3(0.37, 0.21, 0.5));
 }
 
 RecoverOptions with_modes(int slivers, int collapse) {

@@ -49,10 +49,7 @@ RecoverOptions ff15_rule() {  // inward edge ring, no bent collapse beside held 
 
 TEST_CASE("recover: held freeform at marching cubes 48^3, beside the held band (e_mean, hausdorff)") {
   const test::SweepInput in = test::sweep_input("freeform", 48, ResamplingOptions{});
-  QualityOptions q;
-  q.samples = 20000;
-  q.count_self_intersections = false;
-  const QualityReport input = compare_quality(in.input, in.truth, q);
+  const QualityReport input = test::input_quality(in.input, in.truth);
   const test::Recovered on = test::recover_and_compare(in.input, in.truth);
   const test::Recovered off = test::recover_and_compare(in.input, in.truth, before_ff16());
   const test::Recovered ff15 = test::recover_and_compare(in.input, in.truth, ff15_rule());
@@ -78,10 +75,7 @@ TEST_CASE("recover: held freeform at surface nets 48^3, beside the held band (no
   ResamplingOptions sn;
   sn.extractor = GridExtractor::SurfaceNets;
   const test::SweepInput in = test::sweep_input("freeform", 48, sn);
-  QualityOptions q;
-  q.samples = 20000;
-  q.count_self_intersections = false;
-  const QualityReport input = compare_quality(in.input, in.truth, q);
+  const QualityReport input = test::input_quality(in.input, in.truth);
   const test::Recovered on = test::recover_and_compare(in.input, in.truth);
   const test::Recovered off = test::recover_and_compare(in.input, in.truth, before_ff16());
   // measured: off normal error 1.018x the input's, e_mean 0.920x; on 0.961x, 0.869x

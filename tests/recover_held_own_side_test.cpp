@@ -39,10 +39,7 @@ RecoverOptions before_ff14() {
 
 TEST_CASE("recover: held freeform's band on its own side (sweep mc48: precision, f1, e_mean)") {
   const test::SweepInput in = test::sweep_input("freeform", 48, ResamplingOptions{});
-  QualityOptions q;
-  q.samples = 20000;
-  q.count_self_intersections = false;
-  const QualityReport input = compare_quality(in.input, in.truth, q);
+  const QualityReport input = test::input_quality(in.input, in.truth);
   const test::Recovered on = test::recover_and_compare(in.input, in.truth);
   const test::Recovered off = test::recover_and_compare(in.input, in.truth, before_ff14());
   RecoverOptions own_only;

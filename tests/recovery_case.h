@@ -62,7 +62,8 @@ struct SweepInput {
   MeshSoup input;
 };
 inline SweepInput sweep_input(const std::string& name, int cells, const ResamplingOptions& sampling,
-                              const Vec3& axis = Vec3::UnitZ(), double angle_deg = 0.0) {
+                              const Vec3& axis = Vec3::UnitZ(), double angle_deg = 0.0,
+                              const Vec3& shift_cells = Vec3::Zero()) {
   const LoadedModel model = load_model(std::string(WHET_SOURCE_DIR) + "/models/gt/" + name + ".obj");
   SweepInput out;
   out.truth = model.complex.to_soup();
@@ -72,7 +73,9 @@ inline SweepInput sweep_input(const std::string& name, int cells, const Resampli
   const Eigen::Matrix3d R = Eigen::AngleAxisd(angle_deg * std::numbers::pi / 180.0, axis.normalized()).toRotationMatrix();
   for (Vec3& p : out.truth.positions) p = centre + R * (p - centre);
   const BoundingBox bb = bounding_box(out.truth);
-  const MeshSoup sampled = resample_labelled_mesh(out.truth, grid_for_bounds(bb.min, bb.max, cells, 3), sampling);
+  GridSpec grid = grid_for_bounds(bb.min, bb.max, cells, 3);
+  grid.origin += shift_cells * grid.spacing;  // the sweep's shifted grids (mc64s: 0.37, 0.21, 0.5)
+  const MeshSoup sampled = resample_labelled_mesh(out.truth, grid, sampling);
   const std::filesystem::path file = std::filesystem::temp_directory_path() /
                                      ("whet_sweep_input_" + name + "_" + std::to_string(::getpid()) + ".obj");
   SaveOptions save;
@@ -90,6 +93,15 @@ struct Recovered {
   RecoverReport report;
   QualityReport quality;  ///< quality.input holds the new flipped / self-intersecting counts
 };
+
+/// `input` against `truth` as the harness measures it (`samples` area samples, no
+/// self-intersection count): the reference a recovered result's figures are divided by.
+inline QualityReport input_quality(const MeshSoup& input, const MeshSoup& truth, int samples = 20000) {
+  QualityOptions q;
+  q.samples = samples;
+  q.count_self_intersections = false;
+  return compare_quality(input, truth, q);
+}
 
 /// `input` recovered with `options` and compared with `truth` (`samples` area samples:
 /// the harness's 20000 by default; the input is passed so new flips are counted).
