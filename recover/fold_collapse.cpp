@@ -211,10 +211,10 @@ FoldCollapseReport collapse_edge_folds(PatchComplex& complex, double mean_edge, 
         break;
       }
     }
-    if (collapsed_this_round == 0) break;
+    if (collapsed_this_round == 0) break;  // nothing changed: `folds` is still current
     folds = find_folds(complex, max_dot);
   }
-  report.folds_after = find_folds(complex, max_dot).size();
+  report.folds_after = folds.size();  // found after the last round that collapsed
   return report;
 }
 
