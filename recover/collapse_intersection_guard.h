@@ -82,8 +82,8 @@ class CollapseIntersectionGuard {
   std::vector<FaceRef> scratch_;
 };
 
-// ---- task sp16 (session 16) ----
-/// The options' integer form of CollapseIntersectionGuard::SharedPoint: 0 = None,
+/// The options' integer form (the keel-sliver collapse's, EdgeCollapse's and the sliver
+/// clean-up's `shared_point_crossings`) of CollapseIntersectionGuard::SharedPoint: 0 = None,
 /// 1 = AcrossPatches, 2 (or more) = All; below 0 = None.
 inline CollapseIntersectionGuard::SharedPoint to_shared_point_mode(int which) {
   return which >= 2   ? CollapseIntersectionGuard::SharedPoint::All

@@ -197,9 +197,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   rep.candidates = heap.size();
   if (heap.empty()) return rep;
   CollapseIntersectionGuard guard(complex, options.cell);
-  guard.set_shared_point_crossings(options.shared_point_crossings >= 2   ? CollapseIntersectionGuard::SharedPoint::All
-                                   : options.shared_point_crossings == 1 ? CollapseIntersectionGuard::SharedPoint::AcrossPatches
-                                                                          : CollapseIntersectionGuard::SharedPoint::None);
+  guard.set_shared_point_crossings(to_shared_point_mode(options.shared_point_crossings));
   while (!heap.empty()) {
     const auto [l, p, q] = heap.top();
     heap.pop();
