@@ -150,6 +150,15 @@ void check_options(const RecoverOptions& o) {
   if (!(o.collapse_corner_share >= 0.0 && o.collapse_corner_share <= 1.0))
     throw InvalidInput("RecoverOptions.collapse_corner_share must be in [0, 1], got " +
                        std::to_string(o.collapse_corner_share));
+  // Checked here, before any step runs: otherwise EdgeCollapse maps 3 silently to 2 and the
+  // sliver clean-up refuses it only late in the run (sp16's options).
+  auto shared_point_mode = [](int v, const char* name) {
+    if (v < 0 || v > 2)
+      throw InvalidInput(std::string("RecoverOptions.") + name +
+                         " must be 0, 1 or 2 (none, pairs of two patches, any pair), got " + std::to_string(v));
+  };
+  shared_point_mode(o.final_slivers_shared_point, "final_slivers_shared_point");
+  shared_point_mode(o.final_collapse_shared_point, "final_collapse_shared_point");
 }
 
 }  // namespace
