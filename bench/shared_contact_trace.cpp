@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
       if (a == "--keel-shared-point" && i + 1 < argc) o.keel_collapse_shared_point = std::atoi(argv[++i]);
       else if (a == "--untangle-shared-point" && i + 1 < argc) o.untangle_shared_point = std::atoi(argv[++i]) != 0;
       else if (a == "--fold-wedge" && i + 1 < argc) wedge = std::atof(argv[++i]);
+      else if (a == "--final-slivers-shared-point" && i + 1 < argc) o.final_slivers_shared_point = std::atoi(argv[++i]);
       else if (a == "--list" && i + 1 < argc) list = argv[++i];
       else throw std::runtime_error("unknown argument " + a);
     }

@@ -276,10 +276,7 @@ class Recoverer {
     rim_far_planes();
     keel_collapse();
     if (options_.final_cleanup) cleanup();
-    final_slivers();
-    if (options_.final_cleanup) needles_after_slivers();
-    untangle();
-    fold_collapse();
+    final_steps();  // kw17: the final sliver clean-up .. the edge-fold collapse
     post_filter();
     const auto t0 = Clock::now();
     check_output(complex_, options_.recognition.cos_theta, report_);
@@ -306,6 +303,78 @@ class Recoverer {
       report_.seconds.checks += seconds_since(t0);
     }
     progress(step);
+  }
+
+  // The steps after the last operator, run again with the sliver clean-ups' guard on every
+  // shared-point pair where the first pass left such a crossing (task kw17,
+  // RecoverOptions::final_slivers_retry; recover/shared_point_retry.h).
+  struct TailState {
+    PatchComplex complex;
+    MeshRecoveringState state;
+    RecoverReport report;
+    std::vector<char> held, held_near;
+    std::vector<Vec3> reference;
+  };
+  TailState save_tail() const { return {complex_, state_, report_, held_, held_near_, reference_}; }
+  void restore_tail(TailState&& t) {
+    const RecoverTimings seconds = report_.seconds;  // time spent stays booked
+    const SharedPointRetryReport retry = report_.shared_point_retry;
+    complex_ = std::move(t.complex);
+    state_ = std::move(t.state);
+    report_ = std::move(t.report);
+    held_ = std::move(t.held);
+    held_near_ = std::move(t.held_near);
+    reference_ = std::move(t.reference);
+    report_.seconds = seconds;
+    report_.shared_point_retry = retry;
+  }
+  void tail_steps() {
+    final_slivers();
+    if (options_.final_cleanup) needles_after_slivers();
+    untangle();
+    fold_collapse();
+  }
+  void final_steps() {
+    const bool may_retry = options_.final_slivers_retry && options_.untangle && !report_.noisy &&
+                           options_.final_slivers_shared_point < 2;
+    if (!may_retry) {
+      tail_steps();
+      return;
+    }
+    auto t0 = Clock::now();
+    TailState before = save_tail();
+    report_.seconds.checks += seconds_since(t0);
+    tail_steps();
+    // The untangling's last search found no pair (shared-point ones included): nothing to
+    // count (the count costs about a fifth of a run at 64^3).
+    if (report_.untangle.pairs_after == 0) return;
+    t0 = Clock::now();
+    const unsigned threads = static_cast<unsigned>(options_.threads);
+    SharedPointRetryReport r;
+    const CrossingCounts first_counts = count_crossings(complex_, true, threads);
+    r.crossings_first = first_counts.shared_point;
+    r.self_intersections_first = first_counts.self_intersections;
+    report_.seconds.checks += seconds_since(t0);
+    if (r.crossings_first == 0) {
+      report_.shared_point_retry = r;
+      return;
+    }
+    t0 = Clock::now();
+    r.retried = true;
+    TailState first = save_tail();
+    restore_tail(std::move(before));
+    report_.seconds.checks += seconds_since(t0);
+    slivers_shared_point_ = 2;
+    tail_steps();
+    slivers_shared_point_ = -1;
+    t0 = Clock::now();
+    const CrossingCounts again = count_crossings(complex_, true, threads);
+    r.crossings_retry = again.shared_point;
+    r.self_intersections_retry = again.self_intersections;
+    r.kept = keep_retry(r);
+    if (!r.kept) restore_tail(std::move(first));
+    report_.shared_point_retry = r;
+    report_.seconds.checks += seconds_since(t0);
   }
 
   // Sampler slivers go first so that nothing downstream sees their arbitrary normals.
@@ -376,7 +445,9 @@ class Recoverer {
   // left more counted pairs (random seed 2 noise64 rand_mm_2: 7 -> 18).
   SliverCleanupOptions final_sliver_options() const {
     SliverCleanupOptions o = sliver_options_;
-    o.shared_point_crossings = report_.noisy ? 0 : options_.final_slivers_shared_point;
+    o.shared_point_crossings = report_.noisy                ? 0
+                               : slivers_shared_point_ >= 0 ? slivers_shared_point_  // kw17's retry
+                                                            : options_.final_slivers_shared_point;
     return o;
   }
   // The final EdgeCollapses' shared-point test (sp16), not on noisy input either.
@@ -426,7 +497,7 @@ class Recoverer {
       f.min_area_rel = options_.min_area_rel;
       report_.fold_collapse = collapse_edge_folds(complex_, report_.mean_edge, f);
       if (report_.fold_collapse.collapsed > 0) compact();
-      report_.seconds.untangle += seconds_since(t0);
+      report_.seconds.fold_collapse += seconds_since(t0);
     }
     checkpoint("edge-fold collapse");
   }
@@ -453,7 +524,7 @@ class Recoverer {
       report_.untangle = untangle_self_intersections(complex_, state_, reference_, u);
       report_.untangle.unfold = folds;
     }
-    report_.seconds.untangle = seconds_since(t0);
+    report_.seconds.untangle += seconds_since(t0);
     checkpoint("untangling");
   }
 
@@ -852,6 +923,7 @@ class Recoverer {
   std::vector<Vec3> reference_;
   HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
+  int slivers_shared_point_ = -1;  // kw17: the final clean-ups' guard in the retry (-1: the option's)
   double total_steps_ = 1.0;
   double done_steps_ = 0.0;
 };
@@ -868,6 +940,7 @@ void add_timings(RecoverTimings& to, const RecoverTimings& t) {
   to.untangle += t.untangle;
   to.post_filter += t.post_filter;
   to.checks += t.checks;
+  to.fold_collapse += t.fold_collapse;
 }
 
 // A model whose components differ in scale: each scale group is cut out, recovered with

@@ -26,6 +26,7 @@
 #include "recover/rim_far_planes.h"
 #include "recover/sliver_cleanup.h"
 #include "recover/slot_hold_outcome.h"
+#include "recover/shared_point_retry.h"
 #include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
 
@@ -427,6 +428,19 @@ struct RecoverOptions {
   /// after the sliver clean-up (the rounds are unchanged): 0 = off, 1 = pairs of two
   /// patches, 2 = any pair.
   int final_collapse_shared_point = 1;
+  // ---- task kw17 (session 17): the final steps again where they left shared-point crossings ----
+  /// When the steps after the last operator (the final sliver clean-up, EdgeCollapse and
+  /// sliver clean-up after it, the untangling, the edge-fold collapse) leave two triangles
+  /// sharing exactly one point that cross beyond it, they run again from the same mesh with
+  /// the sliver clean-ups' guard on every such pair (final_slivers_shared_point 2), and
+  /// that result is kept when it has fewer of them and no more self-intersecting pairs
+  /// (recover/shared_point_retry.h). The crossings are only counted when the untangling's
+  /// last search found a pair (UntangleReport::pairs_after, shared-point ones included; the
+  /// count costs about a fifth of a run at 64^3), so a model without such a crossing keeps
+  /// the first result exactly and pays one copy of the mesh. Not on noisy input, without
+  /// the untangling, nor when final_slivers_shared_point is already 2.
+  /// docs/recover-notes.md "knife_wedge's shared-point crossings (session 17, kw17)".
+  bool final_slivers_retry = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -439,10 +453,12 @@ struct RecoverRoundReport {
   EdgeCollapseReport collapse;
 };
 
-/// Seconds spent per step.
+/// Seconds spent per step (wall clock; `checks` holds the output checks, validate_each_step
+/// and the counts of final_slivers_retry; `total` the whole run).
 struct RecoverTimings {
   double slivers = 0, recognition = 0, geometry = 0, relaxation = 0, sharpen = 0, slicing = 0,
          collapse = 0, compaction = 0, untangle = 0, post_filter = 0, checks = 0, total = 0;
+  double fold_collapse = 0;  ///< the edge-fold collapse after the untangling (sf16; kw17)
 };
 
 /// One scale group of a model recovered group by group (see RecoverOptions::
@@ -507,6 +523,9 @@ struct RecoverReport {
   std::size_t edge_ring_held_undone = 0;
   /// The edge-fold collapse after the untangling (RecoverOptions::fold_collapse_rel, sf16).
   FoldCollapseReport fold_collapse;
+  /// The final steps run again where they left shared-point crossings
+  /// (RecoverOptions::final_slivers_retry, kw17).
+  SharedPointRetryReport shared_point_retry;
 };
 
 /// Recovers single-wide sharp edges and corners on `complex` in place (the paper's whole

@@ -36,6 +36,7 @@ RecoverOptions with_modes(int slivers, int collapse) {
   RecoverOptions o;
   o.final_slivers_shared_point = slivers;
   o.final_collapse_shared_point = collapse;
+  o.final_slivers_retry = false;  // the modes alone (kw17's retry runs mode 2 where they leave a crossing)
   return o;
 }
 
@@ -68,7 +69,7 @@ TEST_CASE("recover: final_slivers_shared_point 2 removes the crossing beyond a s
   rounded.rounded = true;
   const MeshSoup input = test::harness_input("knife_wedge", rounded, 64, true);
   const MeshSoup truth = test::unseen_truth("knife_wedge");
-  const test::Recovered off = test::recover_and_compare(input, truth, RecoverOptions{});
+  const test::Recovered off = test::recover_and_compare(input, truth, with_modes(1, 1));  // the default modes
   const test::Recovered on = test::recover_and_compare(input, truth, with_modes(2, 1));
   CHECK(off.quality.shared_point_crossings >= 1);  // 2 measured (the harness's row)
   CHECK(on.quality.shared_point_crossings == 0);

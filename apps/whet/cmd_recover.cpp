@@ -114,7 +114,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"keel_collapse_held_rings", o.keel_collapse_held_rings},
       {"keel_collapse_near_flat_deg", o.keel_collapse_near_flat_deg},
       {"final_slivers_shared_point", o.final_slivers_shared_point},  // sp16
-      {"final_collapse_shared_point", o.final_collapse_shared_point}};
+      {"final_collapse_shared_point", o.final_collapse_shared_point},
+      {"final_slivers_retry", o.final_slivers_retry}};  // kw17
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -173,6 +174,12 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["fold_collapse"] = {{"folds_before", r.fold_collapse.folds_before},  // sf16
                         {"folds_after", r.fold_collapse.folds_after},
                         {"collapsed", r.fold_collapse.collapsed}};
+  j["shared_point_retry"] = {{"crossings_first", r.shared_point_retry.crossings_first},  // kw17
+                             {"retried", r.shared_point_retry.retried},
+                             {"crossings_retry", r.shared_point_retry.crossings_retry},
+                             {"self_intersections_first", r.shared_point_retry.self_intersections_first},
+                             {"self_intersections_retry", r.shared_point_retry.self_intersections_retry},
+                             {"kept", r.shared_point_retry.kept}};
   j["slot_hold"] = {{"candidate_slots", r.slot_hold.candidate_slots},  // sw15
                     {"held_slots", r.slot_hold.held_slots},
                     {"candidate_points", r.slot_hold.candidate_points},
@@ -230,7 +237,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["seconds"] = {{"slivers", s.slivers}, {"recognition", s.recognition}, {"geometry", s.geometry},
                   {"relaxation", s.relaxation},   {"sharpen", s.sharpen},
                   {"slicing", s.slicing},         {"collapse", s.collapse},
-                  {"compaction", s.compaction}, {"untangle", s.untangle},   {"post_filter", s.post_filter},
+                  {"compaction", s.compaction}, {"untangle", s.untangle},   {"fold_collapse", s.fold_collapse},
+                  {"post_filter", s.post_filter},
                   {"checks", s.checks},           {"total", s.total}};
   return j;
 }
@@ -437,6 +445,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "triangle cross one it shares a single point with: 1 = of another patch (default), 2 = of any "
                   "patch, 0 = such pairs are not tested; not on noisy input")
       ->check(CLI::Range(0, 2));
+  sub->add_option("--final-slivers-retry", o.final_slivers_retry,
+                  "When the steps after the last operator leave two triangles sharing a single point that cross, "
+                  "run them again with the sliver clean-ups' test on every such pair and keep that when it has "
+                  "fewer such crossings and no more self-intersecting pairs (default true; not on noisy input)");  // kw17
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
