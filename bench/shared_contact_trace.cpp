@@ -1,7 +1,7 @@
 // Step-by-step trace of the contacts between triangles that share points (kernel/
 // shared_point_crossings.h, task si14) during recover_sharp_edges.
 //
-//   shared_contact_trace INPUT [--keel-shared-point 0|1|2] [--untangle-shared-point 0|1] [--fold-wedge DEG] [--list STEP]
+//   shared_contact_trace INPUT [--keel-shared-point 0|1|2] [--untangle-shared-point 0|1] [--final-slivers-shared-point 0|1|2] [--fold-wedge DEG] [--list STEP]
 //
 // Runs recover_sharp_edges (default options; --keel-shared-point sets
 // RecoverOptions::keel_collapse_shared_point) on INPUT (welded on exact coordinates, as
@@ -22,7 +22,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: shared_contact_trace INPUT [--keel-shared-point 0|1|2] [--untangle-shared-point 0|1] [--fold-wedge DEG] [--list STEP]\n");
+    std::fprintf(stderr, "usage: shared_contact_trace INPUT [--keel-shared-point 0|1|2] [--untangle-shared-point 0|1] [--final-slivers-shared-point 0|1|2] [--fold-wedge DEG] [--list STEP]\n");
     return 2;
   }
   try {
