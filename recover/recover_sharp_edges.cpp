@@ -273,7 +273,11 @@ class Recoverer {
       checkpoint("final VertexSharpen");
     }
     edge_ring(field);
-    rim_far_planes();
+    {
+      const std::vector<Vec3> before_rims = complex_.positions();  // ca17: rim_cut_guard
+      rim_far_planes();
+      guard_rim_cuts(before_rims);
+    }
     keel_collapse();
     if (options_.final_cleanup) cleanup();
     final_slivers();
@@ -716,6 +720,19 @@ class Recoverer {
     report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("far-keel rim planes");
+  }
+
+  // ca17: the far-keel rim planes' moves past a flat face beside them go back to its plane
+  // (recover/rim_cut_guard.h); only when the far-keel rim planes ran.
+  void guard_rim_cuts(const std::vector<Vec3>& before) {
+    if (!options_.rim_cut_guard || !(options_.rim_far_planes_move_rel > 0.0) || report_.noisy ||
+        !(report_.mean_edge > 0.0))
+      return;
+    RimCutGuardOptions g;
+    g.mean_edge = report_.mean_edge;
+    g.min_area = min_area_;
+    report_.rim_cut_guard = guard_rim_cut_corners(complex_, before, g);
+    checkpoint("rim cut guard");
   }
 
   // The short edges between the recovered edges and the points beside them go (the

@@ -24,6 +24,7 @@
 #include "recover/post_filter.h"
 #include "recover/recognition.h"
 #include "recover/rim_far_planes.h"
+#include "recover/rim_cut_guard.h"
 #include "recover/sliver_cleanup.h"
 #include "recover/slot_hold_outcome.h"
 #include "recover/untangle.h"
@@ -427,6 +428,13 @@ struct RecoverOptions {
   /// after the sliver clean-up (the rounds are unchanged): 0 = off, 1 = pairs of two
   /// patches, 2 = any pair.
   int final_collapse_shared_point = 1;
+  // ---- task ca17 (session 17): cut corners, the far-keel rim planes' moves guarded ----
+  /// After the far-keel rim planes (rim_far_planes_move_rel): a rim point whose move takes
+  /// it outside the plane of a flat face beside it (a shallow face cutting the recovered
+  /// edge short, whose far planes' line runs on past it) goes back to that plane
+  /// (recover/rim_cut_guard.h). docs/recover-notes.md "Cut corners whose hausdorff is above
+  /// the input's (session 17, ca17)".
+  bool rim_cut_guard = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -507,6 +515,8 @@ struct RecoverReport {
   std::size_t edge_ring_held_undone = 0;
   /// The edge-fold collapse after the untangling (RecoverOptions::fold_collapse_rel, sf16).
   FoldCollapseReport fold_collapse;
+  /// The far-keel rim planes' moves taken back at cut faces (RecoverOptions::rim_cut_guard, ca17).
+  RimCutGuardReport rim_cut_guard;
 };
 
 /// Recovers single-wide sharp edges and corners on `complex` in place (the paper's whole
