@@ -31,12 +31,13 @@ RimCutGuardReport guard_rim_cut_corners(PatchComplex& complex, const std::vector
     throw InvalidInput("guard_rim_cut_corners: before has " + std::to_string(before.size()) +
                        " entries for " + std::to_string(complex.points_size()) + " points");
   if (!(o.mean_edge > 0.0) || !(o.radius_rel > 0.0) || o.mates < 1 || !(o.mate_deg > 0.0 && o.mate_deg < 90.0) ||
-      !(o.tol_rel >= 0.0) || !std::isfinite(o.radius_rel) || !std::isfinite(o.tol_rel))
+      !(o.tol_rel >= 0.0) || !(o.stand_out_rel >= o.tol_rel) || !std::isfinite(o.stand_out_rel) || !std::isfinite(o.radius_rel) || !std::isfinite(o.tol_rel))
     throw InvalidInput("guard_rim_cut_corners: needs mean_edge > 0, radius_rel > 0, mates >= 1, "
-                       "0 < mate_deg < 90 and tol_rel >= 0");
+                       "0 < mate_deg < 90 and 0 <= tol_rel <= stand_out_rel");
   RimCutGuardReport rep;
   const double radius = o.radius_rel * o.mean_edge, r2 = radius * radius;
   const double tol = o.tol_rel * o.mean_edge;
+  const double stand_out = o.stand_out_rel * o.mean_edge;
   const double mate = std::cos(o.mate_deg * std::numbers::pi / 180.0);
   std::vector<char> moved(before.size(), 0);
   for (PointId p = 0; p < complex.points_size(); ++p)
@@ -85,8 +86,11 @@ RimCutGuardReport guard_rim_cut_corners(PatchComplex& complex, const std::vector
       int mates = 0;
       for (const Plane& w : near) mates += w.n.dot(u.n) > mate ? 1 : 0;
       if (mates < o.mates) continue;
+      // only a plane the point already stands out of (a convex region lies below its faces'
+      // planes, so rounded rims moving out onto the far planes' line are never taken back)
       const double h0 = (x0 - u.c).dot(u.n), h1 = (x1 - u.c).dot(u.n);
-      const double limit = std::max(h0, 0.0) + tol;
+      if (!(h0 > stand_out)) continue;
+      const double limit = h0 + tol;
       if (!(h1 > limit)) continue;
       const double dh = h1 - h0;  // > 0 here
       s = std::min(s, std::max(0.0, (limit - h0) / dh));

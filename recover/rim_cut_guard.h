@@ -18,6 +18,7 @@ struct RimCutGuardOptions {
   int mates = 5;               ///< a flat face: this many faces of the neighbourhood (itself
                                ///< included) within mate_deg of its normal
   double mate_deg = 2.0;       ///< degrees, in (0, 90)
+  double stand_out_rel = 0.5;  ///< only planes x0 already lies this far outside of (x ||e||), >= tol_rel
   double tol_rel = 0.05;       ///< slack outside a flat face's plane (x ||e||), >= 0
   double min_area = 0.0;       ///< smallest area a moved triangle may keep (model units^2)
 };
@@ -31,8 +32,10 @@ struct RimCutGuardReport {
 /// After move_rims_to_far_planes: `before` holds every point's position before it
 /// (aligned with the complex). For each point that moved from x0 to x1, the flat faces
 /// (RimCutGuardOptions::mates) within radius_rel ||e|| of x0 whose corners did not move are
-/// the local surface; when x1 lies more than tol_rel ||e|| further outside a flat face's
-/// plane than max(0, x0's height), the point goes back along x1 - x0 to the largest step
+/// the local surface; when x0 already stands out of a flat face's plane by more than
+/// stand_out_rel ||e|| (a corner the sharpening ran on past a cut face; a convex region,
+/// e.g. a rounded rim, lies below its faces' planes) and x1 lies more than tol_rel ||e||
+/// further out than x0, the point goes back along x1 - x0 to the largest step
 /// that keeps every such plane (never behind x0). A step back is refused when a triangle
 /// around the point would turn by 90 degrees or more from its normal before the guard, or
 /// fall below min_area. GT-free; only points that moved are touched.
