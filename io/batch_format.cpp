@@ -115,7 +115,8 @@ const std::map<std::string, Section>& option_table() {
                     {"keel_collapse_held_rings", integer(0, 16)},
                     {"keel_collapse_near_flat_deg", number(0.0, 90.0)},
                     {"final_slivers_shared_point", integer(0, 2)},  // sp16
-                    {"final_collapse_shared_point", integer(0, 2)}};
+                    {"final_collapse_shared_point", integer(0, 2)},
+                    {"rim_cut_guard", boolean()}};  // ca17
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

@@ -429,11 +429,13 @@ struct RecoverOptions {
   /// patches, 2 = any pair.
   int final_collapse_shared_point = 1;
   // ---- task ca17 (session 17): cut corners, the far-keel rim planes' moves guarded ----
-  /// After the far-keel rim planes (rim_far_planes_move_rel): a rim point whose move takes
-  /// it outside the plane of a flat face beside it (a shallow face cutting the recovered
-  /// edge short, whose far planes' line runs on past it) goes back to that plane
-  /// (recover/rim_cut_guard.h). docs/recover-notes.md "Cut corners whose hausdorff is above
-  /// the input's (session 17, ca17)".
+  /// After the far-keel rim planes (rim_far_planes_move_rel): a rim point that already
+  /// stands 0.5 ||e|| or more out of the plane of a flat face within 4 ||e|| (a shallow face
+  /// cutting the recovered edge short, whose far planes' line runs on past it) moves no
+  /// further out of it (recover/rim_cut_guard.h). Measured: random seed 2 sn64 rand_poly_2
+  /// hausdorff 0.00775 -> 0.00690, seed 3 mc64 rand_poly_0 0.00641 -> 0.00511 (inputs
+  /// 0.00708, 0.00568). docs/recover-notes.md "Cut corners whose hausdorff is above the
+  /// input's (session 17, ca17)".
   bool rim_cut_guard = true;
 };
 

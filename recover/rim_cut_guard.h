@@ -1,10 +1,12 @@
 #pragma once
 // ca17 (session 17): the far-keel rim planes at cut corners (class A). Where a shallow
 // face cuts a recovered 90-degree edge short, the far planes' line (the two box faces
-// 3-6 ||e|| away, recover/rim_far_planes.h) runs on past the cut face, and the rim
-// points there move up to 1 ||e|| outside the cut face (docs/recover-notes.md "Cut corners
-// whose hausdorff is above the input's (session 17, ca17)"). This guard takes each such
-// move back to the plane of the flat face it crosses. Ours (issue 7), not in the paper.
+// 3-6 ||e|| away, recover/rim_far_planes.h) runs on past the cut face: the rim points
+// there, which the sharpening already left 0.6 ||e|| out of the cut face, move another
+// 0.2 ||e|| out (docs/recover-notes.md "Cut corners whose hausdorff is above the input's
+// (session 17, ca17)"). This guard takes each such move back to the height it started
+// from over the flat face it stands out of. Ours (issue 7), not in the paper (the paper's
+// Eq. 4 places the points; this only limits a later move of ours).
 #include <vector>
 
 #include "kernel/patch_complex.h"
@@ -35,8 +37,8 @@ struct RimCutGuardReport {
 /// the local surface; when x0 already stands out of a flat face's plane by more than
 /// stand_out_rel ||e|| (a corner the sharpening ran on past a cut face; a convex region,
 /// e.g. a rounded rim, lies below its faces' planes) and x1 lies more than tol_rel ||e||
-/// further out than x0, the point goes back along x1 - x0 to the largest step
-/// that keeps every such plane (never behind x0). A step back is refused when a triangle
+/// further out than x0, the point goes back along x1 - x0 to the largest step that keeps
+/// it within tol_rel ||e|| of x0's height over every such plane (never behind x0). A step back is refused when a triangle
 /// around the point would turn by 90 degrees or more from its normal before the guard, or
 /// fall below min_area. GT-free; only points that moved are touched.
 /// Throws InvalidInput for bad options or a size mismatch.

@@ -97,6 +97,7 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "keel_collapse_near_flat_deg", r.keel_collapse_near_flat_deg);
   take(o, "final_slivers_shared_point", r.final_slivers_shared_point);  // sp16
   take(o, "final_collapse_shared_point", r.final_collapse_shared_point);
+  take(o, "rim_cut_guard", r.rim_cut_guard);  // ca17
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
                                                                            : whet::PostFilter::Automatic;

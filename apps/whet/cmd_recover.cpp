@@ -114,7 +114,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"keel_collapse_held_rings", o.keel_collapse_held_rings},
       {"keel_collapse_near_flat_deg", o.keel_collapse_near_flat_deg},
       {"final_slivers_shared_point", o.final_slivers_shared_point},  // sp16
-      {"final_collapse_shared_point", o.final_collapse_shared_point}};
+      {"final_collapse_shared_point", o.final_collapse_shared_point},
+      {"rim_cut_guard", o.rim_cut_guard}};  // ca17
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -170,6 +171,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                      {"pooled_ratio", r.hold_check.pooled_ratio},
                      {"gated_regions", r.hold_check.gated_regions},
                      {"right_share", r.hold_check.right_share}};
+  j["rim_cut_guard"] = {{"moved", r.rim_cut_guard.moved},  // ca17
+                        {"clamped", r.rim_cut_guard.clamped},
+                        {"kept", r.rim_cut_guard.kept}};
   j["fold_collapse"] = {{"folds_before", r.fold_collapse.folds_before},  // sf16
                         {"folds_after", r.fold_collapse.folds_after},
                         {"collapsed", r.fold_collapse.collapsed}};
@@ -437,6 +441,10 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "triangle cross one it shares a single point with: 1 = of another patch (default), 2 = of any "
                   "patch, 0 = such pairs are not tested; not on noisy input")
       ->check(CLI::Range(0, 2));
+  sub->add_option("--rim-cut-guard", o.rim_cut_guard,
+                  "After --rim-far-planes: a rim point that stands 0.5 mean edges or more out of the plane of a "
+                  "flat face within 4 mean edges (a shallow face cutting the edge short) moves no further out "
+                  "of it (default true; false = the far planes' moves as they are)");  // ca17
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
