@@ -23,10 +23,11 @@
 #include "recover/parameters.h"
 #include "recover/post_filter.h"
 #include "recover/recognition.h"
+#include "recover/rim_cut_guard.h"
 #include "recover/rim_far_planes.h"
+#include "recover/shared_point_retry.h"
 #include "recover/sliver_cleanup.h"
 #include "recover/slot_hold_outcome.h"
-#include "recover/shared_point_retry.h"
 #include "recover/untangle.h"
 #include "recover/vertex_sharpen.h"
 
@@ -441,6 +442,15 @@ struct RecoverOptions {
   /// the untangling, nor when final_slivers_shared_point is already 2.
   /// docs/recover-notes.md "knife_wedge's shared-point crossings (session 17, kw17)".
   bool final_slivers_retry = true;
+  // ---- task ca17 (session 17): cut corners, the far-keel rim planes' moves guarded ----
+  /// After the far-keel rim planes (rim_far_planes_move_rel): a rim point that already
+  /// stands 0.5 ||e|| or more out of the plane of a flat face within 4 ||e|| (a shallow face
+  /// cutting the recovered edge short, whose far planes' line runs on past it) moves no
+  /// further out of it (recover/rim_cut_guard.h). Measured: random seed 2 sn64 rand_poly_2
+  /// hausdorff 0.00775 -> 0.00690, seed 3 mc64 rand_poly_0 0.00641 -> 0.00511 (inputs
+  /// 0.00708, 0.00568). docs/recover-notes.md "Cut corners whose hausdorff is above the
+  /// input's (session 17, ca17)".
+  bool rim_cut_guard = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -526,6 +536,8 @@ struct RecoverReport {
   /// The final steps run again where they left shared-point crossings
   /// (RecoverOptions::final_slivers_retry, kw17).
   SharedPointRetryReport shared_point_retry;
+  /// The far-keel rim planes' moves taken back at cut faces (RecoverOptions::rim_cut_guard, ca17).
+  RimCutGuardReport rim_cut_guard;
 };
 
 /// Recovers single-wide sharp edges and corners on `complex` in place (the paper's whole
