@@ -30,8 +30,9 @@ RimCutGuardReport guard_rim_cut_corners(PatchComplex& complex, const std::vector
   if (before.size() != static_cast<std::size_t>(complex.points_size()))
     throw InvalidInput("guard_rim_cut_corners: before has " + std::to_string(before.size()) +
                        " entries for " + std::to_string(complex.points_size()) + " points");
-  if (!(o.mean_edge > 0.0) || !(o.radius_rel > 0.0) || o.mates < 1 || !(o.mate_deg > 0.0 && o.mate_deg < 90.0) ||
-      !(o.tol_rel >= 0.0) || !(o.stand_out_rel >= o.tol_rel) || !std::isfinite(o.stand_out_rel) || !std::isfinite(o.radius_rel) || !std::isfinite(o.tol_rel))
+  const bool finite = std::isfinite(o.radius_rel) && std::isfinite(o.tol_rel) && std::isfinite(o.stand_out_rel);
+  if (!finite || !(o.mean_edge > 0.0) || !(o.radius_rel > 0.0) || o.mates < 1 ||
+      !(o.mate_deg > 0.0 && o.mate_deg < 90.0) || !(o.tol_rel >= 0.0) || !(o.stand_out_rel >= o.tol_rel))
     throw InvalidInput("guard_rim_cut_corners: needs mean_edge > 0, radius_rel > 0, mates >= 1, "
                        "0 < mate_deg < 90 and 0 <= tol_rel <= stand_out_rel");
   RimCutGuardReport rep;

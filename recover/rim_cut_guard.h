@@ -38,9 +38,9 @@ struct RimCutGuardReport {
 /// stand_out_rel ||e|| (a corner the sharpening ran on past a cut face; a convex region,
 /// e.g. a rounded rim, lies below its faces' planes) and x1 lies more than tol_rel ||e||
 /// further out than x0, the point goes back along x1 - x0 to the largest step that keeps
-/// it within tol_rel ||e|| of x0's height over every such plane (never behind x0). A step back is refused when a triangle
-/// around the point would turn by 90 degrees or more from its normal before the guard, or
-/// fall below min_area. GT-free; only points that moved are touched.
+/// it within tol_rel ||e|| of x0's height over every such plane (never behind x0). A step
+/// back is refused when a triangle around the point would turn by 90 degrees or more from
+/// its normal before the guard, or fall below min_area. GT-free; only points that moved are touched.
 /// Throws InvalidInput for bad options or a size mismatch.
 RimCutGuardReport guard_rim_cut_corners(PatchComplex& complex, const std::vector<Vec3>& before,
                                         const RimCutGuardOptions& options);
