@@ -364,15 +364,14 @@ class Recoverer {
     t0 = Clock::now();
     const unsigned threads = static_cast<unsigned>(options_.threads);
     SharedPointRetryReport r;
-    const CrossingCounts first_counts = count_crossings(complex_, true, threads);
-    r.crossings_first = first_counts.shared_point;
-    r.self_intersections_first = first_counts.self_intersections;
-    report_.seconds.checks += seconds_since(t0);
+    r.crossings_first = count_crossings(complex_, false, threads).shared_point;
     if (r.crossings_first == 0) {
       report_.shared_point_retry = r;
+      report_.seconds.checks += seconds_since(t0);
       return;
     }
-    t0 = Clock::now();
+    // The self-intersecting pairs (the costly count) only feed the keep rule.
+    r.self_intersections_first = count_crossings(complex_, true, threads).self_intersections;
     r.retried = true;
     TailState first = save_tail();
     restore_tail(std::move(before));
