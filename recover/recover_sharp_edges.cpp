@@ -348,6 +348,12 @@ class Recoverer {
     fold_collapse();
   }
   void final_steps() {
+    // rt18: the whole of it booked once more (restore_tail keeps the times booked).
+    struct Booked {
+      double& to;
+      Clock::time_point t0;
+      ~Booked() { to += seconds_since(t0); }
+    } booked{report_.seconds.final_steps, Clock::now()};
     const bool may_retry = options_.final_slivers_retry && options_.untangle && !report_.noisy &&
                            options_.final_slivers_shared_point < 2;
     if (!may_retry) {
@@ -364,26 +370,46 @@ class Recoverer {
     t0 = Clock::now();
     const unsigned threads = static_cast<unsigned>(options_.threads);
     SharedPointRetryReport r;
-    r.crossings_first = count_crossings(complex_, false, threads).shared_point;
+    // rt18: the crossings are counted only at the triangles the tail made (not in the
+    // mesh before it) and the pairs they make, not over the whole mesh.
+    const MeshSoup first_soup = complex_.to_soup();
+    {
+      const MeshSoup start = before.complex.to_soup();
+      r.crossings_first =
+          count_crossings_near(first_soup, triangles_outside_common(start, first_soup).second, false, threads)
+              .shared_point;
+    }
     if (r.crossings_first == 0) {
+      r.seconds_counts = seconds_since(t0);
       report_.shared_point_retry = r;
       report_.seconds.checks += seconds_since(t0);
       return;
     }
-    // The self-intersecting pairs (the costly count) only feed the keep rule.
-    r.self_intersections_first = count_crossings(complex_, true, threads).self_intersections;
     r.retried = true;
+    r.seconds_counts = seconds_since(t0);
+    const auto t_retry = Clock::now();
     TailState first = save_tail();
     restore_tail(std::move(before));
     report_.seconds.checks += seconds_since(t0);
     slivers_shared_point_ = 2;
     tail_steps();
     slivers_shared_point_ = -1;
+    r.seconds_retry = seconds_since(t_retry);
     t0 = Clock::now();
-    const CrossingCounts again = count_crossings(complex_, true, threads);
-    r.crossings_retry = again.shared_point;
-    r.self_intersections_retry = again.self_intersections;
+    // Both results counted where they differ: the differences are the whole-mesh counts'
+    // (recover/shared_point_retry.h), the self-intersecting pairs only feed the keep rule.
+    {
+      const MeshSoup retry_soup = complex_.to_soup();
+      const auto outside = triangles_outside_common(first_soup, retry_soup);
+      const CrossingCounts a = count_crossings_near(first_soup, outside.first, true, threads);
+      const CrossingCounts b = count_crossings_near(retry_soup, outside.second, true, threads);
+      r.crossings_first = a.shared_point;
+      r.self_intersections_first = a.self_intersections;
+      r.crossings_retry = b.shared_point;
+      r.self_intersections_retry = b.self_intersections;
+    }
     r.kept = keep_retry(r);
+    r.seconds_counts += seconds_since(t0);
     if (!r.kept) restore_tail(std::move(first));
     report_.shared_point_retry = r;
     report_.seconds.checks += seconds_since(t0);
@@ -968,6 +994,7 @@ void add_timings(RecoverTimings& to, const RecoverTimings& t) {
   to.post_filter += t.post_filter;
   to.checks += t.checks;
   to.fold_collapse += t.fold_collapse;
+  to.final_steps += t.final_steps;  // rt18
 }
 
 // A model whose components differ in scale: each scale group is cut out, recovered with

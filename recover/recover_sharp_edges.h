@@ -469,6 +469,12 @@ struct RecoverTimings {
   double slivers = 0, recognition = 0, geometry = 0, relaxation = 0, sharpen = 0, slicing = 0,
          collapse = 0, compaction = 0, untangle = 0, post_filter = 0, checks = 0, total = 0;
   double fold_collapse = 0;  ///< the edge-fold collapse after the untangling (sf16; kw17)
+  // ---- task rt18 (session 18): the final steps' wall time ----
+  /// The steps after the loop as one (final sliver clean-up .. edge-fold collapse, both
+  /// passes of the retry with its copies and counts, recover/shared_point_retry.h). Not
+  /// an extra step: the same seconds are also booked under the steps' own keys (slivers,
+  /// collapse, untangle, fold_collapse, checks). recover/recover_timings.h lists every key.
+  double final_steps = 0;
 };
 
 /// One scale group of a model recovered group by group (see RecoverOptions::

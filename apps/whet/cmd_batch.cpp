@@ -14,6 +14,7 @@
 #include "io/batch_runner.h"
 #include "kernel/errors.h"
 #include "recover/recover_sharp_edges.h"
+#include "recover/recover_timings.h"
 
 namespace {
 
@@ -129,30 +130,25 @@ json recover_step(whet::JobState& state, const json& o) {
   // job's own and is discarded).
   opts.progress = [&state](const std::string&, double) { state.check_cancelled(); };
   const whet::RecoverReport r = whet::recover_sharp_edges(*state.complex, opts);
-  return json{{"mean_edge", r.mean_edge},
-              {"sigma_c", r.params.sigma_c},
-              {"sigma_s", r.params.sigma_s},
-              {"sharp_points", r.sharp_points},
-              {"sharp_region_edges", r.sharp_region_edges},
-              {"sharp_region_faces", r.sharp_region_faces},
-              {"rounds", r.rounds.size()},
-              {"post_filtered", r.post_filtered},
-              {"noise_deg", r.noise_deg},
-              {"input_faces", r.input_faces},
-              {"output_faces", r.output_faces},
-              {"input_sharp_edges", r.input_sharp_edges},
-              {"output_sharp_edges", r.output_sharp_edges},
-              {"topology_unchanged", r.topology_unchanged},
-              {"valid", r.valid},
-              {"seconds",
-               {{"recognition", r.seconds.recognition},
-                {"geometry", r.seconds.geometry},
-                {"relaxation", r.seconds.relaxation},
-                {"sharpen", r.seconds.sharpen},
-                {"slicing", r.seconds.slicing},
-                {"collapse", r.seconds.collapse},
-                {"post_filter", r.seconds.post_filter},
-                {"total", r.seconds.total}}}};
+  json j{{"mean_edge", r.mean_edge},
+         {"sigma_c", r.params.sigma_c},
+         {"sigma_s", r.params.sigma_s},
+         {"sharp_points", r.sharp_points},
+         {"sharp_region_edges", r.sharp_region_edges},
+         {"sharp_region_faces", r.sharp_region_faces},
+         {"rounds", r.rounds.size()},
+         {"post_filtered", r.post_filtered},
+         {"noise_deg", r.noise_deg},
+         {"input_faces", r.input_faces},
+         {"output_faces", r.output_faces},
+         {"input_sharp_edges", r.input_sharp_edges},
+         {"output_sharp_edges", r.output_sharp_edges},
+         {"topology_unchanged", r.topology_unchanged},
+         {"valid", r.valid}};
+  // rt18: every step time of `whet recover --report`'s seconds (recover/recover_timings.h).
+  j["seconds"] = json::object();
+  for (const auto& [key, value] : whet::timing_entries(r.seconds)) j["seconds"][key] = value;
+  return j;
 }
 
 std::string clock_text(double seconds) {
@@ -275,7 +271,9 @@ const bool registered = whet::app::register_command("batch", [](CLI::App& root) 
   sub->add_option("--shard", args->shard, "Run only shard K of N: the jobs whose index i has i % N == K - 1");
   sub->add_flag("--resume", args->resume, "Skip jobs whose outputs and manifest match their inputs and options");
   sub->add_option("-o,--report", args->report,
-                  "Report file (JSON; a CSV summary is written beside it). Default: BATCH.report.json");
+                  "Report file (JSON: every job's steps with their figures, a recover step's seconds "
+                  "per step as whet recover --report's; a CSV summary is written beside it). "
+                  "Default: BATCH.report.json");
   sub->add_option("--merge-reports", args->merge, "Merge shard reports into one (-o ALL.json)");
   sub->add_flag("--check", args->check, "Only validate the batch file");
   sub->callback([args] { run(*args); });

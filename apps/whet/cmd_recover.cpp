@@ -16,6 +16,7 @@
 #include "io/model_io.h"
 #include "kernel/errors.h"
 #include "recover/recover_sharp_edges.h"
+#include "recover/recover_timings.h"
 
 namespace {
 
@@ -183,7 +184,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                              {"crossings_retry", r.shared_point_retry.crossings_retry},
                              {"self_intersections_first", r.shared_point_retry.self_intersections_first},
                              {"self_intersections_retry", r.shared_point_retry.self_intersections_retry},
-                             {"kept", r.shared_point_retry.kept}};
+                             {"kept", r.shared_point_retry.kept},
+                             {"seconds_counts", r.shared_point_retry.seconds_counts},  // rt18
+                             {"seconds_retry", r.shared_point_retry.seconds_retry}};
   j["slot_hold"] = {{"candidate_slots", r.slot_hold.candidate_slots},  // sw15
                     {"held_slots", r.slot_hold.held_slots},
                     {"candidate_points", r.slot_hold.candidate_points},
@@ -237,13 +240,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                       {"slivers_collapsed", g.slivers_collapsed}, {"noisy", g.noisy},
                       {"post_filtered", g.post_filtered}});
   j["scale_groups"] = groups;
-  const auto& s = r.seconds;
-  j["seconds"] = {{"slivers", s.slivers}, {"recognition", s.recognition}, {"geometry", s.geometry},
-                  {"relaxation", s.relaxation},   {"sharpen", s.sharpen},
-                  {"slicing", s.slicing},         {"collapse", s.collapse},
-                  {"compaction", s.compaction}, {"untangle", s.untangle},   {"fold_collapse", s.fold_collapse},
-                  {"post_filter", s.post_filter},
-                  {"checks", s.checks},           {"total", s.total}};
+  j["seconds"] = nlohmann::json::object();  // rt18: every step time, one list with whet batch's
+  for (const auto& [key, value] : whet::timing_entries(r.seconds)) j["seconds"][key] = value;
   return j;
 }
 
