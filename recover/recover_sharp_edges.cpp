@@ -365,7 +365,7 @@ class Recoverer {
     report_.seconds.checks += seconds_since(t0);
     tail_steps();
     // The untangling's last search found no pair (shared-point ones included): nothing to
-    // count (the count costs about a fifth of a run at 64^3).
+    // count (a whole-mesh count cost about a fifth of a run at 64^3 before rt18's local one).
     if (report_.untangle.pairs_after == 0) return;
     t0 = Clock::now();
     const unsigned threads = static_cast<unsigned>(options_.threads);

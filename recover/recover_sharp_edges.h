@@ -436,9 +436,9 @@ struct RecoverOptions {
   /// the sliver clean-ups' guard on every such pair (final_slivers_shared_point 2), and
   /// that result is kept when it has fewer of them and no more self-intersecting pairs
   /// (recover/shared_point_retry.h). The crossings are only counted when the untangling's
-  /// last search found a pair (UntangleReport::pairs_after, shared-point ones included; the
-  /// count costs about a fifth of a run at 64^3), so a model without such a crossing keeps
-  /// the first result exactly and pays one copy of the mesh. Not on noisy input, without
+  /// last search found a pair (UntangleReport::pairs_after), and only at the triangles the
+  /// tail changed (rt18, recover/shared_point_retry.h), so a model without such a crossing
+  /// keeps the first result exactly and pays one copy of the mesh. Not on noisy input, without
   /// the untangling, nor when final_slivers_shared_point is already 2.
   /// docs/recover-notes.md "knife_wedge's shared-point crossings (session 17, kw17)".
   bool final_slivers_retry = true;
