@@ -117,7 +117,8 @@ const std::map<std::string, Section>& option_table() {
                     {"final_slivers_shared_point", integer(0, 2)},  // sp16
                     {"final_collapse_shared_point", integer(0, 2)},
                     {"final_slivers_retry", boolean()},  // kw17
-                    {"rim_cut_guard", boolean()}};  // ca17
+                    {"rim_cut_guard", boolean()},  // ca17
+                    {"final_slivers_apex_rel", number(0.0)}};  // tg18
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},
                         {"cos_theta", number(-1.0, 1.0, true, true)},

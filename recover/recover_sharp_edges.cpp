@@ -90,6 +90,8 @@ void check_options(const RecoverOptions& o) {
     throw InvalidInput("RecoverOptions.fold_collapse_rel must be finite and >= 0");
   if (!(o.fold_collapse_wedge_deg > 0.0 && o.fold_collapse_wedge_deg < 90.0))
     throw InvalidInput("RecoverOptions.fold_collapse_wedge_deg must be in (0, 90)");
+  if (!(o.final_slivers_apex_rel >= 0.0) || !std::isfinite(o.final_slivers_apex_rel))  // tg18
+    throw InvalidInput("RecoverOptions.final_slivers_apex_rel must be finite and >= 0");
   if (!(o.slot_hold_share >= 0.0 && o.slot_hold_share <= 1.0))  // sw15
     throw InvalidInput("RecoverOptions.slot_hold_share must be in [0, 1]");
   check_side_lock(geometry_options(o), "RecoverOptions");
@@ -460,6 +462,7 @@ class Recoverer {
     o.shared_point_crossings = report_.noisy                ? 0
                                : slivers_shared_point_ >= 0 ? slivers_shared_point_  // kw17's retry
                                                             : options_.final_slivers_shared_point;
+    o.apex_max_rel = options_.final_slivers_apex_rel;  // tg18
     return o;
   }
   // The final EdgeCollapses' shared-point test (sp16), not on noisy input either.

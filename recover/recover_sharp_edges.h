@@ -451,6 +451,12 @@ struct RecoverOptions {
   /// 0.00708, 0.00568). docs/recover-notes.md "Cut corners whose hausdorff is above the
   /// input's (session 17, ca17)".
   bool rim_cut_guard = true;
+  // ---- task tg18 (session 18): the needle cone's apex in the final sliver clean-ups ----
+  /// SliverCleanupOptions::apex_max_rel of the clean-ups after the mesh-recovering loop
+  /// (the one before recognition is unchanged): a point of three triangles over a sliver
+  /// base whose edges the link condition refuses is collapsed into its nearest base point
+  /// within this x ||e||. 0 = off. >= 0.
+  double final_slivers_apex_rel = 0.25;
 };
 
 /// Counts of one round of the mesh-recovering loop.

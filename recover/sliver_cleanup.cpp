@@ -137,12 +137,55 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
   }
 }
 
+// The apex c of a needle cone on edge (a, b): a point inside one patch with exactly three
+// triangles, (c, a, b), (c, b, x), (c, x, a), whose base edges ab, bx, xa are all shorter
+// than `base_limit` (the link of c is the sliver base; the base's points all share c, so
+// the link condition refuses every base edge besides the edge's own two triangles; where
+// the base is itself a triangle, a tetrahedron, is_collapse_ok refuses the apex too).
+// Collapses c into the nearest base point within `apex_limit` that is_collapse_ok,
+// keeps_orientation and the guard allow (the base point keeps its position); returns it.
+std::optional<PointId> collapse_needle_apex(PatchComplex& complex, PointId a, PointId b, double base_limit,
+                                            double apex_limit, double min_area, double sliver_area,
+                                            CollapseIntersectionGuard& guard) {
+  auto length = [&](PointId p, PointId q) { return (complex.position(p) - complex.position(q)).norm(); };
+  const std::vector<PointId> na = complex.point_neighbours(a);
+  for (const PointId c : complex.point_neighbours(b)) {
+    if (c == a || std::find(na.begin(), na.end(), c) == na.end()) continue;
+    if (complex.kind(c) != PointKind::Inner) continue;
+    std::vector<PointId> link;
+    int faces = 0;
+    for_each_face_around(complex, c, [&](FaceRef, const Tri& t) {
+      ++faces;
+      for (const PointId q : t)
+        if (q != c && std::find(link.begin(), link.end(), q) == link.end()) link.push_back(q);
+    });
+    if (faces != 3 || link.size() != 3) continue;
+    if (std::find(link.begin(), link.end(), a) == link.end() ||
+        std::find(link.begin(), link.end(), b) == link.end())
+      continue;
+    bool sliver_base = true;
+    for (std::size_t i = 0; i < 3; ++i) sliver_base &= length(link[i], link[(i + 1) % 3]) < base_limit;
+    if (!sliver_base) continue;
+    std::sort(link.begin(), link.end(), [&](PointId p, PointId q) { return length(c, p) < length(c, q); });
+    for (const PointId to : link) {
+      if (!(length(c, to) <= apex_limit)) break;
+      if (!complex.is_collapse_ok(c, to)) continue;
+      if (!keeps_orientation(complex, c, to, min_area, sliver_area)) continue;
+      if (guard.creates_intersection(complex, c, to)) continue;
+      complex.collapse(c, to, complex.position(to));
+      guard.after_collapse(complex, to);
+      return to;
+    }
+  }
+  return std::nullopt;
+}
+
 // Collapses every edge shorter than `limit` x scale of its component, shortest (relative
 // to that limit) first: one pass over a heap. `scale` per point: the component's mean
 // edge over the model's (at most 1), so that a small shell is measured by its own edges.
 void collapse_sweep(PatchComplex& complex, double limit, double min_area, double sliver_area,
                     std::span<const double> scale, std::span<const char> protected_points,
-                    CollapseIntersectionGuard& guard, SliverCleanupReport& rep) {
+                    CollapseIntersectionGuard& guard, double apex_limit, SliverCleanupReport& rep) {
   auto s = [&](PointId p) { return scale[static_cast<std::size_t>(p)]; };
   using Item = std::tuple<double, PointId, PointId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
@@ -184,6 +227,20 @@ void collapse_sweep(PatchComplex& complex, double limit, double min_area, double
       done = true;
       break;
     }
+    if (!done && !topology_ok && apex_limit > 0.0) {
+      // tg18: the needle cone's apex over the sliver base (a, b, x).
+      if (const std::optional<PointId> to =
+              collapse_needle_apex(complex, a, b, limit * sa, apex_limit * sa, min_area * sa * sa,
+                                   sliver_area * sa * sa, guard)) {
+        ++rep.apexes_collapsed;
+        for (const PointId q : complex.point_neighbours(*to)) {
+          const double lq = length(*to, q) / sa;
+          if (lq < limit) heap.emplace(lq, std::min(*to, q), std::max(*to, q));
+        }
+        heap.emplace(l, a, b);  // the base edge again, now that its link allows it
+        continue;
+      }
+    }
     if (!done) ++(through ? rep.refused_intersection : topology_ok ? rep.refused_flip : rep.refused_topology);
   }
 }
@@ -205,6 +262,8 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
     throw InvalidInput("SliverCleanupOptions.cap_min_angle_deg must be in (90, 180]");
   if (options.shared_point_crossings < 0 || options.shared_point_crossings > 2)
     throw InvalidInput("SliverCleanupOptions.shared_point_crossings must be 0, 1 or 2");
+  if (!(options.apex_max_rel >= 0.0) || !std::isfinite(options.apex_max_rel))
+    throw InvalidInput("SliverCleanupOptions.apex_max_rel must be finite and >= 0");
   SliverCleanupReport rep;
   const double limit = options.max_edge_rel * mean_edge;
   if (limit <= 0.0) return rep;
@@ -240,9 +299,11 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
     std::size_t collapsed = 0;
     for (int sweep = 0; sweep < kMaxSliverSweeps; ++sweep) {
       SliverCleanupReport r;
-      collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, guard, r);
+      collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, guard,
+                     options.apex_max_rel * mean_edge, r);
       if (round == 0 && sweep == 0) rep.candidates = r.candidates;
       rep.collapsed += r.collapsed;
+      rep.apexes_collapsed += r.apexes_collapsed;
       collapsed += r.collapsed;
       rep.refused_flip = r.refused_flip;
       rep.refused_topology = r.refused_topology;

@@ -35,6 +35,15 @@ struct SliverCleanupOptions {
   /// share. recover_sharp_edges sets it in the clean-ups after the mesh-recovering loop
   /// only (RecoverOptions::final_slivers_shared_point).
   int shared_point_crossings = 0;
+  // ---- task tg18 (session 18): the needle cone's apex ----
+  /// A short edge the link condition refuses because its ends and a third point form the
+  /// link of a point of three triangles (a needle cone over a sliver base: the three base
+  /// edges all shorter than the limit) is freed by collapsing that apex into a base point
+  /// first, when the apex is no farther than this x ||e|| from it; the base triangle
+  /// left is then a sliver like any other. 0 = off (the first clean-up);
+  /// recover_sharp_edges sets it in the clean-ups after the mesh-recovering loop
+  /// (RecoverOptions::final_slivers_apex_rel).
+  double apex_max_rel = 0.0;
 };
 
 /// What collapse_slivers() did.
@@ -46,6 +55,7 @@ struct SliverCleanupReport {
   std::size_t refused_flip = 0;      ///< the collapse would flip or squash a triangle
   /// the collapse would push a triangle through another (CollapseIntersectionGuard)
   std::size_t refused_intersection = 0;
+  std::size_t apexes_collapsed = 0;  ///< needle-cone apexes removed (apex_max_rel; task tg18)
   /// Every cap split in the order made (as MeshSlicingReport::splits: the new point on
   /// the old edge (a, b) at parameter t), so that a caller can carry per-point data, such
   /// as the untangling's reference positions, to the new points. The new point's
@@ -67,7 +77,14 @@ struct SliverCleanupReport {
 /// have changed. A collapse can make a new flat cap (a surviving point next to the
 /// opposite edge of a triangle around it), which no collapse of its own edges removes:
 /// the caps are split and swept again, up to 3 rounds, while a round splits a cap and
-/// its sweeps collapse something. Surviving points keep their positions. `protected_points` (indexed by
+/// its sweeps collapse something. With options.apex_max_rel > 0 (task tg18), an edge that
+/// the link condition refuses both ways because its ends and a third point are the whole
+/// link of a point inside one patch with three triangles (a needle cone over a base whose
+/// three edges are all under the limit) first has that apex collapsed into its nearest base
+/// point within apex_max_rel x ||e|| (is_collapse_ok, the orientation rule above and the
+/// intersection guard; the apex is removed even when protected, the base point keeps its
+/// position, so the surface loses the spike, at most that far), and is tried again.
+/// Surviving points keep their positions. `protected_points` (indexed by
 /// PointId; may be empty or shorter) marks points that are never removed into an
 /// unprotected one, e.g. the points of recovered sharp edges. Leaves deleted elements:
 /// call garbage_collection() afterwards. `mean_edge` in model units, > 0.

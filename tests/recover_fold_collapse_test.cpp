@@ -23,6 +23,10 @@ struct Outcome {
 Outcome run(const test::SweepInput& sweep, double fold_collapse_rel) {
   RecoverOptions o;
   o.fold_collapse_rel = fold_collapse_rel;
+  // The fold collapse alone: two_grooves' fold comes from the needle cone that the final
+  // sliver clean-ups' apex rule removes before the untangling (session 18, tg18;
+  // tests/recover_sliver_cleanup_apex_test.cpp).
+  o.final_slivers_apex_rel = 0.0;
   const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
   CHECK(r.report.topology_unchanged);
   CHECK(r.report.valid);

@@ -116,7 +116,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"final_slivers_shared_point", o.final_slivers_shared_point},  // sp16
       {"final_collapse_shared_point", o.final_collapse_shared_point},
       {"final_slivers_retry", o.final_slivers_retry},  // kw17
-      {"rim_cut_guard", o.rim_cut_guard}};  // ca17
+      {"rim_cut_guard", o.rim_cut_guard},  // ca17
+      {"final_slivers_apex_rel", o.final_slivers_apex_rel}};  // tg18
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
@@ -128,7 +129,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                              {"collapsed", r.final_slivers.collapsed},
                              {"refused_topology", r.final_slivers.refused_topology},
                              {"refused_flip", r.final_slivers.refused_flip},
-                             {"refused_intersection", r.final_slivers.refused_intersection}}}};
+                             {"refused_intersection", r.final_slivers.refused_intersection},
+                             {"apexes_collapsed", r.final_slivers.apexes_collapsed}}}};  // tg18
   j["edge_ring"] = {{"candidates", r.edge_ring.candidates}, {"curved", r.edge_ring.curved},
                     {"moves", r.edge_ring.moves}, {"clamped", r.edge_ring.clamped},
                     {"blocked", r.edge_ring.blocked},
@@ -457,6 +459,11 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After --rim-far-planes: a rim point that stands 0.5 mean edges or more out of the plane of a "
                   "flat face within 4 mean edges (a shallow face cutting the edge short) moves no further out "
                   "of it (default true; false = the far planes' moves as they are)");  // ca17
+  sub->add_option("--final-slivers-apex", o.final_slivers_apex_rel,
+                  "The sliver clean-ups after the mesh-recovering loop: a point of three triangles over a "
+                  "sliver base whose short edges the link condition refuses is collapsed into its nearest base "
+                  "point within this x mean edge, then the base goes as a sliver (default 0.25; 0 = off)")
+      ->check(CLI::NonNegativeNumber);  // tg18
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
