@@ -8,6 +8,7 @@
 // a GT-flipped triangle (f5481 of docs/recover-notes.md, tg17 and tg18).
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -26,44 +27,51 @@ using namespace whet;
 
 namespace {
 
-// A closed bipyramid over a tiny base triangle (edges 0.01): the top apex 1 above it, the
-// bottom apex 0.06 below. Every point but the top has a short edge; the base edges are
-// refused by the link condition (both apexes are in both ends' links).
-PatchComplex needle_bipyramid() {
+// A flat hexagon (radius 1, open) around a tiny base triangle a, b, x (edges 0.01) filled by
+// a needle cone: the apex c 0.06 above the base's centre, three triangles. The base edges
+// are refused by the link condition (c is in both ends' links besides the edge's own two
+// triangles, one of the cone and one of the ring).
+PatchComplex needle_cone_in_hexagon() {
   MeshSoup s;
   const double r = 0.01 / std::sqrt(3.0);  // circumradius of the base
-  s.positions = {{r, 0, 0}, {-0.5 * r, 0.8660254 * r, 0}, {-0.5 * r, -0.8660254 * r, 0}, {0, 0, 1}, {0, 0, -0.06}};
-  // base 0, 1, 2 counter-clockwise seen from the top 3; the bottom 4
-  s.triangles = {{0, 1, 3}, {1, 2, 3}, {2, 0, 3}, {1, 0, 4}, {2, 1, 4}, {0, 2, 4}};
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i < 3; ++i) s.positions.push_back({r * std::cos(2 * pi * i / 3), r * std::sin(2 * pi * i / 3), 0});
+  for (int i = 0; i < 6; ++i) s.positions.push_back({std::cos(pi * i / 3), std::sin(pi * i / 3), 0});
+  s.positions.push_back({0, 0, 0.06});  // 9: the apex
+  // a 0, b 1, x 2 at 0, 120, 240 degrees; o0..o5 = 3..8 at 0, 60, .., 300; counter-clockwise from +z
+  s.triangles = {{0, 3, 4}, {0, 4, 1}, {1, 4, 5}, {1, 5, 6}, {1, 6, 2}, {2, 6, 7},
+                 {2, 7, 8}, {2, 8, 0}, {0, 8, 3}, {9, 0, 1}, {9, 1, 2}, {9, 2, 0}};
   return PatchComplex::from_soup(s);
 }
 
 }  // namespace
 
 TEST_CASE("collapse_slivers: the needle cone's apex goes into its base, then the base edges are free") {
-  SliverCleanupOptions o;  // limit 0.05 x the mean edge 1
+  SliverCleanupOptions o;  // limit 0.05 x the mean edge 1 (x the component's scale)
   {
-    PatchComplex c = needle_bipyramid();
+    PatchComplex c = needle_cone_in_hexagon();
     const SliverCleanupReport off = collapse_slivers(c, 1.0, o);
     CHECK(off.candidates == 3);
     CHECK(off.collapsed == 0);
     CHECK(off.refused_topology == 3);
     CHECK(off.apexes_collapsed == 0);
-    CHECK(c.num_faces() == 6);
+    CHECK(c.num_faces() == 12);
   }
   o.apex_max_rel = 0.25;
-  PatchComplex c = needle_bipyramid();
+  PatchComplex c = needle_cone_in_hexagon();
   const SliverCleanupReport on = collapse_slivers(c, 1.0, o);
   CHECK(on.apexes_collapsed == 1);
+  CHECK(on.collapsed == 2);  // then the base, a sliver triangle, into one point
   c.garbage_collection();
   c.validate();
-  CHECK(c.num_faces() == 4);  // the tetrahedron over the base: no collapse can go further
-  // the surviving points kept their positions: the bottom apex is the one removed
-  for (PointId p = 0; p < c.points_size(); ++p) CHECK(c.position(p).z() > -0.01);
+  CHECK(c.num_faces() == 6);  // the flat hexagon's fan
+  // the surviving points kept their positions: the apex is the one removed
+  for (PointId p = 0; p < c.points_size(); ++p) CHECK(c.position(p).z() == 0.0);
   // an apex farther than the limit stays
   o.apex_max_rel = 0.05;
-  PatchComplex far = needle_bipyramid();
+  PatchComplex far = needle_cone_in_hexagon();
   CHECK(collapse_slivers(far, 1.0, o).apexes_collapsed == 0);
+  CHECK(far.num_faces() == 12);
   o.apex_max_rel = -1.0;
   CHECK_THROWS_AS(collapse_slivers(far, 1.0, o), InvalidInput);
 }
