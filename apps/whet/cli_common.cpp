@@ -2,12 +2,37 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "io/atomic_file.h"
 #include "io/model_io.h"
 
 namespace whet::app {
+
+namespace {
+
+// A CLI11 check of a number against 0 (strictly above it unless `zero_allowed`).
+CLI::Validator sign_check(bool zero_allowed) {
+  const char* name = zero_allowed ? "NONNEGATIVE" : "POSITIVE";
+  return CLI::Validator(
+      [zero_allowed](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+          return "must be a finite number (got '" + text + "')";
+        if (zero_allowed ? value < 0.0 : value <= 0.0)
+          return std::string(zero_allowed ? "must be >= 0" : "must be > 0") + " (got " + text + ")";
+        return {};
+      },
+      name, name);
+}
+
+}  // namespace
+
+const CLI::Validator kPositive = sign_check(false);
+const CLI::Validator kNonNegative = sign_check(true);
 
 CLI::Option* add_output_option(CLI::App* sub, std::string& path, bool required) {
   auto* o = sub->add_option("-o,--output", path, "Output file (written atomically)");

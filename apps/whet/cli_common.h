@@ -29,6 +29,13 @@ Encoding parse_encoding(const std::string& value);
 /// written implicitly beside it (an OBJ's .mtl) must not be. Throws IoError.
 void check_outputs(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs);
 
+/// Option checks for numbers that must be > 0 (`kPositive`) or >= 0 (`kNonNegative`):
+/// finite values only. They replace CLI11's PositiveNumber / NonNegativeNumber, whose
+/// refusal prints the range's upper end, DBL_MAX, as a 300-digit number; these say
+/// "--sigma-c: must be > 0 (got 0)". Shown in --help as POSITIVE / NONNEGATIVE, as before.
+extern const CLI::Validator kPositive;
+extern const CLI::Validator kNonNegative;
+
 /// Prints "whet: warning: W" on stderr for each warning.
 void print_warnings(const std::vector<std::string>& warnings);
 

@@ -265,10 +265,10 @@ const bool registered = whet::app::register_command("batch", [](CLI::App& root) 
   auto* sub = root.add_subcommand("batch", "Run the jobs of a JSON batch file (docs/batch-format.md)");
   sub->add_option("batch", args->batch, "Batch file (JSON)");
   sub->add_option("-j,--jobs", args->jobs, "Jobs run at the same time (default: the number of cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--threads-per-job", args->threads_per_job,
                   "Threads of each job's own parallel parts (default: cores / jobs, at least 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--shard", args->shard, "Run only shard K of N: the jobs whose index i has i % N == K - 1");
   sub->add_flag("--resume", args->resume, "Skip jobs whose outputs and manifest match their inputs and options");
   sub->add_option("-o,--report", args->report,

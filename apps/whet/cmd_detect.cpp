@@ -71,30 +71,30 @@ const bool registered = whet::app::register_command("detect", [](CLI::App& root)
   auto* sub = root.add_subcommand("detect", "Recognise the sharp-feature regions of a sampled mesh (Sec. 3)");
   sub->add_option("input", args->input, "Mesh (.obj .off .ply .stl) or scene (.json)")->required();
   sub->add_option("--sigma-c", args->options.sigma_c_rel, "Spatial support sigma_c, in mean edge lengths")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--sigma-s", args->options.sigma_s_rel, "Influence sigma_s, in mean edge lengths")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--cos-theta", args->options.cos_theta, "Sharp when tau(v) < cos theta (Eq. 8)")
       ->check(CLI::Range(-1.0, 1.0));
   sub->add_option("--passes", args->options.mollification_passes, "Bilateral mollification passes")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--tau-agree", args->options.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree within 20 deg (0 = paper's plain min)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--smooth-normals", args->options.normal_smoothing_rel,
                   "Mollify face normals over this radius x mean edge before Eq. 8 (default 1.0, 0 = "
                   "the paper's raw normals)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--plain-check", args->options.plain_check_passes,
                   "Keep a sharp point only when a point within --plain-radius is also sharp after this "
                   "many plain (umbrella) smoothing passes: small blends are not creases (0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--plain-radius", args->options.plain_check_radius_rel,
                   "Radius of the plain-smoothing check, in mean edge lengths")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--area-ref", args->options.area_reference_passes,
                   "The area test compares with the area after this many passes (0 = the input's, as the paper)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--stretch", args->options.edge_stretch_tolerance,
                   "A pseudo-sharp edge stretched by more than this fraction is not a sharp-region edge "
                   "(negative = off)");
@@ -105,7 +105,7 @@ const bool registered = whet::app::register_command("detect", [](CLI::App& root)
   sub->add_flag("!--no-feature-sides", args->options.split_feature_sides,
                 "Keep the edges the feature-side test would drop (the paper's regions)");
   sub->add_option("--threads", args->options.threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--sharp-vertices", args->sharp_vertices, "Also write the sharp vertices, one `x y z` line each");
   whet::app::add_weld_option(sub, args->weld);
   whet::app::add_encoding_option(sub, args->encoding);

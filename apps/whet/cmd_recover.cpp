@@ -258,54 +258,54 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   auto& o = args->options;
   sub->add_option("--sigma-c", o.sigma_c_rel,
                   "sigma_c / mean edge of the recovering filter (Sec. 4, default 1.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--sigma-s", o.sigma_s_rel,
                   "sigma_s / mean edge of the recovering filter (Sec. 4, default 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--recognition-sigma-c", o.recognition.sigma_c_rel,
                   "sigma_c / mean edge of recognition: mollifier and tau support (Sec. 3, default 1.0)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--recognition-sigma-s", o.recognition.sigma_s_rel,
                   "sigma_s / mean edge of recognition's mollifier (default 0.5)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--cos-theta", o.recognition.cos_theta,
                   "Sharp vertex when tau(v) < this (Eq. 8, default 0.75)")
       ->check(CLI::Range(-1.0, 1.0));
   sub->add_option("--mollification-passes", o.recognition.mollification_passes,
                   "Bilateral passes before Eq. 8 (default 5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--geometry-passes", o.geometry_passes,
                   "Filter passes of geometry recovering (default 10)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--relaxation-passes", o.relaxation_passes,
                   "Laplacian relaxation passes (default 3)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--rounds", o.rounds, "Rounds of {VertexSharpen, MeshSlicing, EdgeCollapse} (default 4)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--alpha", o.alpha, "EdgeCollapse length limit alpha * sigma_c (default 0.4)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--post-filter", args->post_filter,
                   "Post-filter on the non-sharp vertices: auto (when noisy), on, off")
       ->check(CLI::IsMember({"auto", "on", "off"}));
   sub->add_option("--noise-threshold", o.noise_threshold_deg,
                   "auto post-filter: noisy when the median smooth dihedral exceeds DEG (default 8)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--sliver-edge", o.slivers.max_edge_rel,
                   "Collapse sampler slivers: edges shorter than this x mean edge, before anything "
                   "else (default 0.05, 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--noisy-sliver-edge", o.noisy_sliver_edge_rel,
                   "Sliver clean-up edge limit x mean edge when the input is noisy (default 0.6)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--keel-collapse", o.keel_collapse_rel,
                   "After the final VertexSharpen, collapse edges no longer than this x mean edge "
                   "from a recovered sharp edge to an inner point beside it into the edge point "
                   "(default: alpha x sigma_c = 0.6; 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--keel-collapse-bent", o.keel_collapse_bent_rel,
                   "The keel-sliver collapse's limit x mean edge for points beside the edge whose input "
                   "surface bends at the filter's scale, into edge points on one patch (default 2; 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--keel-collapse-fold", o.keel_collapse_fold_turn_deg,
                   "The keel-sliver collapse's fold guard: a collapse under the longer limit is refused when a "
                   "surviving triangle turns by more than this (degrees) and ends more than "
@@ -323,31 +323,31 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points "
                   "beside a recovered edge whose input surface bends (default: the final VertexSharpen's "
                   "count, 2; 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--edge-ring-rings", o.edge_ring_rings,
                   "Rings of keel points beside a recovered edge that the edge-ring sharpening may move "
                   "(default 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(whet::app::kPositive);
   sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
                   "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
                   "paper's plain min)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--plain-check", o.recognition.plain_check_passes,
                   "Recognition keeps a sharp point only when one within 1.25 mean edges is also "
                   "sharp after this many plain smoothing passes (default 2, 0 = off; clean input "
                   "only unless --plain-check-noisy)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_flag("--plain-check-noisy", o.plain_check_on_noisy_input,
                 "Apply --plain-check on noisy input too (default: off there)");
   sub->add_option("--side-lock-full", o.side_lock_full,
                   "Geometry recovering: a sharp point whose input surface turns by less than this "
                   "(radians across 2 sigma_c) is not pushed off it by another side's faces "
                   "(default 0.25)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--side-lock-free", o.side_lock_free,
                   "... and is free above this turn, linearly between (default 0.5; 0 = no side "
                   "lock, the paper's filter)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--thin-wall-lock", o.thin_wall_lock,
                   "Geometry recovering: the least side-lock weight of a sharp point lying across a "
                   "solid thinner than 2 sigma_c (two opposite faces, perpendicular to its normal, with "
@@ -357,7 +357,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After the edge-ring sharpening: a point of a recovered edge moves to where the planes "
                   "of the keel 3-6 mean edges beside the edge meet, at most this far (x mean edge; "
                   "default 1; 0 = off; not on noisy input)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--rim-far-planes-one-side", o.rim_far_planes_one_side,
                   "--rim-far-planes also moves a rim point with one side's far plane when the other side "
                   "is narrower than 6 mean edges (but holds keel): the point slides along that "
@@ -376,12 +376,12 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "The final clean-up's EdgeCollapse also takes edges between two sharp points that "
                   "recognition did not mark, up to this many mean edges (default 0.1; 0 = sharp-region "
                   "edges only, the paper)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--collapse-needle", o.collapse_needle_rel,
                   "The final clean-up's EdgeCollapse also takes the short edge of a needle between two "
                   "sharp points (a triangle on it with both other edges at least 10 times as long), up "
                   "to this many mean edges (default 0.2; 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--sharpen-undo-junction-crossings", o.sharpen_undo_junction_crossings,
                   "After each round's VertexSharpen, moves that made triangles of two different patches "
                   "intersect go back (default true; false = not done)");
@@ -419,7 +419,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After the untangling, two triangles folded onto each other across their edge are removed by "
                   "collapsing one of their edges no longer than this x mean edge, when that removes folds and makes "
                   "none (default 1; 0 = off; not on noisy input)")
-      ->check(CLI::NonNegativeNumber);  // sf16
+      ->check(whet::app::kNonNegative);  // sf16
   sub->add_option("--fold-collapse-wedge", o.fold_collapse_wedge_deg,
                   "--fold-collapse: the widest wedge (degrees) between two triangles' planes that is a fold "
                   "(default 10)")
@@ -461,7 +461,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "The sliver clean-ups after the mesh-recovering loop: a point of three triangles over a "
                   "sliver base whose short edges the link condition refuses is collapsed into its nearest base "
                   "point within this x mean edge, then the base goes as a sliver (default 0.25; 0 = off)")
-      ->check(CLI::NonNegativeNumber);  // tg18
+      ->check(whet::app::kNonNegative);  // tg18
   sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
                   "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
                   "normal pull it along its own tangent plane only, where its input normal is within "
@@ -500,7 +500,7 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "With --geometry-hold check: a candidate is held when its input faces form at least this "
                   "share of the sharp length the filtered units form, in the region and over all "
                   "candidates (default 0.35)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--geometry-hold-pool-min", o.geometry_hold_pool_min_points,
                   "With --geometry-hold check: candidate regions of fewer points than this do not enter the "
                   "pooled ratio and are held exactly when the pooled test passes (default 20; 0 = every region "
@@ -521,14 +521,14 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "Hold sharp points within N edge rings of an open boundary (hole, crack, rim; "
                   "default: the rings the filter support spans, ceil(2 sigma_c) = 3; 0 = only "
                   "boundary points)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--scale-groups", o.scale_group_ratio,
                   "Recover connected components whose mean edges differ by more than this factor "
                   "separately, each with its own parameters (default 4, 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_option("--threads", o.threads,
                   "Worker threads (default 0 = all cores); the output does not depend on it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whet::app::kNonNegative);
   sub->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   sub->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();
