@@ -1,9 +1,9 @@
 // Counts deciding the final steps' retry. See recover/shared_point_retry.h.
 #include "recover/shared_point_retry.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
-#include <algorithm>
 #include <cstring>
 #include <string>
 #include <utility>
