@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_test_support.h"
+#include "tests/cli_test_support.h"
 #include "io/mesh_io.h"
 #include "kernel/resampling.h"
 #include "recover/recover_timings.h"
