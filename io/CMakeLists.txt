@@ -6,5 +6,8 @@ set_target_properties(whet_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_COD
 target_include_directories(whet_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                            $<INSTALL_INTERFACE:include/whetstone>)
 whet_target_options(whet_io)
-target_link_libraries(whet_io PUBLIC whet_kernel nlohmann_json::nlohmann_json
+# whet_recover for RecoverOptions and its option table only (the batch format's recover
+# section and io/recover_options_json.h, from recover/recover_option_table.h); io runs no
+# recovering itself (cmd_batch.cpp adds that step). No cycle: recover links only kernel.
+target_link_libraries(whet_io PUBLIC whet_kernel whet_recover nlohmann_json::nlohmann_json
                               PRIVATE tinyobjloader::tinyobjloader_double)

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "kernel/errors.h"
+#include "recover/recover_option_table.h"
 
 namespace whet {
 namespace {
@@ -40,6 +41,16 @@ OptionRule choice(std::vector<std::string> c) { return {OptType::Choice, -kInf, 
 
 using Section = std::map<std::string, OptionRule>;
 
+// The batch rule of a RecoverOptions entry: its kind and range.
+OptionRule rule(const RecoverOptionSpec& spec) {
+  switch (option_kind(spec)) {
+    case OptionKind::Boolean: return boolean();
+    case OptionKind::Integer: return {OptType::Integer, spec.range.min, spec.range.max, false, false, {}};
+    case OptionKind::Number: break;
+  }
+  return number(spec.range.min, spec.range.max, spec.range.min_open, spec.range.max_open);
+}
+
 const std::map<std::string, Section>& option_table() {
   static const std::map<std::string, Section> table = [] {
     std::map<std::string, Section> t;
@@ -53,82 +64,11 @@ const std::map<std::string, Section>& option_table() {
                    {"band_cells", number(1.0, 64.0)},
                    {"iso", number()},
                    {"method", choice({"mc", "surface-nets"})}};
-    t["recover"] = {{"sigma_c_rel", number(0.0, kInf, true)},
-                    {"sigma_s_rel", number(0.0, kInf, true)},
-                    {"geometry_passes", integer(0)},
-                    {"relaxation_passes", integer(0)},
-                    {"relaxation_lambda", number(0.0, 1.0, true)},
-                    {"rounds", integer(0)},
-                    {"sharpen_passes", integer(0)},
-                    {"final_sharpen_passes", integer(0)},
-                    {"alpha", number(0.0, kInf, true)},
-                    {"cap_min_angle_deg", number(90.0, 180.0, true, true)},
-                    {"bisection_steps", integer(0, 64)},
-                    {"min_area_rel", number(0.0)},
-                    {"post_filter", choice({"automatic", "always", "never"})},
-                    {"noise_threshold_deg", number(0.0)},
-                    {"validate_each_step", boolean()},
-                    {"plain_check_on_noisy_input", boolean()},
-                    {"side_lock_full", number(0.0)},
-                    {"side_lock_free", number(0.0)},
-                    {"side_lock_cone_deg", number(0.0, 90.0, true)},
-                    {"thin_wall_lock", number(0.0, 1.0)},
-                    {"geometry_slide_cone_deg", number(0.0, 180.0, false, true)},
-                    {"geometry_slide_keel_full_deg", number(0.0, 180.0)},
-                    {"geometry_slide_keel_free_deg", number(0.0, 180.0)},
-                    {"geometry_straddle_slide_deg", number(0.0, 41.0)},
-                    {"geometry_straddle_wide_deg", number(0.0, 179.0)},
-                    {"geometry_hold_turn_full_deg", number(0.0, 180.0)},
-                    {"geometry_hold_turn_free_deg", number(0.0, 180.0)},
-                    {"geometry_hold_check_deg", number(0.0, 180.0)},
-                    {"geometry_hold_check_ratio", number(0.0)},
-                    {"geometry_hold_gate_deg", number(0.0, 180.0)},
-                    {"geometry_hold_gate_share", number(0.0, 1.0)},
-                    {"keel_collapse_rel", number()},
-                    {"keel_collapse_bent_rel", number(0.0)},
-                    {"keel_collapse_fold_turn_deg", number(0.0, 180.0)},
-                    {"keel_collapse_fold_recorded_deg", number(0.0, 180.0)},
-                    {"keel_collapse_side_flat_deg", number(0.0, 90.0)},
-                    {"edge_ring_passes", integer(-1e9)},
-                    {"edge_ring_rings", integer(1)},
-                    {"edge_ring_curved_full", number(0.0)},
-                    {"edge_ring_curved_free", number(0.0)},
-                    {"edge_ring_cone_deg", number(0.0, 180.0, true)},
-                    {"rim_far_planes_move_rel", number(0.0)},
-                    {"rim_far_planes_one_side", boolean()},
-                    {"collapse_keeps_corners", boolean()},
-                    {"collapse_pseudo_sharp_rel", number(0.0)},
-                    {"collapse_corner_share", number(0.0, 1.0)},
-                    {"collapse_needle_rel", number(0.0)},
-                    {"sharpen_undo_junction_crossings", boolean()},
-                    {"edge_ring_held_guard", boolean()},
-                    {"geometry_hold_pool_min_points", integer(0)},
-                    {"sharpen_held_own_side_deg", number(0.0, 180.0)},
-                    {"sharpen_held_flat_deg", number(0.0, 180.0)},
-                    {"keel_collapse_held_bent", boolean()},
-                    {"keel_collapse_shared_point", integer(0, 2)},
-                    {"slot_hold_share", number(0.0, 1.0)},
-                    {"untangle_shared_point", boolean()},
-                    {"fold_collapse_rel", number(0.0)},  // sf16
-                    {"fold_collapse_wedge_deg", number(0.0, 90.0, true, true)},
-                    {"edge_ring_held_inward", integer(0, 2)},  // ff16
-                    {"keel_collapse_held_rings", integer(0, 16)},
-                    {"keel_collapse_near_flat_deg", number(0.0, 90.0)},
-                    {"final_slivers_shared_point", integer(0, 2)},  // sp16
-                    {"final_collapse_shared_point", integer(0, 2)},
-                    {"final_slivers_retry", boolean()},  // kw17
-                    {"rim_cut_guard", boolean()},  // ca17
-                    {"final_slivers_apex_rel", number(0.0)}};  // tg18
-    t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
-                        {"sigma_s_rel", number(0.0, kInf, true)},
-                        {"cos_theta", number(-1.0, 1.0, true, true)},
-                        {"mollification_passes", integer(0)},
-                        {"degenerate_min_angle_deg", number(0.0, 60.0)},
-                        {"degenerate_max_angle_deg", number(60.0, 180.0)},
-                        {"area_growth_tolerance", number(0.0)},
-                        {"plain_check_passes", integer(0)},
-                        {"split_feature_sides", boolean()},
-                        {"feature_side_cos", number(-1.0, 1.0, true, true)}};
+    // recover and its recognition member: from RecoverOptions' option table (the
+    // post-filter's choice is an enum the table does not hold).
+    t["recover"] = {{"post_filter", choice({"automatic", "always", "never"})}};
+    for (const RecoverOptionSpec& spec : recover_option_table())
+      if (spec.places & kInBatch) t[is_recognition_option(spec) ? "recognition" : "recover"][std::string(spec.key)] = rule(spec);
     t["compare"] = {{"samples", integer(1, 1e8)},
                     {"seed", integer(0, 9.007199254740992e15)},
                     {"self_intersections", boolean()},

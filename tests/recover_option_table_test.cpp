@@ -6,15 +6,18 @@
 // option the table lacks, fails here.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <set>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "io/batch_format.h"
 #include "recover/recover_option_table.h"
 
 namespace {
@@ -93,4 +96,86 @@ TEST_CASE("option table: ranges test and describe their ends as the batch format
   CHECK(whet::OptionRange{}.describe() == "finite");
   CHECK(whet::OptionRange{0.0}.describe() == ">= 0");
   CHECK(whet::OptionRange{-1.0, 1.0, true, true}.describe() == "> -1 and < 1");
+}
+
+// ---- the batch format's recover section (io/batch_format.cpp) ----
+
+namespace {
+
+// The table's entries with a place bit, qualified.
+std::set<std::string> keys_with(unsigned place) {
+  std::set<std::string> out;
+  for (const RecoverOptionSpec& s : whet::recover_option_table())
+    if (s.places & place) out.insert(qualified(s));
+  return out;
+}
+
+// The keys the batch format knows in a section, from its unknown-key message
+// ("... (known: a, b, c)").
+std::set<std::string> batch_known_keys(const nlohmann::json& options) {
+  const std::vector<std::string> errors = whet::check_batch_options(options, "");
+  REQUIRE(errors.size() == 1);
+  const std::string& e = errors[0];
+  const auto from = e.find("(known: ");
+  REQUIRE(from != std::string::npos);
+  std::set<std::string> out;
+  std::string list = e.substr(from + 8, e.size() - from - 9);
+  for (std::size_t at = 0; at <= list.size();) {
+    const auto comma = std::min(list.find(", ", at), list.size());
+    out.insert(list.substr(at, comma - at));
+    at = comma + 2;
+  }
+  return out;
+}
+
+std::string g17(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+TEST_CASE("option table: the batch format's recover keys are the table's kInBatch entries") {
+  std::set<std::string> recover, recognition;
+  for (const std::string& k : keys_with(whet::kInBatch))
+    (k.rfind("recognition.", 0) == 0 ? recognition : recover).insert(k.substr(k.rfind('.') + 1));
+  recover.insert({"post_filter", "recognition"});  // the enum by hand; the nested section
+  CHECK(batch_known_keys({{"recover", {{"no_such_option", 1}}}}) == recover);
+  CHECK(batch_known_keys({{"recover", {{"recognition", {{"no_such_option", 1}}}}}}) == recognition);
+}
+
+TEST_CASE("option table: the batch format checks each entry's kind and range, naming the range") {
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    if (!(s.places & whet::kInBatch)) continue;
+    CAPTURE(qualified(s));
+    auto options = [&](const nlohmann::json& v) {
+      return whet::is_recognition_option(s) ? nlohmann::json{{"recover", {{"recognition", {{s.key, v}}}}}}
+                                            : nlohmann::json{{"recover", {{s.key, v}}}};
+    };
+    auto errors = [&](const nlohmann::json& v) { return whet::check_batch_options(options(v), ""); };
+    const OptionKind kind = whet::option_kind(s);
+    if (kind == OptionKind::Boolean) {
+      CHECK(errors(true).empty());
+      CHECK(errors(1).size() == 1);
+      continue;
+    }
+    CHECK(errors("1").size() == 1);
+    if (kind == OptionKind::Integer) CHECK(errors(0.5).size() == 1);
+    const std::string rule = ": must be " + s.range.describe() + ", got ";
+    for (const bool low : {true, false}) {
+      const double end = low ? s.range.min : s.range.max;
+      if (!std::isfinite(end)) continue;
+      const bool open = low ? s.range.min_open : s.range.max_open;
+      const double step = kind == OptionKind::Integer ? 1.0 : std::max(1e-6, std::abs(end) * 1e-9);
+      const double outside = low ? end - step : end + step;
+      const nlohmann::json at_end = kind == OptionKind::Integer ? nlohmann::json(std::llround(end)) : nlohmann::json(end);
+      const nlohmann::json beyond =
+          kind == OptionKind::Integer ? nlohmann::json(std::llround(outside)) : nlohmann::json(outside);
+      CHECK(errors(at_end).empty() == !open);
+      const auto e = errors(beyond);
+      REQUIRE(e.size() == 1);
+      CHECK_MESSAGE(e[0].find(rule) != std::string::npos, e[0] << " lacks " << rule << " (" << g17(outside) << ")");
+    }
+  }
 }
