@@ -11,19 +11,25 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "io/batch_format.h"
+#include "io/recover_options_json.h"
 #include "recover/recover_option_table.h"
+#include "tests/cli_test_support.h"
 
 namespace {
 
 using whet::OptionKind;
 using whet::RecoverOptionSpec;
+using whet::test::run_whet;
+using whet::test::slurp;
 
 // "recognition.KEY" for a RecognitionOptions entry, "KEY" otherwise.
 std::string qualified(const RecoverOptionSpec& s) {
@@ -178,4 +184,59 @@ TEST_CASE("option table: the batch format checks each entry's kind and range, na
       CHECK_MESSAGE(e[0].find(rule) != std::string::npos, e[0] << " lacks " << rule << " (" << g17(outside) << ")");
     }
   }
+}
+
+// ---- the batch section read into RecoverOptions (io/recover_options_json.h) ----
+
+namespace {
+
+// The entry's value in `o` as a double (a boolean: 0 or 1).
+double value_of(const whet::RecoverOptions& o, const RecoverOptionSpec& s) {
+  return whet::visit_option(o, s, [](const auto& field) { return static_cast<double>(field); });
+}
+
+// A value of the entry other than `d` (its default) that its range, and its CLI check
+// when it has a flag, allow.
+double other_value(const RecoverOptionSpec& s, double d) {
+  const OptionKind kind = whet::option_kind(s);
+  if (kind == OptionKind::Boolean) return d == 0.0 ? 1.0 : 0.0;
+  const whet::CliCheck c = s.flag.empty() ? whet::CliCheck::none() : whet::cli_check(s);
+  auto allowed = [&](double v) {
+    if (!s.range.contains(v)) return false;
+    if (c.kind == whet::CliCheck::Kind::Range && !(v >= c.min && v <= c.max)) return false;
+    if (c.kind == whet::CliCheck::Kind::NonNegative && v < 0.0) return false;
+    if (c.kind == whet::CliCheck::Kind::Positive && !(v > 0.0)) return false;
+    return true;
+  };
+  const double step = kind == OptionKind::Integer ? 1.0 : 0.03125 * std::max(1.0, std::abs(d));
+  for (const double v : {d + step, d - step, std::max(s.range.min, 0.0) + 0.5})
+    if (v != d && allowed(v)) return v;
+  FAIL("no other value for " << s.key);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("option table: every batch option set in a recover section reaches its member") {
+  const whet::RecoverOptions defaults;
+  nlohmann::json section = {{"recognition", nlohmann::json::object()}};
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    if (!(s.places & whet::kInBatch)) continue;
+    const double v = other_value(s, value_of(defaults, s));
+    nlohmann::json& into = whet::is_recognition_option(s) ? section["recognition"] : section;
+    const OptionKind kind = whet::option_kind(s);
+    into[std::string(s.key)] = kind == OptionKind::Boolean   ? nlohmann::json(v != 0.0)
+                               : kind == OptionKind::Integer ? nlohmann::json(std::llround(v))
+                                                             : nlohmann::json(v);
+  }
+  REQUIRE(whet::check_batch_options({{"recover", section}}, "").empty());
+  const whet::RecoverOptions o = whet::recover_options_from_json(section);
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    CAPTURE(qualified(s));
+    const double d = value_of(defaults, s);
+    if (s.places & whet::kInBatch) CHECK(value_of(o, s) == other_value(s, d));
+    else CHECK(value_of(o, s) == d);  // not a batch key: untouched
+  }
+  CHECK(o.post_filter == whet::PostFilter::Automatic);
+  CHECK(whet::recover_options_from_json({{"post_filter", "never"}}).post_filter == whet::PostFilter::Never);
 }

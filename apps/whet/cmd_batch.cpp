@@ -12,6 +12,7 @@
 #include "apps/whet/cli_common.h"
 #include "apps/whet/command_registry.h"
 #include "io/batch_runner.h"
+#include "io/recover_options_json.h"
 #include "kernel/errors.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/recover_timings.h"
@@ -28,95 +29,10 @@ struct BatchArgs {
   std::vector<std::string> merge;
 };
 
-template <class T>
-void take(const json& o, const char* key, T& into) {
-  if (o.contains(key)) into = o.at(key).get<T>();
-}
-
-// The `recover` section of a job (validated by io/batch_format) as RecoverOptions.
+// The `recover` section of a job (validated by io/batch_format) as RecoverOptions
+// (io/recover_options_json.h: by RecoverOptions' option table).
 whet::RecoverOptions recover_options(const json& o, int threads) {
-  whet::RecoverOptions r;
-  take(o, "sigma_c_rel", r.sigma_c_rel);
-  take(o, "sigma_s_rel", r.sigma_s_rel);
-  take(o, "geometry_passes", r.geometry_passes);
-  take(o, "relaxation_passes", r.relaxation_passes);
-  take(o, "relaxation_lambda", r.relaxation_lambda);
-  take(o, "rounds", r.rounds);
-  take(o, "sharpen_passes", r.sharpen_passes);
-  take(o, "final_sharpen_passes", r.final_sharpen_passes);
-  take(o, "alpha", r.alpha);
-  take(o, "cap_min_angle_deg", r.cap_min_angle_deg);
-  take(o, "bisection_steps", r.bisection_steps);
-  take(o, "min_area_rel", r.min_area_rel);
-  take(o, "noise_threshold_deg", r.noise_threshold_deg);
-  take(o, "validate_each_step", r.validate_each_step);
-  take(o, "plain_check_on_noisy_input", r.plain_check_on_noisy_input);
-  take(o, "side_lock_full", r.side_lock_full);
-  take(o, "side_lock_free", r.side_lock_free);
-  take(o, "side_lock_cone_deg", r.side_lock_cone_deg);
-  take(o, "thin_wall_lock", r.thin_wall_lock);
-  take(o, "geometry_slide_cone_deg", r.geometry_slide_cone_deg);
-  take(o, "geometry_slide_keel_full_deg", r.geometry_slide_keel_full_deg);
-  take(o, "geometry_slide_keel_free_deg", r.geometry_slide_keel_free_deg);
-  take(o, "geometry_straddle_slide_deg", r.geometry_straddle_slide_deg);
-  take(o, "geometry_straddle_wide_deg", r.geometry_straddle_wide_deg);
-  take(o, "geometry_hold_turn_full_deg", r.geometry_hold_turn_full_deg);
-  take(o, "geometry_hold_turn_free_deg", r.geometry_hold_turn_free_deg);
-  take(o, "geometry_hold_check_deg", r.geometry_hold_check_deg);
-  take(o, "geometry_hold_check_ratio", r.geometry_hold_check_ratio);
-  take(o, "geometry_hold_gate_deg", r.geometry_hold_gate_deg);  // kgt12
-  take(o, "geometry_hold_gate_share", r.geometry_hold_gate_share);
-  take(o, "keel_collapse_rel", r.keel_collapse_rel);
-  take(o, "keel_collapse_bent_rel", r.keel_collapse_bent_rel);
-  take(o, "keel_collapse_fold_turn_deg", r.keel_collapse_fold_turn_deg);
-  take(o, "keel_collapse_fold_recorded_deg", r.keel_collapse_fold_recorded_deg);
-  take(o, "keel_collapse_side_flat_deg", r.keel_collapse_side_flat_deg);  // fe13
-  take(o, "edge_ring_passes", r.edge_ring_passes);
-  take(o, "edge_ring_rings", r.edge_ring_rings);
-  take(o, "edge_ring_curved_full", r.edge_ring_curved_full);
-  take(o, "edge_ring_curved_free", r.edge_ring_curved_free);
-  take(o, "edge_ring_cone_deg", r.edge_ring_cone_deg);
-  take(o, "rim_far_planes_move_rel", r.rim_far_planes_move_rel);
-  take(o, "rim_far_planes_one_side", r.rim_far_planes_one_side);
-  take(o, "collapse_keeps_corners", r.collapse_keeps_corners);
-  take(o, "collapse_pseudo_sharp_rel", r.collapse_pseudo_sharp_rel);
-  take(o, "collapse_corner_share", r.collapse_corner_share);
-  take(o, "collapse_needle_rel", r.collapse_needle_rel);
-  take(o, "sharpen_undo_junction_crossings", r.sharpen_undo_junction_crossings);
-  take(o, "edge_ring_held_guard", r.edge_ring_held_guard);  // hold13
-  take(o, "geometry_hold_pool_min_points", r.geometry_hold_pool_min_points);
-  take(o, "sharpen_held_own_side_deg", r.sharpen_held_own_side_deg);  // ff14
-  take(o, "sharpen_held_flat_deg", r.sharpen_held_flat_deg);
-  take(o, "keel_collapse_held_bent", r.keel_collapse_held_bent);
-  take(o, "keel_collapse_shared_point", r.keel_collapse_shared_point);  // si14
-  take(o, "slot_hold_share", r.slot_hold_share);  // sw15
-  take(o, "fold_collapse_rel", r.fold_collapse_rel);  // sf16
-  take(o, "fold_collapse_wedge_deg", r.fold_collapse_wedge_deg);
-  take(o, "untangle_shared_point", r.untangle_shared_point);  // sp15
-  take(o, "edge_ring_held_inward", r.edge_ring_held_inward);  // ff16
-  take(o, "keel_collapse_held_rings", r.keel_collapse_held_rings);
-  take(o, "keel_collapse_near_flat_deg", r.keel_collapse_near_flat_deg);
-  take(o, "final_slivers_shared_point", r.final_slivers_shared_point);  // sp16
-  take(o, "final_collapse_shared_point", r.final_collapse_shared_point);
-  take(o, "final_slivers_retry", r.final_slivers_retry);  // kw17
-  take(o, "rim_cut_guard", r.rim_cut_guard);  // ca17
-  take(o, "final_slivers_apex_rel", r.final_slivers_apex_rel);  // tg18
-  const std::string pf = o.value("post_filter", std::string("automatic"));
-  r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never
-                                                                           : whet::PostFilter::Automatic;
-  if (o.contains("recognition")) {
-    const json& g = o.at("recognition");
-    take(g, "sigma_c_rel", r.recognition.sigma_c_rel);
-    take(g, "sigma_s_rel", r.recognition.sigma_s_rel);
-    take(g, "cos_theta", r.recognition.cos_theta);
-    take(g, "mollification_passes", r.recognition.mollification_passes);
-    take(g, "degenerate_min_angle_deg", r.recognition.degenerate_min_angle_deg);
-    take(g, "degenerate_max_angle_deg", r.recognition.degenerate_max_angle_deg);
-    take(g, "area_growth_tolerance", r.recognition.area_growth_tolerance);
-    take(g, "plain_check_passes", r.recognition.plain_check_passes);
-    take(g, "split_feature_sides", r.recognition.split_feature_sides);
-    take(g, "feature_side_cos", r.recognition.feature_side_cos);
-  }
+  whet::RecoverOptions r = whet::recover_options_from_json(o);
   r.recognition.threads = threads;
   return r;
 }
