@@ -240,3 +240,23 @@ TEST_CASE("option table: every batch option set in a recover section reaches its
   CHECK(o.post_filter == whet::PostFilter::Automatic);
   CHECK(whet::recover_options_from_json({{"post_filter", "never"}}).post_filter == whet::PostFilter::Never);
 }
+
+// ---- the report's parameters (io/recover_options_json.h, whet recover --report) ----
+
+TEST_CASE("option table: the report's parameters are the table's kInReport entries") {
+  const whet::RecoverOptions o;
+  const nlohmann::json p = whet::recover_options_json(o);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : p.items())
+    if (k != "recognition") keys.insert(k);
+  for (const auto& [k, v] : p.at("recognition").items()) keys.insert("recognition." + k);
+  std::set<std::string> expected;
+  for (const RecoverOptionSpec& s : whet::recover_option_table())
+    if (s.places & whet::kInReport)
+      expected.insert((whet::reported_in_recognition(s) ? "recognition." : "") + std::string(s.key));
+  CHECK(keys == expected);
+  CHECK(p.at("recognition").at("plain_check_on_noisy_input") == o.plain_check_on_noisy_input);
+  CHECK(p.at("tau_min_agreeing") == o.recognition.tau_min_agreeing);
+  CHECK(p.at("sigma_c_rel") == o.sigma_c_rel);
+  CHECK(p.at("recognition").at("sigma_c_rel") == o.recognition.sigma_c_rel);
+}

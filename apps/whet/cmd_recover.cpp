@@ -14,6 +14,7 @@
 #include "apps/whet/command_registry.h"
 #include "io/atomic_file.h"
 #include "io/model_io.h"
+#include "io/recover_options_json.h"
 #include "kernel/errors.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/recover_timings.h"
@@ -56,69 +57,16 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["input"] = args.input;
   j["output"] = args.output;
   j["warnings"] = r.warnings;
-  j["parameters"] = {
-      {"mean_edge", r.mean_edge},
-      {"recognition",
-       {{"sigma_c_rel", o.recognition.sigma_c_rel}, {"sigma_s_rel", o.recognition.sigma_s_rel},
-        {"cos_theta", o.recognition.cos_theta},
-        {"mollification_passes", o.recognition.mollification_passes},
-        {"plain_check_passes", o.recognition.plain_check_passes},
-        {"plain_check_on_noisy_input", o.plain_check_on_noisy_input}}},
-      {"sigma_c_rel", o.sigma_c_rel}, {"sigma_s_rel", o.sigma_s_rel},
-      {"sigma_c", r.params.sigma_c}, {"sigma_s", r.params.sigma_s},
-      {"geometry_passes", o.geometry_passes}, {"relaxation_passes", o.relaxation_passes},
-      {"side_lock_full", o.side_lock_full}, {"side_lock_free", o.side_lock_free},
-      {"side_lock_cone_deg", o.side_lock_cone_deg}, {"thin_wall_lock", o.thin_wall_lock},
-      {"geometry_slide_cone_deg", o.geometry_slide_cone_deg},
-      {"geometry_slide_keel_full_deg", o.geometry_slide_keel_full_deg},
-      {"geometry_slide_keel_free_deg", o.geometry_slide_keel_free_deg},
-      {"geometry_straddle_slide_deg", o.geometry_straddle_slide_deg},
-      {"geometry_straddle_wide_deg", o.geometry_straddle_wide_deg},
-      {"geometry_hold_turn_full_deg", o.geometry_hold_turn_full_deg},
-      {"geometry_hold_turn_free_deg", o.geometry_hold_turn_free_deg},
-      {"geometry_hold_check_deg", o.geometry_hold_check_deg},
-      {"geometry_hold_check_ratio", o.geometry_hold_check_ratio},
-      {"geometry_hold_gate_deg", o.geometry_hold_gate_deg},
-      {"geometry_hold_gate_share", o.geometry_hold_gate_share},
-      {"rounds", o.rounds}, {"sharpen_passes", o.sharpen_passes},
-      {"final_sharpen_passes", o.final_sharpen_passes}, {"alpha", o.alpha},
-      {"cap_min_angle_deg", o.cap_min_angle_deg}, {"post_filter", args.post_filter},
-      {"noise_threshold_deg", o.noise_threshold_deg},
-      {"noisy_sliver_edge_rel", o.noisy_sliver_edge_rel}, {"min_normal_cos", o.min_normal_cos},
-      {"keel_collapse_rel", whet::keel_collapse_rel(o)}, {"keel_collapse_bent_rel", o.keel_collapse_bent_rel},
-      {"keel_collapse_fold_turn_deg", o.keel_collapse_fold_turn_deg},
-      {"keel_collapse_fold_recorded_deg", o.keel_collapse_fold_recorded_deg},
-      {"keel_collapse_side_flat_deg", o.keel_collapse_side_flat_deg},
-      {"edge_ring_passes", whet::edge_ring_passes(o)}, {"edge_ring_rings", o.edge_ring_rings},
-      {"edge_ring_curved_full", o.edge_ring_curved_full}, {"edge_ring_curved_free", o.edge_ring_curved_free},
-      {"edge_ring_cone_deg", o.edge_ring_cone_deg},
-      {"rim_far_planes_move_rel", o.rim_far_planes_move_rel},
-      {"rim_far_planes_one_side", o.rim_far_planes_one_side},
-      {"boundary_hold_rings", whet::boundary_hold_rings(o)}, {"scale_group_ratio", o.scale_group_ratio},
-      {"tau_min_agreeing", o.recognition.tau_min_agreeing},
-      {"collapse_keeps_corners", o.collapse_keeps_corners},
-      {"collapse_pseudo_sharp_rel", o.collapse_pseudo_sharp_rel},
-      {"collapse_corner_share", o.collapse_corner_share},
-      {"collapse_needle_rel", o.collapse_needle_rel},
-      {"sharpen_undo_junction_crossings", o.sharpen_undo_junction_crossings},
-      {"edge_ring_held_guard", o.edge_ring_held_guard},
-      {"geometry_hold_pool_min_points", o.geometry_hold_pool_min_points},
-      {"sharpen_held_own_side_deg", o.sharpen_held_own_side_deg},
-      {"sharpen_held_flat_deg", o.sharpen_held_flat_deg},
-      {"keel_collapse_held_bent", o.keel_collapse_held_bent},
-      {"keel_collapse_shared_point", o.keel_collapse_shared_point},
-      {"slot_hold_share", o.slot_hold_share},
-      {"untangle_shared_point", o.untangle_shared_point},  // sp15
-      {"fold_collapse_rel", o.fold_collapse_rel},  // sf16
-      {"fold_collapse_wedge_deg", o.fold_collapse_wedge_deg},
-      {"edge_ring_held_inward", o.edge_ring_held_inward},  // ff16
-      {"keel_collapse_held_rings", o.keel_collapse_held_rings},
-      {"keel_collapse_near_flat_deg", o.keel_collapse_near_flat_deg},
-      {"final_slivers_shared_point", o.final_slivers_shared_point},  // sp16
-      {"final_collapse_shared_point", o.final_collapse_shared_point},
-      {"final_slivers_retry", o.final_slivers_retry},  // kw17
-      {"rim_cut_guard", o.rim_cut_guard},  // ca17
-      {"final_slivers_apex_rel", o.final_slivers_apex_rel}};  // tg18
+  // The option table's entries (io/recover_options_json.h); the automatic ones as what
+  // they stand for, and what is not in the table.
+  nlohmann::json& p = j["parameters"] = whet::recover_options_json(o);
+  p["keel_collapse_rel"] = whet::keel_collapse_rel(o);
+  p["edge_ring_passes"] = whet::edge_ring_passes(o);
+  p["boundary_hold_rings"] = whet::boundary_hold_rings(o);
+  p["post_filter"] = args.post_filter;
+  p["mean_edge"] = r.mean_edge;
+  p["sigma_c"] = r.params.sigma_c;
+  p["sigma_s"] = r.params.sigma_s;
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
                   {"refused_topology", r.slivers.refused_topology},
