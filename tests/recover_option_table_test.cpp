@@ -260,3 +260,58 @@ TEST_CASE("option table: the report's parameters are the table's kInReport entri
   CHECK(p.at("sigma_c_rel") == o.sigma_c_rel);
   CHECK(p.at("recognition").at("sigma_c_rel") == o.recognition.sigma_c_rel);
 }
+
+// ---- whet recover's flags (apps/whet/cmd_recover.cpp) ----
+
+TEST_CASE("option table: whet recover registers every flag of the table, and no other but its own") {
+  whet::test::Scratch scratch("whet_option_table_help");
+  const auto log = scratch.dir / "help.txt";
+  REQUIRE(run_whet("recover --help", log) == 0);
+  std::set<std::string> listed;
+  std::istringstream help(slurp(log));
+  for (std::string line; std::getline(help, line);) {
+    const auto at = line.find_first_not_of(' ');
+    if (at == std::string::npos || at > 2 || line[at] != '-') continue;
+    const auto dd = line.find("--", at);
+    if (dd == std::string::npos) continue;
+    listed.insert(line.substr(dd, line.find_first_of(" ,", dd) - dd));
+  }
+  std::set<std::string> expected = {"--help",        "--output",         "--report",         "--weld",
+                                    "--post-filter", "--sliver-edge",    "--geometry-hold",  "--geometry-hold-check",
+                                    "--quiet"};  // the command's own (see the option table's file comment)
+  for (const RecoverOptionSpec& s : whet::recover_option_table())
+    if (!s.flag.empty()) expected.insert(std::string(s.flag));
+  CHECK(listed == expected);
+}
+
+TEST_CASE("option table: each flag sets its member (read back from the report's parameters)") {
+  whet::test::Scratch scratch("whet_option_table_flags");
+  const whet::RecoverOptions defaults;
+  std::string args;
+  std::vector<std::pair<std::string, double>> expect;  // report key -> value
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    if (s.flag.empty() || !(s.places & whet::kInReport)) continue;
+    const double v = other_value(s, value_of(defaults, s));
+    if (whet::cli_check(s).kind == whet::CliCheck::Kind::Flag) {
+      REQUIRE(v == 1.0);
+      args += " " + std::string(s.flag);
+    } else {
+      args += " " + std::string(s.flag) + " " +
+              (whet::option_kind(s) == OptionKind::Boolean ? std::string(v != 0.0 ? "true" : "false") : g17(v));
+    }
+    expect.emplace_back((whet::reported_in_recognition(s) ? "recognition/" : "") + std::string(s.key), v);
+  }
+  REQUIRE(expect.size() > 50);
+  const auto report = scratch.dir / "report.json";
+  const int rc = run_whet("recover " + std::string(WHET_SOURCE_DIR) + "/tests/data/cube_groups.obj -o " +
+                              (scratch.dir / "out.obj").string() + " --report " + report.string() + args,
+                          scratch.dir / "log.txt");
+  CAPTURE(slurp(scratch.dir / "log.txt"));
+  REQUIRE((rc == 0 || rc == 1));  // 1: topology changed on this tiny cube; the report is written
+  const nlohmann::json p = nlohmann::json::parse(slurp(report)).at("parameters");
+  for (const auto& [key, v] : expect) {
+    CAPTURE(key);
+    const nlohmann::json& got = p.at(nlohmann::json::json_pointer("/" + key));
+    CHECK((got.is_boolean() ? (got.get<bool>() ? 1.0 : 0.0) : got.get<double>()) == v);
+  }
+}

@@ -5,10 +5,14 @@
 // step, sharp edges, topology check).
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
+#include <type_traits>
 
 #include "apps/whet/cli_common.h"
 #include "apps/whet/command_registry.h"
@@ -16,6 +20,7 @@
 #include "io/model_io.h"
 #include "io/recover_options_json.h"
 #include "kernel/errors.h"
+#include "recover/recover_option_table.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/recover_timings.h"
 
@@ -195,6 +200,40 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   return j;
 }
 
+// One flag of the option table: its help and its check (whet::cli_check: from the range
+// unless the entry states the CLI's own); a boolean takes a value unless it is a bare flag.
+template <class T>
+void add_table_option(CLI::App* sub, const whet::RecoverOptionSpec& spec, T& field) {
+  using Kind = whet::CliCheck::Kind;
+  const std::string flag(spec.flag), help(spec.help);
+  const whet::CliCheck check = whet::cli_check(spec);
+  if constexpr (std::is_same_v<T, bool>) {
+    if (check.kind == Kind::Flag) sub->add_flag(flag, field, help);
+    else sub->add_option(flag, field, help);
+  } else {
+    CLI::Option* opt = sub->add_option(flag, field, help);
+    switch (check.kind) {
+      case Kind::Positive: opt->check(whet::app::kPositive); break;
+      case Kind::NonNegative: opt->check(whet::app::kNonNegative); break;
+      case Kind::Range:  // typed like the member, so --help shows INT or FLOAT as before
+        if constexpr (std::is_integral_v<T>) opt->check(CLI::Range(static_cast<T>(check.min), static_cast<T>(check.max)));
+        else opt->check(CLI::Range(check.min, check.max));
+        break;
+      default: break;
+    }
+  }
+}
+
+// Every flag of the option table in its order; after[flag] runs right after that flag.
+void add_table_options(CLI::App* sub, whet::RecoverOptions& o,
+                       const std::map<std::string_view, std::function<void()>>& after) {
+  for (const whet::RecoverOptionSpec& spec : whet::recover_option_table()) {
+    if (spec.flag.empty()) continue;
+    whet::visit_option(o, spec, [&](auto& field) { add_table_option(sub, spec, field); });
+    if (const auto it = after.find(spec.flag); it != after.end()) it->second();
+  }
+}
+
 const bool registered = whet::app::register_command("recover", [](CLI::App& root) {
   auto args = std::make_shared<RecoverArgs>();
   auto* sub = root.add_subcommand(
@@ -204,279 +243,43 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
   sub->add_option("--report", args->report, "Write a JSON report of the run to this file");
   whet::app::add_weld_option(sub, args->weld);
   auto& o = args->options;
-  sub->add_option("--sigma-c", o.sigma_c_rel,
-                  "sigma_c / mean edge of the recovering filter (Sec. 4, default 1.5)")
-      ->check(whet::app::kPositive);
-  sub->add_option("--sigma-s", o.sigma_s_rel,
-                  "sigma_s / mean edge of the recovering filter (Sec. 4, default 0.5)")
-      ->check(whet::app::kPositive);
-  sub->add_option("--recognition-sigma-c", o.recognition.sigma_c_rel,
-                  "sigma_c / mean edge of recognition: mollifier and tau support (Sec. 3, default 1.0)")
-      ->check(whet::app::kPositive);
-  sub->add_option("--recognition-sigma-s", o.recognition.sigma_s_rel,
-                  "sigma_s / mean edge of recognition's mollifier (default 0.5)")
-      ->check(whet::app::kPositive);
-  sub->add_option("--cos-theta", o.recognition.cos_theta,
-                  "Sharp vertex when tau(v) < this (Eq. 8, default 0.75)")
-      ->check(CLI::Range(-1.0, 1.0));
-  sub->add_option("--mollification-passes", o.recognition.mollification_passes,
-                  "Bilateral passes before Eq. 8 (default 5)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--geometry-passes", o.geometry_passes,
-                  "Filter passes of geometry recovering (default 10)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--relaxation-passes", o.relaxation_passes,
-                  "Laplacian relaxation passes (default 3)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--rounds", o.rounds, "Rounds of {VertexSharpen, MeshSlicing, EdgeCollapse} (default 4)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--alpha", o.alpha, "EdgeCollapse length limit alpha * sigma_c (default 0.4)")
-      ->check(whet::app::kPositive);
-  sub->add_option("--post-filter", args->post_filter,
-                  "Post-filter on the non-sharp vertices: auto (when noisy), on, off")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
-  sub->add_option("--noise-threshold", o.noise_threshold_deg,
-                  "auto post-filter: noisy when the median smooth dihedral exceeds DEG (default 8)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--sliver-edge", o.slivers.max_edge_rel,
-                  "Collapse sampler slivers: edges shorter than this x mean edge, before anything "
-                  "else (default 0.05, 0 = off)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--noisy-sliver-edge", o.noisy_sliver_edge_rel,
-                  "Sliver clean-up edge limit x mean edge when the input is noisy (default 0.6)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--keel-collapse", o.keel_collapse_rel,
-                  "After the final VertexSharpen, collapse edges no longer than this x mean edge "
-                  "from a recovered sharp edge to an inner point beside it into the edge point "
-                  "(default: alpha x sigma_c = 0.6; 0 = off)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--keel-collapse-bent", o.keel_collapse_bent_rel,
-                  "The keel-sliver collapse's limit x mean edge for points beside the edge whose input "
-                  "surface bends at the filter's scale, into edge points on one patch (default 2; 0 = off)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--keel-collapse-fold", o.keel_collapse_fold_turn_deg,
-                  "The keel-sliver collapse's fold guard: a collapse under the longer limit is refused when a "
-                  "surviving triangle turns by more than this (degrees) and ends more than "
-                  "--keel-collapse-fold-recorded from its recorded normal, farther than before (default 30; 0 = off)")
-      ->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--keel-collapse-fold-recorded", o.keel_collapse_fold_recorded_deg,
-                  "The fold guard's angle (degrees) from the recorded normal (default 60)")
-      ->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--keel-collapse-side", o.keel_collapse_side_flat_deg,
-                  "The keel-sliver collapse's side guard: at points the region hold kept, a collapse under the "
-                  "longer limit is refused when the removed point's faces are flat within this (degrees) and it "
-                  "moves the surface there towards the other side of the crease (default 5; 0 = off)")
-      ->check(CLI::Range(0.0, 90.0));
-  sub->add_option("--edge-ring-passes", o.edge_ring_passes,
-                  "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points "
-                  "beside a recovered edge whose input surface bends (default: the final VertexSharpen's "
-                  "count, 2; 0 = off)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--edge-ring-rings", o.edge_ring_rings,
-                  "Rings of keel points beside a recovered edge that the edge-ring sharpening may move "
-                  "(default 2)")
-      ->check(whet::app::kPositive);
-  sub->add_option("--tau-agree", o.recognition.tau_min_agreeing,
-                  "Robust Eq. 8: a normal counts when this many others agree with it (0 = the "
-                  "paper's plain min)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--plain-check", o.recognition.plain_check_passes,
-                  "Recognition keeps a sharp point only when one within 1.25 mean edges is also "
-                  "sharp after this many plain smoothing passes (default 2, 0 = off; clean input "
-                  "only unless --plain-check-noisy)")
-      ->check(whet::app::kNonNegative);
-  sub->add_flag("--plain-check-noisy", o.plain_check_on_noisy_input,
-                "Apply --plain-check on noisy input too (default: off there)");
-  sub->add_option("--side-lock-full", o.side_lock_full,
-                  "Geometry recovering: a sharp point whose input surface turns by less than this "
-                  "(radians across 2 sigma_c) is not pushed off it by another side's faces "
-                  "(default 0.25)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--side-lock-free", o.side_lock_free,
-                  "... and is free above this turn, linearly between (default 0.5; 0 = no side "
-                  "lock, the paper's filter)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--thin-wall-lock", o.thin_wall_lock,
-                  "Geometry recovering: the least side-lock weight of a sharp point lying across a "
-                  "solid thinner than 2 sigma_c (two opposite faces, perpendicular to its normal, with "
-                  "the solid between them) (default 0.25; 0 = off)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--rim-far-planes", o.rim_far_planes_move_rel,
-                  "After the edge-ring sharpening: a point of a recovered edge moves to where the planes "
-                  "of the keel 3-6 mean edges beside the edge meet, at most this far (x mean edge; "
-                  "default 1; 0 = off; not on noisy input)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--rim-far-planes-one-side", o.rim_far_planes_one_side,
-                  "--rim-far-planes also moves a rim point with one side's far plane when the other side "
-                  "is narrower than 6 mean edges (but holds keel): the point slides along that "
-                  "side's face onto the far plane (default true; false = both planes needed)");
-  sub->add_option("--collapse-keeps-corners", o.collapse_keeps_corners,
-                  "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around "
-                  "both ends (a rebuilt corner beside a point of its crease) instead of merging at the "
-                  "midpoint, when that end is a corner (--collapse-corner-share) (default true; false = "
-                  "the paper's midpoint)");
-  sub->add_option("--collapse-corner-share", o.collapse_corner_share,
-                  "--collapse-keeps-corners keeps only a corner: the smallest over the largest "
-                  "eigenvalue of the area-weighted normal tensor of its triangles at least this "
-                  "(default 0.1; 0 = any end that fits the planes)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--collapse-pseudo-sharp", o.collapse_pseudo_sharp_rel,
-                  "The final clean-up's EdgeCollapse also takes edges between two sharp points that "
-                  "recognition did not mark, up to this many mean edges (default 0.1; 0 = sharp-region "
-                  "edges only, the paper)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--collapse-needle", o.collapse_needle_rel,
-                  "The final clean-up's EdgeCollapse also takes the short edge of a needle between two "
-                  "sharp points (a triangle on it with both other edges at least 10 times as long), up "
-                  "to this many mean edges (default 0.2; 0 = off)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--sharpen-undo-junction-crossings", o.sharpen_undo_junction_crossings,
-                  "After each round's VertexSharpen, moves that made triangles of two different patches "
-                  "intersect go back (default true; false = not done)");
-  sub->add_option("--edge-ring-held-guard", o.edge_ring_held_guard,
-                  "Within --edge-ring-rings + 1 rings of a point the region hold kept, an edge-ring move "
-                  "that makes an edge of the moved point's faces sharp goes back (default true; false = "
-                  "not done)");
-  sub->add_option("--sharpen-held-own-side", o.sharpen_held_own_side_deg,
-                  "VertexSharpen: a sharp point the region hold kept whose input faces are flat within "
-                  "--sharpen-held-flat uses only the units within this (degrees) of its input normal "
-                  "(default 15; 0 = off)")
-      ->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--sharpen-held-flat", o.sharpen_held_flat_deg,
-                  "With --sharpen-held-own-side: a held point is on one side when all its input faces lie "
-                  "within this (degrees) of their mean normal (default 10; 0 = every held point)")
-      ->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--keel-collapse-held-bent", o.keel_collapse_held_bent,
-                  "The keel-sliver collapse's longer limit (--keel-collapse-bent) also at points the region "
-                  "hold kept (default false: not there)");
-  sub->add_option("--keel-collapse-shared-point", o.keel_collapse_shared_point,
-                  "The keel-sliver collapse's intersection guard also refuses a collapse that makes a triangle "
-                  "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
-                  "0 = such pairs are not tested")
-      ->check(CLI::Range(0, 2));
-  sub->add_option("--slot-hold", o.slot_hold_share,
-                  "Hold a narrow slot (walls within 2.5 mean edges) when a trial VertexSharpen moves at least this "
-                  "share of its wall points half way to its middle: its sharp points are unmarked, its mouth's rims "
-                  "excepted (default 0.45; 0 = off; not on noisy input)")
-      ->check(CLI::Range(0.0, 1.0));  // sw15
-  sub->add_option("--untangle-shared-point", o.untangle_shared_point,
-                  "The untangling also repairs, and its fold repair also refuses to make, a crossing of two "
-                  "triangles that share a single point; its crossing repair undoes a move that adds a pair "
-                  "(default true)");  // sp15, sp15b
-  sub->add_option("--fold-collapse", o.fold_collapse_rel,
-                  "After the untangling, two triangles folded onto each other across their edge are removed by "
-                  "collapsing one of their edges no longer than this x mean edge, when that removes folds and makes "
-                  "none (default 1; 0 = off; not on noisy input)")
-      ->check(whet::app::kNonNegative);  // sf16
-  sub->add_option("--fold-collapse-wedge", o.fold_collapse_wedge_deg,
-                  "--fold-collapse: the widest wedge (degrees) between two triangles' planes that is a fold "
-                  "(default 10)")
-      ->check(CLI::Range(0.001, 89.999));  // sf16
-  sub->add_option("--edge-ring-held-inward", o.edge_ring_held_inward,
-                  "Edge-ring sharpening within its rings + 1 of a point the region hold kept: 1 = a move "
-                  "loses its outward component along the point's input normal (default), 2 = an outward "
-                  "move is not made, 0 = off")
-      ->check(CLI::Range(0, 2));  // ff16
-  sub->add_option("--keel-collapse-held-rings", o.keel_collapse_held_rings,
-                  "The keel-sliver collapse's longer limit (--keel-collapse-bent) within this many rings of a "
-                  "point the region hold kept: only with the side guard of --keel-collapse-near-flat there "
-                  "(default 1; 0 = no rule beside the held points)")
-      ->check(CLI::Range(0, 16));
-  sub->add_option("--keel-collapse-near-flat", o.keel_collapse_near_flat_deg,
-                  "With --keel-collapse-held-rings: a longer collapse there is refused when the removed point's "
-                  "fan is within this many degrees of flat and the collapse moves the surface towards the other "
-                  "side of the crease (default 90 = any fan; 0 = no longer collapse there)")
-      ->check(CLI::Range(0.0, 90.0));
-  sub->add_option("--final-slivers-shared-point", o.final_slivers_shared_point,
-                  "The sliver clean-ups after the mesh-recovering loop refuse a collapse that makes a triangle "
-                  "cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
-                  "0 = such pairs are not tested; not on noisy input")
-      ->check(CLI::Range(0, 2));  // sp16
-  sub->add_option("--final-collapse-shared-point", o.final_collapse_shared_point,
-                  "The final EdgeCollapse (and the one after the sliver clean-up) refuses a collapse that makes a "
-                  "triangle cross one it shares a single point with: 1 = of another patch (default), 2 = of any "
-                  "patch, 0 = such pairs are not tested; not on noisy input")
-      ->check(CLI::Range(0, 2));
-  sub->add_option("--final-slivers-retry", o.final_slivers_retry,
-                  "When the steps after the last operator leave two triangles sharing a single point that cross, "
-                  "run them again with the sliver clean-ups' test on every such pair and keep that when it has "
-                  "fewer such crossings and no more self-intersecting pairs (default true; not on noisy input)");  // kw17
-  sub->add_option("--rim-cut-guard", o.rim_cut_guard,
-                  "After --rim-far-planes: a rim point that stands 0.5 mean edges or more out of the plane of a "
-                  "flat face within 4 mean edges (a shallow face cutting the edge short) moves no further out "
-                  "of it (default true; false = the far planes' moves as they are)");  // ca17
-  sub->add_option("--final-slivers-apex", o.final_slivers_apex_rel,
-                  "The sliver clean-ups after the mesh-recovering loop: a point of three triangles over a "
-                  "sliver base whose short edges the link condition refuses is collapsed into its nearest base "
-                  "point within this x mean edge, then the base goes as a sliver (default 0.25; 0 = off)")
-      ->check(whet::app::kNonNegative);  // tg18
-  sub->add_option("--geometry-slide", o.geometry_slide_cone_deg,
-                  "Geometry recovering: faces turned by more than this (degrees) from a sharp point's "
-                  "normal pull it along its own tangent plane only, where its input normal is within "
-                  "5-10 degrees of a keel triangle's (default 0 = off, the paper's step)")
-      ->check(CLI::Range(0.0, 179.0));
-  sub->add_option("--straddle-slide", o.geometry_straddle_slide_deg,
-                  "Geometry recovering, with --geometry-slide 0: the slide only for sharp points beside a "
-                  "flat keel face turned by this to 41.4 degrees from their own (a crease recognition "
-                  "does not mark) whose plane passes within sigma_s of them (default 30; 0 = off)")
-      ->check(CLI::Range(0.0, 41.0));
-  sub->add_option("--straddle-wide", o.geometry_straddle_wide_deg,
-                  "Geometry recovering, with --straddle-slide: also slide beside a flat keel face turned "
-                  "up to this (degrees, above 41.4) whose plane passes within 2 sigma_s, for points within "
-                  "5 degrees of their own flat face or 40 and more from it (default 50; 0 = off)")
-      ->check(CLI::Range(0.0, 179.0));
-  sub->add_option("--geometry-hold", args->geometry_hold,
-                  "Geometry recovering's region hold: check (default: a sharp region turning by at "
-                  "most --geometry-hold-check degrees keeps its input faces as units where an outcome check "
-                  "shows they form its crease and its far keel shows no right angle), off, or DEG (forced: every region turning by at most DEG is "
-                  "held, fewer passes up to 85 degrees; for inputs sampled as creases; 0 = off)")
-      ->check([](const std::string& v) -> std::string {
-        if (v == "check" || v == "off") return "";
-        try {
-          std::size_t used = 0;
-          const double d = std::stod(v, &used);
-          if (used == v.size() && d >= 0.0 && d <= 84.0) return "";
-        } catch (const std::exception&) {
-        }
-        return "must be off, check or a number in [0, 84], got " + v;
-      });
-  sub->add_option("--geometry-hold-check", args->geometry_hold_check_deg,
-                  "With --geometry-hold check: the largest median turn (degrees) of a candidate region "
-                  "(default 70)")
-      ->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--geometry-hold-ratio", o.geometry_hold_check_ratio,
-                  "With --geometry-hold check: a candidate is held when its input faces form at least this "
-                  "share of the sharp length the filtered units form, in the region and over all "
-                  "candidates (default 0.35)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--geometry-hold-pool-min", o.geometry_hold_pool_min_points,
-                  "With --geometry-hold check: candidate regions of fewer points than this do not enter the "
-                  "pooled ratio and are held exactly when the pooled test passes (default 20; 0 = every region "
-                  "is also judged on its own)");
-  sub->add_option("--geometry-hold-gate", o.geometry_hold_gate_deg,
-                  "With --geometry-hold check: a region is not held when its far keel (two flat sides "
-                  "3-6 mean edges away) turns by at least this (degrees) at --geometry-hold-gate-share of "
-                  "its points or of all candidates' points (default 75; 0 = no gate)")
-      ->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--geometry-hold-gate-share", o.geometry_hold_gate_share,
-                  "With --geometry-hold check: the share of points for --geometry-hold-gate (default 0.25)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--min-normal-cos", o.min_normal_cos,
-                  "Flip prevention: a moved triangle stays within acos(this) of its recorded "
-                  "normal (default 0.4; 0 = only true flips refused)")
-      ->check(CLI::Range(0.0, 0.999));
-  sub->add_option("--boundary-hold", o.boundary_hold_rings,
-                  "Hold sharp points within N edge rings of an open boundary (hole, crack, rim; "
-                  "default: the rings the filter support spans, ceil(2 sigma_c) = 3; 0 = only "
-                  "boundary points)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--scale-groups", o.scale_group_ratio,
-                  "Recover connected components whose mean edges differ by more than this factor "
-                  "separately, each with its own parameters (default 4, 0 = off)")
-      ->check(whet::app::kNonNegative);
-  sub->add_option("--threads", o.threads,
-                  "Worker threads (default 0 = all cores); the output does not depend on it")
-      ->check(whet::app::kNonNegative);
+  // The option table's flags in its order (recover/recover_option_table.h), and at their
+  // places the flags it does not hold (an enum's strings, two members set by one choice,
+  // the nested sliver clean-up's limit).
+  const std::map<std::string_view, std::function<void()>> after = {
+      {"--alpha", [&] {
+        sub->add_option("--post-filter", args->post_filter,
+                        "Post-filter on the non-sharp vertices: auto (when noisy), on, off")
+            ->check(CLI::IsMember({"auto", "on", "off"}));
+        }},
+      {"--noise-threshold", [&] {
+        sub->add_option("--sliver-edge", o.slivers.max_edge_rel,
+                        "Collapse sampler slivers: edges shorter than this x mean edge, before anything "
+                        "else (default 0.05, 0 = off)")
+            ->check(whet::app::kNonNegative);
+        }},
+      {"--straddle-wide", [&] {
+        sub->add_option("--geometry-hold", args->geometry_hold,
+                        "Geometry recovering's region hold: check (default: a sharp region turning by at "
+                        "most --geometry-hold-check degrees keeps its input faces as units where an outcome check "
+                        "shows they form its crease and its far keel shows no right angle), off, or DEG (forced: every region turning by at most DEG is "
+                        "held, fewer passes up to 85 degrees; for inputs sampled as creases; 0 = off)")
+            ->check([](const std::string& v) -> std::string {
+              if (v == "check" || v == "off") return "";
+              try {
+                std::size_t used = 0;
+                const double d = std::stod(v, &used);
+                if (used == v.size() && d >= 0.0 && d <= 84.0) return "";
+              } catch (const std::exception&) {
+              }
+              return "must be off, check or a number in [0, 84], got " + v;
+            });
+        sub->add_option("--geometry-hold-check", args->geometry_hold_check_deg,
+                        "With --geometry-hold check: the largest median turn (degrees) of a candidate region "
+                        "(default 70)")
+            ->check(CLI::Range(0.0, 180.0));
+        }}};
+  add_table_options(sub, o, after);
   sub->add_flag("-q,--quiet", args->quiet, "No summary on stdout");
   sub->callback([args] {
     const auto t0 = std::chrono::steady_clock::now();
