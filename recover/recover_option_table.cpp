@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "kernel/errors.h"
+
 namespace whet {
 namespace {
 
@@ -23,10 +25,10 @@ constexpr OptionRange count(double a, double b = kMaxCount) { return {a, b, fals
 // In `whet recover --help`'s order for the entries with a flag; the others after them.
 // kInBatch: a batch `recover` key; kInReport: a report `parameters` key (see the header).
 const RecoverOptionSpec kTable[] = {
-    {"sigma_c_rel", &RecoverOptions::sigma_c_rel, above(0.0), kInBatch | kInReport,
+    {"sigma_c_rel", &RecoverOptions::sigma_c_rel, above(0.0), kInBatch | kInReport | kValidated,
      "--sigma-c",
      "sigma_c / mean edge of the recovering filter (Sec. 4, default 1.5)"},
-    {"sigma_s_rel", &RecoverOptions::sigma_s_rel, above(0.0), kInBatch | kInReport,
+    {"sigma_s_rel", &RecoverOptions::sigma_s_rel, above(0.0), kInBatch | kInReport | kValidated,
      "--sigma-s",
      "sigma_s / mean edge of the recovering filter (Sec. 4, default 0.5)"},
     {"sigma_c_rel", &RecognitionOptions::sigma_c_rel, above(0.0), kInBatch | kInReport,
@@ -42,30 +44,31 @@ const RecoverOptionSpec kTable[] = {
     {"mollification_passes", &RecognitionOptions::mollification_passes, count(0), kInBatch | kInReport,
      "--mollification-passes",
      "Bilateral passes before Eq. 8 (default 5)"},
-    {"geometry_passes", &RecoverOptions::geometry_passes, count(0), kInBatch | kInReport,
+    {"geometry_passes", &RecoverOptions::geometry_passes, count(0), kInBatch | kInReport | kValidated,
      "--geometry-passes",
      "Filter passes of geometry recovering (default 10)"},
-    {"relaxation_passes", &RecoverOptions::relaxation_passes, count(0), kInBatch | kInReport,
+    {"relaxation_passes", &RecoverOptions::relaxation_passes, count(0), kInBatch | kInReport | kValidated,
      "--relaxation-passes",
      "Laplacian relaxation passes (default 3)"},
-    {"rounds", &RecoverOptions::rounds, count(0), kInBatch | kInReport,
+    {"rounds", &RecoverOptions::rounds, count(0), kInBatch | kInReport | kValidated,
      "--rounds",
      "Rounds of {VertexSharpen, MeshSlicing, EdgeCollapse} (default 4)"},
-    {"alpha", &RecoverOptions::alpha, above(0.0), kInBatch | kInReport,
+    {"alpha", &RecoverOptions::alpha, above(0.0), kInBatch | kInReport | kValidated,
      "--alpha",
      "EdgeCollapse length limit alpha * sigma_c (default 0.4)"},
     {"noise_threshold_deg", &RecoverOptions::noise_threshold_deg, at_least(0.0), kInBatch | kInReport,
      "--noise-threshold",
      "auto post-filter: noisy when the median smooth dihedral exceeds DEG (default 8)"},
-    {"noisy_sliver_edge_rel", &RecoverOptions::noisy_sliver_edge_rel, at_least(0.0), kInReport,
+    {"noisy_sliver_edge_rel", &RecoverOptions::noisy_sliver_edge_rel, at_least(0.0), kInReport | kValidated,
      "--noisy-sliver-edge",
      "Sliver clean-up edge limit x mean edge when the input is noisy (default 0.6)"},
-    {"keel_collapse_rel", &RecoverOptions::keel_collapse_rel, kAny, kInBatch | kInReport,
+    {"keel_collapse_rel", &RecoverOptions::keel_collapse_rel, kAny, kInBatch | kInReport | kValidated,
      "--keel-collapse",
      "After the final VertexSharpen, collapse edges no longer than this x mean edge from a recovered sharp "
      "edge to an inner point beside it into the edge point (default: alpha x sigma_c = 0.6; 0 = off)",
      CliCheck::non_negative()},
-    {"keel_collapse_bent_rel", &RecoverOptions::keel_collapse_bent_rel, at_least(0.0), kInBatch | kInReport,
+    {"keel_collapse_bent_rel", &RecoverOptions::keel_collapse_bent_rel, at_least(0.0),
+     kInBatch | kInReport | kValidated,
      "--keel-collapse-bent",
      "The keel-sliver collapse's limit x mean edge for points beside the edge whose input surface bends at "
      "the filter's scale, into edge points on one patch (default 2; 0 = off)"},
@@ -80,7 +83,7 @@ const RecoverOptionSpec kTable[] = {
      "--keel-collapse-fold-recorded",
      "The fold guard's angle (degrees) from the recorded normal (default 60)"},
     {"keel_collapse_side_flat_deg", &RecoverOptions::keel_collapse_side_flat_deg, within(0.0, 90.0),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--keel-collapse-side",
      "The keel-sliver collapse's side guard: at points the region hold kept, a collapse under the longer "
      "limit is refused when the removed point's faces are flat within this (degrees) and it moves the "
@@ -90,7 +93,7 @@ const RecoverOptionSpec kTable[] = {
      "After the final VertexSharpen, passes of Eq. 4 (own side's units) on the keel points beside a "
      "recovered edge whose input surface bends (default: the final VertexSharpen's count, 2; 0 = off)",
      CliCheck::non_negative()},
-    {"edge_ring_rings", &RecoverOptions::edge_ring_rings, count(1), kInBatch | kInReport,
+    {"edge_ring_rings", &RecoverOptions::edge_ring_rings, count(1), kInBatch | kInReport | kValidated,
      "--edge-ring-rings",
      "Rings of keel points beside a recovered edge that the edge-ring sharpening may move (default 2)"},
     {"tau_min_agreeing", &RecognitionOptions::tau_min_agreeing, count(0), kInReport | kReportAtTop,
@@ -118,7 +121,8 @@ const RecoverOptionSpec kTable[] = {
      "Geometry recovering: the least side-lock weight of a sharp point lying across a solid thinner than 2 "
      "sigma_c (two opposite faces, perpendicular to its normal, with the solid between them) (default "
      "0.25; 0 = off)"},
-    {"rim_far_planes_move_rel", &RecoverOptions::rim_far_planes_move_rel, at_least(0.0), kInBatch | kInReport,
+    {"rim_far_planes_move_rel", &RecoverOptions::rim_far_planes_move_rel, at_least(0.0),
+     kInBatch | kInReport | kValidated,
      "--rim-far-planes",
      "After the edge-ring sharpening: a point of a recovered edge moves to where the planes of the keel "
      "3-6 mean edges beside the edge meet, at most this far (x mean edge; default 1; 0 = off; not on noisy "
@@ -133,17 +137,19 @@ const RecoverOptionSpec kTable[] = {
      "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around both ends (a "
      "rebuilt corner beside a point of its crease) instead of merging at the midpoint, when that end is a "
      "corner (--collapse-corner-share) (default true; false = the paper's midpoint)"},
-    {"collapse_corner_share", &RecoverOptions::collapse_corner_share, within(0.0, 1.0), kInBatch | kInReport,
+    {"collapse_corner_share", &RecoverOptions::collapse_corner_share, within(0.0, 1.0),
+     kInBatch | kInReport | kValidated,
      "--collapse-corner-share",
      "--collapse-keeps-corners keeps only a corner: the smallest over the largest eigenvalue of the "
      "area-weighted normal tensor of its triangles at least this (default 0.1; 0 = any end that fits the "
      "planes)"},
     {"collapse_pseudo_sharp_rel", &RecoverOptions::collapse_pseudo_sharp_rel, at_least(0.0),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--collapse-pseudo-sharp",
      "The final clean-up's EdgeCollapse also takes edges between two sharp points that recognition did not "
      "mark, up to this many mean edges (default 0.1; 0 = sharp-region edges only, the paper)"},
-    {"collapse_needle_rel", &RecoverOptions::collapse_needle_rel, at_least(0.0), kInBatch | kInReport,
+    {"collapse_needle_rel", &RecoverOptions::collapse_needle_rel, at_least(0.0),
+     kInBatch | kInReport | kValidated,
      "--collapse-needle",
      "The final clean-up's EdgeCollapse also takes the short edge of a needle between two sharp points (a "
      "triangle on it with both other edges at least 10 times as long), up to this many mean edges (default "
@@ -158,12 +164,13 @@ const RecoverOptionSpec kTable[] = {
      "Within --edge-ring-rings + 1 rings of a point the region hold kept, an edge-ring move that makes an "
      "edge of the moved point's faces sharp goes back (default true; false = not done)"},
     {"sharpen_held_own_side_deg", &RecoverOptions::sharpen_held_own_side_deg, within(0.0, 180.0),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--sharpen-held-own-side",
      "VertexSharpen: a sharp point the region hold kept whose input faces are flat within "
      "--sharpen-held-flat uses only the units within this (degrees) of its input normal (default 15; 0 = "
      "off)"},
-    {"sharpen_held_flat_deg", &RecoverOptions::sharpen_held_flat_deg, within(0.0, 180.0), kInBatch | kInReport,
+    {"sharpen_held_flat_deg", &RecoverOptions::sharpen_held_flat_deg, within(0.0, 180.0),
+     kInBatch | kInReport | kValidated,
      "--sharpen-held-flat",
      "With --sharpen-held-own-side: a held point is on one side when all its input faces lie within this "
      "(degrees) of their mean normal (default 10; 0 = every held point)"},
@@ -177,7 +184,7 @@ const RecoverOptionSpec kTable[] = {
      "The keel-sliver collapse's intersection guard also refuses a collapse that makes a triangle cross "
      "one it shares a single point with: 1 = of another patch (default), 2 = of any patch, 0 = such pairs "
      "are not tested"},
-    {"slot_hold_share", &RecoverOptions::slot_hold_share, within(0.0, 1.0), kInBatch | kInReport,
+    {"slot_hold_share", &RecoverOptions::slot_hold_share, within(0.0, 1.0), kInBatch | kInReport | kValidated,
      "--slot-hold",
      "Hold a narrow slot (walls within 2.5 mean edges) when a trial VertexSharpen moves at least this "
      "share of its wall points half way to its middle: its sharp points are unmarked, its mouth's rims "
@@ -186,18 +193,19 @@ const RecoverOptionSpec kTable[] = {
      "--untangle-shared-point",
      "The untangling also repairs, and its fold repair also refuses to make, a crossing of two triangles "
      "that share a single point; its crossing repair undoes a move that adds a pair (default true)"},
-    {"fold_collapse_rel", &RecoverOptions::fold_collapse_rel, at_least(0.0), kInBatch | kInReport,
+    {"fold_collapse_rel", &RecoverOptions::fold_collapse_rel, at_least(0.0), kInBatch | kInReport | kValidated,
      "--fold-collapse",
      "After the untangling, two triangles folded onto each other across their edge are removed by "
      "collapsing one of their edges no longer than this x mean edge, when that removes folds and makes "
      "none (default 1; 0 = off; not on noisy input)"},
     {"fold_collapse_wedge_deg", &RecoverOptions::fold_collapse_wedge_deg, range(0.0, 90.0, true, true),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--fold-collapse-wedge",
      "--fold-collapse: the widest wedge (degrees) between two triangles' planes that is a fold (default "
      "10)",
      CliCheck::range(0.001, 89.999)},
-    {"edge_ring_held_inward", &RecoverOptions::edge_ring_held_inward, count(0, 2), kInBatch | kInReport,
+    {"edge_ring_held_inward", &RecoverOptions::edge_ring_held_inward, count(0, 2),
+     kInBatch | kInReport | kValidated,
      "--edge-ring-held-inward",
      "Edge-ring sharpening within its rings + 1 of a point the region hold kept: 1 = a move loses its "
      "outward component along the point's input normal (default), 2 = an outward move is not made, 0 = off"},
@@ -207,19 +215,19 @@ const RecoverOptionSpec kTable[] = {
      "region hold kept: only with the side guard of --keel-collapse-near-flat there (default 1; 0 = no "
      "rule beside the held points)"},
     {"keel_collapse_near_flat_deg", &RecoverOptions::keel_collapse_near_flat_deg, within(0.0, 90.0),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--keel-collapse-near-flat",
      "With --keel-collapse-held-rings: a longer collapse there is refused when the removed point's fan is "
      "within this many degrees of flat and the collapse moves the surface towards the other side of the "
      "crease (default 90 = any fan; 0 = no longer collapse there)"},
     {"final_slivers_shared_point", &RecoverOptions::final_slivers_shared_point, count(0, 2),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--final-slivers-shared-point",
      "The sliver clean-ups after the mesh-recovering loop refuse a collapse that makes a triangle cross "
      "one it shares a single point with: 1 = of another patch (default), 2 = of any patch, 0 = such pairs "
      "are not tested; not on noisy input"},
     {"final_collapse_shared_point", &RecoverOptions::final_collapse_shared_point, count(0, 2),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--final-collapse-shared-point",
      "The final EdgeCollapse (and the one after the sliver clean-up) refuses a collapse that makes a "
      "triangle cross one it shares a single point with: 1 = of another patch (default), 2 = of any patch, "
@@ -234,7 +242,8 @@ const RecoverOptionSpec kTable[] = {
      "After --rim-far-planes: a rim point that stands 0.5 mean edges or more out of the plane of a flat "
      "face within 4 mean edges (a shallow face cutting the edge short) moves no further out of it (default "
      "true; false = the far planes' moves as they are)"},
-    {"final_slivers_apex_rel", &RecoverOptions::final_slivers_apex_rel, at_least(0.0), kInBatch | kInReport,
+    {"final_slivers_apex_rel", &RecoverOptions::final_slivers_apex_rel, at_least(0.0),
+     kInBatch | kInReport | kValidated,
      "--final-slivers-apex",
      "The sliver clean-ups after the mesh-recovering loop: a point of three triangles over a sliver base "
      "whose short edges the link condition refuses is collapsed into its nearest base point within this x "
@@ -259,7 +268,7 @@ const RecoverOptionSpec kTable[] = {
      "(degrees, above 41.4) whose plane passes within 2 sigma_s, for points within 5 degrees of their own "
      "flat face or 40 and more from it (default 50; 0 = off)"},
     {"geometry_hold_check_ratio", &RecoverOptions::geometry_hold_check_ratio, at_least(0.0),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--geometry-hold-ratio",
      "With --geometry-hold check: a candidate is held when its input faces form at least this share of the "
      "sharp length the filtered units form, in the region and over all candidates (default 0.35)"},
@@ -270,16 +279,17 @@ const RecoverOptionSpec kTable[] = {
      "ratio and are held exactly when the pooled test passes (default 20; 0 = every region is also judged "
      "on its own)",
      CliCheck::none()},
-    {"geometry_hold_gate_deg", &RecoverOptions::geometry_hold_gate_deg, within(0.0, 180.0), kInBatch | kInReport,
+    {"geometry_hold_gate_deg", &RecoverOptions::geometry_hold_gate_deg, within(0.0, 180.0),
+     kInBatch | kInReport | kValidated,
      "--geometry-hold-gate",
      "With --geometry-hold check: a region is not held when its far keel (two flat sides 3-6 mean edges "
      "away) turns by at least this (degrees) at --geometry-hold-gate-share of its points or of all "
      "candidates' points (default 75; 0 = no gate)"},
     {"geometry_hold_gate_share", &RecoverOptions::geometry_hold_gate_share, within(0.0, 1.0),
-     kInBatch | kInReport,
+     kInBatch | kInReport | kValidated,
      "--geometry-hold-gate-share",
      "With --geometry-hold check: the share of points for --geometry-hold-gate (default 0.25)"},
-    {"min_normal_cos", &RecoverOptions::min_normal_cos, range(0.0, 1.0, false, true), kInReport,
+    {"min_normal_cos", &RecoverOptions::min_normal_cos, range(0.0, 1.0, false, true), kInReport | kValidated,
      "--min-normal-cos",
      "Flip prevention: a moved triangle stays within acos(this) of its recorded normal (default 0.4; 0 = "
      "only true flips refused)",
@@ -293,16 +303,18 @@ const RecoverOptionSpec kTable[] = {
      "--scale-groups",
      "Recover connected components whose mean edges differ by more than this factor separately, each with "
      "its own parameters (default 4, 0 = off)"},
-    {"threads", &RecoverOptions::threads, count(0), 0,
+    {"threads", &RecoverOptions::threads, count(0), kValidated,
      "--threads",
      "Worker threads (default 0 = all cores); the output does not depend on it"},
-    {"relaxation_lambda", &RecoverOptions::relaxation_lambda, range(0.0, 1.0, true, false), kInBatch},
-    {"sharpen_passes", &RecoverOptions::sharpen_passes, count(0), kInBatch | kInReport},
-    {"final_sharpen_passes", &RecoverOptions::final_sharpen_passes, count(0), kInBatch | kInReport},
+    {"relaxation_lambda", &RecoverOptions::relaxation_lambda, range(0.0, 1.0, true, false),
+     kInBatch | kValidated},
+    {"sharpen_passes", &RecoverOptions::sharpen_passes, count(0), kInBatch | kInReport | kValidated},
+    {"final_sharpen_passes", &RecoverOptions::final_sharpen_passes, count(0),
+     kInBatch | kInReport | kValidated},
     {"cap_min_angle_deg", &RecoverOptions::cap_min_angle_deg, range(90.0, 180.0, true, true),
-     kInBatch | kInReport},
+     kInBatch | kInReport | kValidated},
     {"bisection_steps", &RecoverOptions::bisection_steps, count(0, 64), kInBatch},
-    {"min_area_rel", &RecoverOptions::min_area_rel, at_least(0.0), kInBatch},
+    {"min_area_rel", &RecoverOptions::min_area_rel, at_least(0.0), kInBatch | kValidated},
     {"validate_each_step", &RecoverOptions::validate_each_step, kAny, kInBatch},
     {"side_lock_cone_deg", &RecoverOptions::side_lock_cone_deg, range(0.0, 90.0, true, false),
      kInBatch | kInReport},
@@ -315,11 +327,11 @@ const RecoverOptionSpec kTable[] = {
     {"geometry_hold_turn_free_deg", &RecoverOptions::geometry_hold_turn_free_deg, within(0.0, 180.0),
      kInBatch | kInReport},
     {"geometry_hold_check_deg", &RecoverOptions::geometry_hold_check_deg, within(0.0, 180.0),
-     kInBatch | kInReport},
+     kInBatch | kInReport | kValidated},
     {"edge_ring_curved_full", &RecoverOptions::edge_ring_curved_full, at_least(0.0), kInBatch | kInReport},
     {"edge_ring_curved_free", &RecoverOptions::edge_ring_curved_free, at_least(0.0), kInBatch | kInReport},
     {"edge_ring_cone_deg", &RecoverOptions::edge_ring_cone_deg, range(0.0, 180.0, true, false),
-     kInBatch | kInReport},
+     kInBatch | kInReport | kValidated},
     {"degenerate_min_angle_deg", &RecognitionOptions::degenerate_min_angle_deg, within(0.0, 60.0), kInBatch},
     {"degenerate_max_angle_deg", &RecognitionOptions::degenerate_max_angle_deg, within(60.0, 180.0), kInBatch},
     {"area_growth_tolerance", &RecognitionOptions::area_growth_tolerance, at_least(0.0), kInBatch},
@@ -373,6 +385,17 @@ CliCheck cli_check(const RecoverOptionSpec& spec) {
     return CliCheck::positive();
   if (!no_max && std::isfinite(r.min) && !r.min_open && !r.max_open) return CliCheck::range(r.min, r.max);
   return spec.cli;  // no CLI form
+}
+
+void check_option_ranges(const RecoverOptions& options) {
+  for (const RecoverOptionSpec& spec : kTable) {
+    if (!(spec.places & kValidated)) continue;
+    const double v = visit_option(options, spec, [](const auto& field) { return static_cast<double>(field); });
+    if (spec.range.contains(v)) continue;
+    char got[64];
+    std::snprintf(got, sizeof got, "%g", v);
+    throw InvalidInput("RecoverOptions." + std::string(spec.key) + " must be " + spec.range.describe() + ", got " + got);
+  }
 }
 
 bool is_recognition_option(const RecoverOptionSpec& spec) {

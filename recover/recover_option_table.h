@@ -58,6 +58,12 @@ enum RecoverOptionPlace : unsigned {
   /// Reported in `parameters.recognition` although a RecoverOptions member
   /// (plain_check_on_noisy_input, which tunes recognition).
   kReportInRecognition = 8u,
+  /// recover_sharp_edges() refuses a value outside the range (InvalidInput naming the
+  /// field and the range). The other entries are checked by hand where the library's rule
+  /// is not the range (a relation between two options, an automatic value, the nested
+  /// structs' own checks, a library bound wider than the batch format's; the option table's
+  /// section in docs/recover.md lists them).
+  kValidated = 16u,
 };
 
 /// How `whet recover` checks a flag's value. FromRange (the default) derives the check
@@ -107,6 +113,11 @@ OptionKind option_kind(const RecoverOptionSpec& spec);
 /// its range gives (see CliCheck); Kind::FromRange again when the range has no CLI form
 /// (an open finite end: tests/recover_option_table_test.cpp refuses such an entry).
 CliCheck cli_check(const RecoverOptionSpec& spec);
+
+/// Throws InvalidInput "RecoverOptions.KEY must be RANGE, got VALUE" for the first entry
+/// with kValidated whose value in `options` is outside its range (recover_sharp_edges()'s
+/// check of the table's ranges).
+void check_option_ranges(const RecoverOptions& options);
 
 /// True for a member of RecoverOptions::recognition.
 bool is_recognition_option(const RecoverOptionSpec& spec);

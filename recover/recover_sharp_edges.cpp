@@ -1,4 +1,6 @@
 #include "recover/recover_sharp_edges.h"
+
+#include "recover/recover_option_table.h"
 #include "recover/recover_warnings.h"
 #include "recover/isolated_face_hold.h"
 #include "recover/geometry_hold_outcome.h"
@@ -46,121 +48,36 @@ GeometryRecoveringOptions geometry_options(const RecoverOptions& o) {
 }
 
 void check_options(const RecoverOptions& o) {
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw InvalidInput(std::string("RecoverOptions.") + name + " must be finite and > 0, got " +
-                         std::to_string(v));
-  };
+  // The option table's ranges (recover/recover_option_table.h, kValidated); below, the
+  // rules that are not one option's range.
+  check_option_ranges(o);
   auto non_negative = [](int v, const char* name) {
     if (v < 0)
       throw InvalidInput(std::string("RecoverOptions.") + name + " must be >= 0, got " +
                          std::to_string(v));
   };
-  positive(o.sigma_c_rel, "sigma_c_rel");
-  positive(o.sigma_s_rel, "sigma_s_rel");
-  positive(o.alpha, "alpha");
-  if (!(o.min_normal_cos >= 0.0 && o.min_normal_cos < 1.0))
-    throw InvalidInput("RecoverOptions.min_normal_cos must be in [0, 1), got " +
-                       std::to_string(o.min_normal_cos));
-  non_negative(o.geometry_passes, "geometry_passes");
-  non_negative(o.relaxation_passes, "relaxation_passes");
-  non_negative(o.rounds, "rounds");
-  non_negative(o.sharpen_passes, "sharpen_passes");
-  non_negative(o.final_sharpen_passes, "final_sharpen_passes");
+  // the library accepts more than the batch format here (bisection_steps <= 64,
+  // keel_collapse_held_rings <= 16 there)
   non_negative(o.bisection_steps, "bisection_steps");
-  non_negative(o.post_filter_mollification_passes, "post_filter_mollification_passes");
+  non_negative(o.keel_collapse_held_rings, "keel_collapse_held_rings");
+  non_negative(o.post_filter_mollification_passes, "post_filter_mollification_passes");  // no table entry
   non_negative(o.post_filter_passes, "post_filter_passes");
-  non_negative(o.threads, "threads");
   if (o.boundary_hold_rings != RecoverOptions::kAutomaticBoundaryHold)
     non_negative(o.boundary_hold_rings, "boundary_hold_rings");
   if (!(o.scale_group_ratio == 0.0 || o.scale_group_ratio > 1.0) || !std::isfinite(o.scale_group_ratio))
     throw InvalidInput("RecoverOptions.scale_group_ratio must be 0 (off) or > 1, got " +
                        std::to_string(o.scale_group_ratio));
-  if (!(o.relaxation_lambda > 0.0 && o.relaxation_lambda <= 1.0))
-    throw InvalidInput("RecoverOptions.relaxation_lambda must be in (0, 1], got " +
-                       std::to_string(o.relaxation_lambda));
-  if (!(o.cap_min_angle_deg > 90.0 && o.cap_min_angle_deg < 180.0))
-    throw InvalidInput("RecoverOptions.cap_min_angle_deg must be in (90, 180), got " +
-                       std::to_string(o.cap_min_angle_deg));
-  if (!(o.min_area_rel >= 0.0) || !std::isfinite(o.min_area_rel))
-    throw InvalidInput("RecoverOptions.min_area_rel must be finite and >= 0");
-  if (!(o.noisy_sliver_edge_rel >= 0.0) || !std::isfinite(o.noisy_sliver_edge_rel))
-    throw InvalidInput("RecoverOptions.noisy_sliver_edge_rel must be finite and >= 0");
-  if (!(o.fold_collapse_rel >= 0.0) || !std::isfinite(o.fold_collapse_rel))
-    throw InvalidInput("RecoverOptions.fold_collapse_rel must be finite and >= 0");
-  if (!(o.fold_collapse_wedge_deg > 0.0 && o.fold_collapse_wedge_deg < 90.0))
-    throw InvalidInput("RecoverOptions.fold_collapse_wedge_deg must be in (0, 90)");
-  if (!(o.final_slivers_apex_rel >= 0.0) || !std::isfinite(o.final_slivers_apex_rel))  // tg18
-    throw InvalidInput("RecoverOptions.final_slivers_apex_rel must be finite and >= 0");
-  if (!(o.slot_hold_share >= 0.0 && o.slot_hold_share <= 1.0))  // sw15
-    throw InvalidInput("RecoverOptions.slot_hold_share must be in [0, 1]");
   check_side_lock(geometry_options(o), "RecoverOptions");
-  if (!(o.geometry_hold_check_deg >= 0.0 && o.geometry_hold_check_deg <= 180.0))
-    throw InvalidInput("RecoverOptions.geometry_hold_check_deg must be in [0, 180] (0 = off)");
-  if (!(o.geometry_hold_check_ratio >= 0.0 && std::isfinite(o.geometry_hold_check_ratio)))
-    throw InvalidInput("RecoverOptions.geometry_hold_check_ratio must be finite and >= 0");
   if (o.geometry_hold_check_rounds < 1)
     throw InvalidInput("RecoverOptions.geometry_hold_check_rounds must be >= 1");
-  if (!(o.geometry_hold_gate_deg >= 0.0 && o.geometry_hold_gate_deg <= 180.0))
-    throw InvalidInput("RecoverOptions.geometry_hold_gate_deg must be in [0, 180] (0 = no gate)");
-  if (!(o.geometry_hold_gate_share >= 0.0 && o.geometry_hold_gate_share <= 1.0))
-    throw InvalidInput("RecoverOptions.geometry_hold_gate_share must be in [0, 1]");
   if (!(o.edge_ring_curved_full >= 0.0 && o.edge_ring_curved_free > o.edge_ring_curved_full) ||
       !std::isfinite(o.edge_ring_curved_free))
     throw InvalidInput("RecoverOptions.edge_ring_curved_full and edge_ring_curved_free must satisfy 0 <= full < "
                        "free, got " + std::to_string(o.edge_ring_curved_full) + " and " +
                        std::to_string(o.edge_ring_curved_free));
-  if (o.edge_ring_held_inward < 0 || o.edge_ring_held_inward > 2)  // ff15
-    throw InvalidInput("RecoverOptions.edge_ring_held_inward must be 0, 1 or 2, got " +
-                       std::to_string(o.edge_ring_held_inward));
-  if (o.keel_collapse_held_rings < 0)
-    throw InvalidInput("RecoverOptions.keel_collapse_held_rings must be >= 0, got " +
-                       std::to_string(o.keel_collapse_held_rings));
-  if (!(o.keel_collapse_near_flat_deg >= 0.0 && o.keel_collapse_near_flat_deg <= 90.0))  // ff16
-    throw InvalidInput("RecoverOptions.keel_collapse_near_flat_deg must be in [0, 90], got " +
-                       std::to_string(o.keel_collapse_near_flat_deg));
-  if (o.edge_ring_rings < 1)
-    throw InvalidInput("RecoverOptions.edge_ring_rings must be >= 1, got " + std::to_string(o.edge_ring_rings));
-  if (!(o.edge_ring_cone_deg > 0.0 && o.edge_ring_cone_deg <= 180.0))
-    throw InvalidInput("RecoverOptions.edge_ring_cone_deg must be in (0, 180], got " +
-                       std::to_string(o.edge_ring_cone_deg));
-  if (!std::isfinite(o.keel_collapse_rel))
-    throw InvalidInput("RecoverOptions.keel_collapse_rel must be finite (negative = automatic, 0 = off)");
-  if (!(o.keel_collapse_bent_rel >= 0.0) || !std::isfinite(o.keel_collapse_bent_rel))
-    throw InvalidInput("RecoverOptions.keel_collapse_bent_rel must be finite and >= 0 (0 = off), got " +
-                       std::to_string(o.keel_collapse_bent_rel));
-  if (!(o.keel_collapse_side_flat_deg >= 0.0 && o.keel_collapse_side_flat_deg <= 90.0))
-    throw InvalidInput("RecoverOptions.keel_collapse_side_flat_deg must be in [0, 90] (0 = off), got " +
-                       std::to_string(o.keel_collapse_side_flat_deg));
-  if (!(o.sharpen_held_own_side_deg >= 0.0 && o.sharpen_held_own_side_deg <= 180.0))  // ff14
-    throw InvalidInput("RecoverOptions.sharpen_held_own_side_deg must be in [0, 180] (0 = off), got " +
-                       std::to_string(o.sharpen_held_own_side_deg));
-  if (!(o.sharpen_held_flat_deg >= 0.0 && o.sharpen_held_flat_deg <= 180.0))
-    throw InvalidInput("RecoverOptions.sharpen_held_flat_deg must be in [0, 180] (0 = every held point), got " +
-                       std::to_string(o.sharpen_held_flat_deg));
-  if (!(o.rim_far_planes_move_rel >= 0.0) || !std::isfinite(o.rim_far_planes_move_rel))
-    throw InvalidInput("RecoverOptions.rim_far_planes_move_rel must be finite and >= 0 (0 = off), got " +
-                       std::to_string(o.rim_far_planes_move_rel));
-  if (!(o.collapse_needle_rel >= 0.0) || !std::isfinite(o.collapse_needle_rel))
-    throw InvalidInput("RecoverOptions.collapse_needle_rel must be finite and >= 0 (0 = off), got " +
-                       std::to_string(o.collapse_needle_rel));
-  if (!(o.collapse_pseudo_sharp_rel >= 0.0) || !std::isfinite(o.collapse_pseudo_sharp_rel))
-    throw InvalidInput("RecoverOptions.collapse_pseudo_sharp_rel must be finite and >= 0 (0 = off), got " +
-                       std::to_string(o.collapse_pseudo_sharp_rel));
+  // >= 0 (infinity: never noisy); the batch format wants it finite
   if (!(o.noise_threshold_deg >= 0.0))
     throw InvalidInput("RecoverOptions.noise_threshold_deg must be >= 0");
-  if (!(o.collapse_corner_share >= 0.0 && o.collapse_corner_share <= 1.0))
-    throw InvalidInput("RecoverOptions.collapse_corner_share must be in [0, 1], got " +
-                       std::to_string(o.collapse_corner_share));
-  // Checked here, before any step runs: otherwise EdgeCollapse maps 3 silently to 2 and the
-  // sliver clean-up refuses it only late in the run (sp16's options).
-  auto shared_point_mode = [](int v, const char* name) {
-    if (v < 0 || v > 2)
-      throw InvalidInput(std::string("RecoverOptions.") + name +
-                         " must be 0, 1 or 2 (none, pairs of two patches, any pair), got " + std::to_string(v));
-  };
-  shared_point_mode(o.final_slivers_shared_point, "final_slivers_shared_point");
-  shared_point_mode(o.final_collapse_shared_point, "final_collapse_shared_point");
 }
 
 }  // namespace

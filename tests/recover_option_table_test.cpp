@@ -21,6 +21,7 @@
 
 #include "io/batch_format.h"
 #include "io/recover_options_json.h"
+#include "kernel/errors.h"
 #include "recover/recover_option_table.h"
 #include "tests/cli_test_support.h"
 
@@ -314,4 +315,39 @@ TEST_CASE("option table: each flag sets its member (read back from the report's 
     const nlohmann::json& got = p.at(nlohmann::json::json_pointer("/" + key));
     CHECK((got.is_boolean() ? (got.get<bool>() ? 1.0 : 0.0) : got.get<double>()) == v);
   }
+}
+
+// ---- RecoverOptions' validation (recover_sharp_edges' check_options) ----
+
+TEST_CASE("option table: the validation refuses a value beyond each kValidated entry's range, naming it") {
+  int checked = 0;
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    if (!(s.places & whet::kValidated)) continue;
+    CAPTURE(qualified(s));
+    CHECK(!whet::is_recognition_option(s));  // RecognitionOptions has its own check
+    const whet::RecoverOptions defaults;
+    CHECK_NOTHROW(whet::check_option_ranges(defaults));
+    for (const bool low : {true, false}) {
+      const double end = low ? s.range.min : s.range.max;
+      const bool integer = whet::option_kind(s) == OptionKind::Integer;
+      double beyond = end + (low ? -1.0 : 1.0) * (integer ? 1.0 : std::max(1e-6, std::abs(end) * 1e-9));
+      if (!std::isfinite(end)) {
+        if (integer) continue;  // an int cannot be infinite
+        beyond = low ? -INFINITY : INFINITY;
+      }
+      if (integer && (beyond > 2e9 || beyond < -2e9)) continue;
+      whet::RecoverOptions o;
+      whet::visit_option(o, s, [&](auto& field) { field = static_cast<std::remove_reference_t<decltype(field)>>(beyond); });
+      const std::string want = "RecoverOptions." + std::string(s.key) + " must be " + s.range.describe();
+      CHECK_THROWS_WITH_AS(whet::check_option_ranges(o), doctest::Contains(want.c_str()), whet::InvalidInput);
+      ++checked;
+    }
+  }
+  CHECK(checked > 40);
+  // and recover_sharp_edges() runs the check before anything else
+  whet::RecoverOptions o;
+  o.slot_hold_share = 1.5;
+  whet::PatchComplex empty;
+  CHECK_THROWS_WITH_AS(whet::recover_sharp_edges(empty, o), doctest::Contains("slot_hold_share must be >= 0 and <= 1"),
+                       whet::InvalidInput);
 }
