@@ -18,12 +18,16 @@ constexpr OptionRange kAny{};  // any finite value (or a boolean: unused)
 constexpr OptionRange above(double a) { return {a, kInf, true, false}; }
 constexpr OptionRange at_least(double a) { return {a, kInf, false, false}; }
 constexpr OptionRange within(double a, double b) { return {a, b, false, false}; }
-constexpr OptionRange range(double a, double b, bool a_open, bool b_open) { return {a, b, a_open, b_open}; }
+constexpr OptionRange range(double a, double b, bool a_open, bool b_open) {
+  return {a, b, a_open, b_open};
+}
 /// An integer in [a, b] (b: kMaxCount unless stated).
 constexpr OptionRange count(double a, double b = kMaxCount) { return {a, b, false, false}; }
 
 // In `whet recover --help`'s order for the entries with a flag; the others after them.
-// kInBatch: a batch `recover` key; kInReport: a report `parameters` key (see the header).
+// Each entry: key, member, range, places (see the header); then flag, help and, where the
+// CLI's check is not the range's, that check. One layout for every entry, so no clang-format.
+// clang-format off
 const RecoverOptionSpec kTable[] = {
     {"sigma_c_rel", &RecoverOptions::sigma_c_rel, above(0.0), kInBatch | kInReport | kValidated,
      "--sigma-c",
@@ -338,6 +342,7 @@ const RecoverOptionSpec kTable[] = {
     {"split_feature_sides", &RecognitionOptions::split_feature_sides, kAny, kInBatch},
     {"feature_side_cos", &RecognitionOptions::feature_side_cos, range(-1.0, 1.0, true, true), kInBatch},
 };
+// clang-format on
 
 }  // namespace
 
@@ -356,7 +361,8 @@ std::string OptionRange::describe() const {
   };
   std::string out;
   if (std::isfinite(min)) out += (min_open ? "> " : ">= ") + bound(min);
-  if (std::isfinite(max)) out += (out.empty() ? "" : " and ") + std::string(max_open ? "< " : "<= ") + bound(max);
+  if (std::isfinite(max))
+    out += (out.empty() ? "" : " and ") + std::string(max_open ? "< " : "<= ") + bound(max);
   return out.empty() ? "finite" : out;
 }
 
@@ -366,9 +372,12 @@ OptionKind option_kind(const RecoverOptionSpec& spec) {
   return std::visit(
       [](auto member) {
         using T = typename detail::member_owner<decltype(member)>::value;
-        if constexpr (std::is_same_v<T, double>) return OptionKind::Number;
-        else if constexpr (std::is_same_v<T, bool>) return OptionKind::Boolean;
-        else return OptionKind::Integer;
+        if constexpr (std::is_same_v<T, double>)
+          return OptionKind::Number;
+        else if constexpr (std::is_same_v<T, bool>)
+          return OptionKind::Boolean;
+        else
+          return OptionKind::Integer;
       },
       spec.member);
 }
@@ -383,25 +392,29 @@ CliCheck cli_check(const RecoverOptionSpec& spec) {
   if (no_max && r.min == 0.0 && !r.min_open) return CliCheck::non_negative();
   if (no_max && ((r.min == 0.0 && r.min_open) || (integer && r.min == 1.0 && !r.min_open)))
     return CliCheck::positive();
-  if (!no_max && std::isfinite(r.min) && !r.min_open && !r.max_open) return CliCheck::range(r.min, r.max);
+  if (!no_max && std::isfinite(r.min) && !r.min_open && !r.max_open)
+    return CliCheck::range(r.min, r.max);
   return spec.cli;  // no CLI form
 }
 
 void check_option_ranges(const RecoverOptions& options) {
   for (const RecoverOptionSpec& spec : kTable) {
     if (!(spec.places & kValidated)) continue;
-    const double v = visit_option(options, spec, [](const auto& field) { return static_cast<double>(field); });
+    const double v =
+        visit_option(options, spec, [](const auto& field) { return static_cast<double>(field); });
     if (spec.range.contains(v)) continue;
     char got[64];
     std::snprintf(got, sizeof got, "%g", v);
-    throw InvalidInput("RecoverOptions." + std::string(spec.key) + " must be " + spec.range.describe() + ", got " + got);
+    throw InvalidInput("RecoverOptions." + std::string(spec.key) + " must be " +
+                       spec.range.describe() + ", got " + got);
   }
 }
 
 bool is_recognition_option(const RecoverOptionSpec& spec) {
   return std::visit(
       [](auto member) {
-        return std::is_same_v<typename detail::member_owner<decltype(member)>::type, RecognitionOptions>;
+        return std::is_same_v<typename detail::member_owner<decltype(member)>::type,
+                              RecognitionOptions>;
       },
       spec.member);
 }

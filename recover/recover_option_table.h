@@ -2,9 +2,11 @@
 // The option table of RecoverOptions: one entry per option, written once, from which the
 // places that list options are derived: the batch format's `recover` section and its
 // `recognition` member (io/batch_format.cpp: keys, kinds, ranges), `whet batch`'s
-// conversion of that section (apps/whet/cmd_batch.cpp), `whet recover`'s flags, help and
-// checks and its report's `parameters` (apps/whet/cmd_recover.cpp). tests/
-// recover_option_table_test.cpp checks each of them, and docs/batch.schema.json, against it.
+// conversion of that section and `whet recover --report`'s `parameters`
+// (io/recover_options_json.h), `whet recover`'s flags, help and checks
+// (apps/whet/cmd_recover.cpp), and recover_sharp_edges()' range checks (kValidated).
+// tests/recover_option_table_test.cpp checks each of them, and docs/batch.schema.json,
+// against it.
 //
 // An entry names its JSON key, the member it sets (of RecoverOptions, or of its nested
 // RecognitionOptions `recognition`), its allowed range (the batch format's), where it
@@ -13,8 +15,9 @@
 // are used (docs/recover.md, "The option table"): `post_filter` (an enum; the CLI's
 // auto/on/off strings), the CLI's `--geometry-hold` / `--geometry-hold-check` (one choice
 // that sets two members), `--sliver-edge` (slivers.max_edge_rel, reported under `slivers`),
-// and the members no place lists (progress, validate_each_step's CLI, the post-filter's
-// passes ...).
+// the validation rules that are not one option's range, and the members no place lists
+// (progress, geometry_hold_check_rounds, the post-filter's passes, the operators' nested
+// option structs ...).
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -89,8 +92,8 @@ inline constexpr double kOptionMaxCount = 1e9;
 /// The member an option sets.
 using RecoverOptionMember =
     std::variant<double RecoverOptions::*, int RecoverOptions::*, bool RecoverOptions::*,
-                 std::size_t RecoverOptions::*, double RecognitionOptions::*, int RecognitionOptions::*,
-                 bool RecognitionOptions::*>;
+                 std::size_t RecoverOptions::*, double RecognitionOptions::*,
+                 int RecognitionOptions::*, bool RecognitionOptions::*>;
 
 /// One option of RecoverOptions.
 struct RecoverOptionSpec {
@@ -138,7 +141,7 @@ struct member_owner<T C::*> {
 /// Calls f(field) with a reference to the member `spec` names in `options` (double&, int&,
 /// bool& or std::size_t&; const for a const `options`) and returns what f returns.
 template <class Options, class F>
-  requires std::is_same_v<std::remove_const_t<Options>, RecoverOptions>
+requires std::is_same_v<std::remove_const_t<Options>, RecoverOptions>
 decltype(auto) visit_option(Options& options, const RecoverOptionSpec& spec, F&& f) {
   return std::visit(
       [&](auto member) -> decltype(auto) {
