@@ -4,12 +4,15 @@
 // (apps/whet/cmd_recover.cpp) and the published schema (docs/batch.schema.json). A new
 // option written into the table but missing from one of them, or a place listing an
 // option the table lacks, fails here.
+#include "recover/recover_option_table.h"
+
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,12 +20,9 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "io/batch_format.h"
 #include "io/recover_options_json.h"
 #include "kernel/errors.h"
-#include "recover/recover_option_table.h"
 #include "tests/cli_test_support.h"
 
 namespace {
@@ -65,7 +65,8 @@ TEST_CASE("option table: one entry per member, unique keys and flags, sane range
     CHECK(flags.insert(std::string(s.flag)).second);
     // every flag's check has a CLI form (a range with an open finite end needs the CLI's own)
     CHECK(whet::cli_check(s).kind != whet::CliCheck::Kind::FromRange);
-    if (s.cli.kind == whet::CliCheck::Kind::Flag) CHECK(whet::option_kind(s) == OptionKind::Boolean);
+    if (s.cli.kind == whet::CliCheck::Kind::Flag)
+      CHECK(whet::option_kind(s) == OptionKind::Boolean);
   }
   // two members' distinct entries under one key, one per struct
   CHECK(keys.count("sigma_c_rel") == 1);
@@ -79,8 +80,10 @@ TEST_CASE("option table: a member's value is read and written through its entry"
     if (s.key != "rounds" && s.key != "cos_theta" && s.key != "rim_cut_guard") continue;
     whet::visit_option(o, s, [&](auto& field) {
       using T = std::remove_reference_t<decltype(field)>;
-      if constexpr (std::is_same_v<T, bool>) field = !field;
-      else field = static_cast<T>(field + 1);
+      if constexpr (std::is_same_v<T, bool>)
+        field = !field;
+      else
+        field = static_cast<T>(field + 1);
     });
     ++visited;
   }
@@ -157,10 +160,13 @@ TEST_CASE("option table: the batch format checks each entry's kind and range, na
     if (!(s.places & whet::kInBatch)) continue;
     CAPTURE(qualified(s));
     auto options = [&](const nlohmann::json& v) {
-      return whet::is_recognition_option(s) ? nlohmann::json{{"recover", {{"recognition", {{s.key, v}}}}}}
-                                            : nlohmann::json{{"recover", {{s.key, v}}}};
+      return whet::is_recognition_option(s)
+                 ? nlohmann::json{{"recover", {{"recognition", {{s.key, v}}}}}}
+                 : nlohmann::json{{"recover", {{s.key, v}}}};
     };
-    auto errors = [&](const nlohmann::json& v) { return whet::check_batch_options(options(v), ""); };
+    auto errors = [&](const nlohmann::json& v) {
+      return whet::check_batch_options(options(v), "");
+    };
     const OptionKind kind = whet::option_kind(s);
     if (kind == OptionKind::Boolean) {
       CHECK(errors(true).empty());
@@ -176,13 +182,16 @@ TEST_CASE("option table: the batch format checks each entry's kind and range, na
       const bool open = low ? s.range.min_open : s.range.max_open;
       const double step = kind == OptionKind::Integer ? 1.0 : std::max(1e-6, std::abs(end) * 1e-9);
       const double outside = low ? end - step : end + step;
-      const nlohmann::json at_end = kind == OptionKind::Integer ? nlohmann::json(std::llround(end)) : nlohmann::json(end);
-      const nlohmann::json beyond =
-          kind == OptionKind::Integer ? nlohmann::json(std::llround(outside)) : nlohmann::json(outside);
+      const nlohmann::json at_end =
+          kind == OptionKind::Integer ? nlohmann::json(std::llround(end)) : nlohmann::json(end);
+      const nlohmann::json beyond = kind == OptionKind::Integer
+                                        ? nlohmann::json(std::llround(outside))
+                                        : nlohmann::json(outside);
       CHECK(errors(at_end).empty() == !open);
       const auto e = errors(beyond);
       REQUIRE(e.size() == 1);
-      CHECK_MESSAGE(e[0].find(rule) != std::string::npos, e[0] << " lacks " << rule << " (" << g17(outside) << ")");
+      CHECK_MESSAGE(e[0].find(rule) != std::string::npos,
+                    e[0] << " lacks " << rule << " (" << g17(outside) << ")");
     }
   }
 }
@@ -235,11 +244,14 @@ TEST_CASE("option table: every batch option set in a recover section reaches its
   for (const RecoverOptionSpec& s : whet::recover_option_table()) {
     CAPTURE(qualified(s));
     const double d = value_of(defaults, s);
-    if (s.places & whet::kInBatch) CHECK(value_of(o, s) == other_value(s, d));
-    else CHECK(value_of(o, s) == d);  // not a batch key: untouched
+    if (s.places & whet::kInBatch)
+      CHECK(value_of(o, s) == other_value(s, d));
+    else
+      CHECK(value_of(o, s) == d);  // not a batch key: untouched
   }
   CHECK(o.post_filter == whet::PostFilter::Automatic);
-  CHECK(whet::recover_options_from_json({{"post_filter", "never"}}).post_filter == whet::PostFilter::Never);
+  CHECK(whet::recover_options_from_json({{"post_filter", "never"}}).post_filter ==
+        whet::PostFilter::Never);
 }
 
 // ---- the report's parameters (io/recover_options_json.h, whet recover --report) ----
@@ -254,7 +266,8 @@ TEST_CASE("option table: the report's parameters are the table's kInReport entri
   std::set<std::string> expected;
   for (const RecoverOptionSpec& s : whet::recover_option_table())
     if (s.places & whet::kInReport)
-      expected.insert((whet::reported_in_recognition(s) ? "recognition." : "") + std::string(s.key));
+      expected.insert((whet::reported_in_recognition(s) ? "recognition." : "") +
+                      std::string(s.key));
   CHECK(keys == expected);
   CHECK(p.at("recognition").at("plain_check_on_noisy_input") == o.plain_check_on_noisy_input);
   CHECK(p.at("tau_min_agreeing") == o.recognition.tau_min_agreeing);
@@ -264,7 +277,8 @@ TEST_CASE("option table: the report's parameters are the table's kInReport entri
 
 // ---- whet recover's flags (apps/whet/cmd_recover.cpp) ----
 
-TEST_CASE("option table: whet recover registers every flag of the table, and no other but its own") {
+TEST_CASE(
+    "option table: whet recover registers every flag of the table, and no other but its own") {
   whet::test::Scratch scratch("whet_option_table_help");
   const auto log = scratch.dir / "help.txt";
   REQUIRE(run_whet("recover --help", log) == 0);
@@ -277,9 +291,10 @@ TEST_CASE("option table: whet recover registers every flag of the table, and no 
     if (dd == std::string::npos) continue;
     listed.insert(line.substr(dd, line.find_first_of(" ,", dd) - dd));
   }
-  std::set<std::string> expected = {"--help",        "--output",         "--report",         "--weld",
-                                    "--post-filter", "--sliver-edge",    "--geometry-hold",  "--geometry-hold-check",
-                                    "--quiet"};  // the command's own (see the option table's file comment)
+  std::set<std::string> expected = {
+      "--help",        "--output",      "--report",        "--weld",
+      "--post-filter", "--sliver-edge", "--geometry-hold", "--geometry-hold-check",
+      "--quiet"};  // the command's own (see the option table's file comment)
   for (const RecoverOptionSpec& s : whet::recover_option_table())
     if (!s.flag.empty()) expected.insert(std::string(s.flag));
   CHECK(listed == expected);
@@ -297,16 +312,20 @@ TEST_CASE("option table: each flag sets its member (read back from the report's 
       REQUIRE(v == 1.0);
       args += " " + std::string(s.flag);
     } else {
-      args += " " + std::string(s.flag) + " " +
-              (whet::option_kind(s) == OptionKind::Boolean ? std::string(v != 0.0 ? "true" : "false") : g17(v));
+      args +=
+          " " + std::string(s.flag) + " " +
+          (whet::option_kind(s) == OptionKind::Boolean ? std::string(v != 0.0 ? "true" : "false")
+                                                       : g17(v));
     }
-    expect.emplace_back((whet::reported_in_recognition(s) ? "recognition/" : "") + std::string(s.key), v);
+    expect.emplace_back(
+        (whet::reported_in_recognition(s) ? "recognition/" : "") + std::string(s.key), v);
   }
   REQUIRE(expect.size() > 50);
   const auto report = scratch.dir / "report.json";
-  const int rc = run_whet("recover " + std::string(WHET_SOURCE_DIR) + "/tests/data/cube_groups.obj -o " +
-                              (scratch.dir / "out.obj").string() + " --report " + report.string() + args,
-                          scratch.dir / "log.txt");
+  const int rc =
+      run_whet("recover " + std::string(WHET_SOURCE_DIR) + "/tests/data/cube_groups.obj -o " +
+                   (scratch.dir / "out.obj").string() + " --report " + report.string() + args,
+               scratch.dir / "log.txt");
   CAPTURE(slurp(scratch.dir / "log.txt"));
   REQUIRE((rc == 0 || rc == 1));  // 1: topology changed on this tiny cube; the report is written
   const nlohmann::json p = nlohmann::json::parse(slurp(report)).at("parameters");
@@ -319,7 +338,9 @@ TEST_CASE("option table: each flag sets its member (read back from the report's 
 
 // ---- RecoverOptions' validation (recover_sharp_edges' check_options) ----
 
-TEST_CASE("option table: the validation refuses a value beyond each kValidated entry's range, naming it") {
+TEST_CASE(
+    "option table: the validation refuses a value beyond each kValidated entry's range, naming "
+    "it") {
   int checked = 0;
   for (const RecoverOptionSpec& s : whet::recover_option_table()) {
     if (!(s.places & whet::kValidated)) continue;
@@ -330,16 +351,21 @@ TEST_CASE("option table: the validation refuses a value beyond each kValidated e
     for (const bool low : {true, false}) {
       const double end = low ? s.range.min : s.range.max;
       const bool integer = whet::option_kind(s) == OptionKind::Integer;
-      double beyond = end + (low ? -1.0 : 1.0) * (integer ? 1.0 : std::max(1e-6, std::abs(end) * 1e-9));
+      double beyond =
+          end + (low ? -1.0 : 1.0) * (integer ? 1.0 : std::max(1e-6, std::abs(end) * 1e-9));
       if (!std::isfinite(end)) {
         if (integer) continue;  // an int cannot be infinite
         beyond = low ? -INFINITY : INFINITY;
       }
       if (integer && (beyond > 2e9 || beyond < -2e9)) continue;
       whet::RecoverOptions o;
-      whet::visit_option(o, s, [&](auto& field) { field = static_cast<std::remove_reference_t<decltype(field)>>(beyond); });
-      const std::string want = "RecoverOptions." + std::string(s.key) + " must be " + s.range.describe();
-      CHECK_THROWS_WITH_AS(whet::check_option_ranges(o), doctest::Contains(want.c_str()), whet::InvalidInput);
+      whet::visit_option(o, s, [&](auto& field) {
+        field = static_cast<std::remove_reference_t<decltype(field)>>(beyond);
+      });
+      const std::string want =
+          "RecoverOptions." + std::string(s.key) + " must be " + s.range.describe();
+      CHECK_THROWS_WITH_AS(whet::check_option_ranges(o), doctest::Contains(want.c_str()),
+                           whet::InvalidInput);
       ++checked;
     }
   }
@@ -348,6 +374,47 @@ TEST_CASE("option table: the validation refuses a value beyond each kValidated e
   whet::RecoverOptions o;
   o.slot_hold_share = 1.5;
   whet::PatchComplex empty;
-  CHECK_THROWS_WITH_AS(whet::recover_sharp_edges(empty, o), doctest::Contains("slot_hold_share must be >= 0 and <= 1"),
+  CHECK_THROWS_WITH_AS(whet::recover_sharp_edges(empty, o),
+                       doctest::Contains("slot_hold_share must be >= 0 and <= 1"),
                        whet::InvalidInput);
+}
+
+// ---- docs/batch.schema.json (written by hand, checked here) ----
+
+TEST_CASE(
+    "option table: the schema documents every batch entry with its kind and range, and nothing "
+    "else") {
+  std::ifstream in(std::string(WHET_SOURCE_DIR) + "/docs/batch.schema.json");
+  REQUIRE(in);
+  const nlohmann::json schema = nlohmann::json::parse(in);
+  const nlohmann::json& recover =
+      schema.at("$defs").at("options").at("properties").at("recover").at("properties");
+  const nlohmann::json& recognition = recover.at("recognition").at("properties");
+  std::set<std::string> documented;
+  for (const auto& [k, v] : recover.items())
+    if (k != "recognition" && k != "post_filter") documented.insert(k);
+  for (const auto& [k, v] : recognition.items()) documented.insert("recognition." + k);
+  CHECK(documented == keys_with(whet::kInBatch));
+  CHECK(recover.at("post_filter").at("enum") == nlohmann::json({"automatic", "always", "never"}));
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    if (!(s.places & whet::kInBatch)) continue;
+    CAPTURE(qualified(s));
+    const nlohmann::json& from = whet::is_recognition_option(s) ? recognition : recover;
+    if (!from.contains(s.key)) continue;  // reported above
+    const nlohmann::json& p = from.at(std::string(s.key));
+    const OptionKind kind = whet::option_kind(s);
+    CHECK(p.at("type") == (kind == OptionKind::Boolean   ? "boolean"
+                           : kind == OptionKind::Integer ? "integer"
+                                                         : "number"));
+    if (kind == OptionKind::Boolean) continue;
+    // an end: (inclusive key, exclusive key, value, open); counts' kOptionMaxCount is no bound
+    auto check_end = [&](const char* inclusive, const char* exclusive, double end, bool open) {
+      const bool bound = std::isfinite(end) && std::abs(end) < whet::kOptionMaxCount;
+      CHECK(p.contains(inclusive) == (bound && !open));
+      CHECK(p.contains(exclusive) == (bound && open));
+      if (bound) CHECK(p.at(open ? exclusive : inclusive).get<double>() == end);
+    };
+    check_end("minimum", "exclusiveMinimum", s.range.min, s.range.min_open);
+    check_end("maximum", "exclusiveMaximum", s.range.max, s.range.max_open);
+  }
 }
