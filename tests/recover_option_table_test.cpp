@@ -1,7 +1,8 @@
 // RecoverOptions' option table (recover/recover_option_table.h) and the places derived
 // from it: the batch format's recover section (io/batch_format.cpp), the batch conversion
 // and the report's parameters (io/recover_options_json.h), `whet recover`'s flags
-// (apps/whet/cmd_recover.cpp) and the published schema (docs/batch.schema.json). A new
+// (apps/whet/cmd_recover.cpp), the published schema (docs/batch.schema.json) and the option
+// pages (docs/batch-format.md, recover.md, recognition.md: named at all). A new
 // option written into the table but missing from one of them, or a place listing an
 // option the table lacks, fails here.
 #include "recover/recover_option_table.h"
@@ -416,5 +417,30 @@ TEST_CASE(
     };
     check_end("minimum", "exclusiveMinimum", s.range.min, s.range.min_open);
     check_end("maximum", "exclusiveMaximum", s.range.max, s.range.max_open);
+  }
+}
+
+// ---- docs/batch-format.md, recover.md and recognition.md (prose: presence only) ----
+
+TEST_CASE(
+    "option table: the batch format page names every batch key, the recover and recognition "
+    "pages every option") {
+  const std::string docs = std::string(WHET_SOURCE_DIR) + "/docs/";
+  const std::string batch_page = slurp(docs + "batch-format.md");
+  const std::string recover_page = slurp(docs + "recover.md");
+  const std::string recognition_page = slurp(docs + "recognition.md");
+  REQUIRE(!batch_page.empty());
+  REQUIRE(!recover_page.empty());
+  REQUIRE(!recognition_page.empty());
+  auto names = [](const std::string& page, std::string_view word) {
+    return page.find("`" + std::string(word) + "`") != std::string::npos ||
+           page.find("`" + std::string(word) + " ") != std::string::npos;  // `--flag X`
+  };
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    CAPTURE(qualified(s));
+    if (s.places & whet::kInBatch) CHECK(names(batch_page, s.key));
+    // a RecognitionOptions member is documented with recognition, the others with recover
+    const std::string& page = whet::is_recognition_option(s) ? recognition_page : recover_page;
+    CHECK((names(page, s.key) || (!s.flag.empty() && names(page, s.flag))));
   }
 }
