@@ -28,7 +28,7 @@ struct SharpenFlatCapOptions {
   double plane_rel = 0.05;   ///< x ||e||, > 0
   double spread_rel = 0.7;   ///< the mates' centres spread at least this (the smaller standard
                              ///< deviation of their in-plane positions, x ||e||) both ways
-  double tol_rel = 0.07;     ///< a move may rise this far (x ||e||) over a capping plane
+  double tol_rel = 0.06;     ///< a move may rise this far (x ||e||) over a capping plane
                              ///< (0.06-0.08 fix class A's rows without a new flip; 0.05
                              ///< flips two random rows, 0.1 leaves seed-2 rand_poly_4 above)
   double group_deg = 5.0;    ///< flat units within this of a face's seed normal ...
