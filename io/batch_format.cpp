@@ -118,7 +118,6 @@ const std::map<std::string, Section>& option_table() {
                     {"final_collapse_shared_point", integer(0, 2)},
                     {"final_slivers_retry", boolean()},  // kw17
                     {"rim_cut_guard", boolean()},  // ca17
-                    {"sharpen_convex_cap", boolean()},  // ca19
                     {"final_slivers_apex_rel", number(0.0)}};  // tg18
     t["recognition"] = {{"sigma_c_rel", number(0.0, kInf, true)},
                         {"sigma_s_rel", number(0.0, kInf, true)},

@@ -186,10 +186,6 @@ TEST_CASE("hostile: duplicated and inconsistently oriented faces are dropped or 
   SUBCASE("the paper's filter (no side lock), where the finding was made") {
     RecoverOptions o = hostile_options();
     o.side_lock_free = 0.0;
-    // ca19: the convex-corner cap (ours, not the paper's) off in the paper's configuration:
-    // with it, and no side lock, one triangle more turns over here (36 -> 37; with the
-    // defaults 36 -> 36; docs/recover-notes.md "... convex corners only (session 19, ca19)")
-    o.sharpen_convex_cap = false;
     const HostileResult h = run_hostile(s, hostile::exact_box(), o);
     CHECK(h.build.orientation_cuts > 0);
   }

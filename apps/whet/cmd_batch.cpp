@@ -100,7 +100,6 @@ whet::RecoverOptions recover_options(const json& o, int threads) {
   take(o, "final_collapse_shared_point", r.final_collapse_shared_point);
   take(o, "final_slivers_retry", r.final_slivers_retry);  // kw17
   take(o, "rim_cut_guard", r.rim_cut_guard);  // ca17
-  take(o, "sharpen_convex_cap", r.sharpen_convex_cap);  // ca19
   take(o, "final_slivers_apex_rel", r.final_slivers_apex_rel);  // tg18
   const std::string pf = o.value("post_filter", std::string("automatic"));
   r.post_filter = pf == "always" ? whet::PostFilter::Always : pf == "never" ? whet::PostFilter::Never

@@ -118,7 +118,6 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
       {"final_collapse_shared_point", o.final_collapse_shared_point},
       {"final_slivers_retry", o.final_slivers_retry},  // kw17
       {"rim_cut_guard", o.rim_cut_guard},  // ca17
-      {"sharpen_convex_cap", o.sharpen_convex_cap},  // ca19
       {"final_slivers_apex_rel", o.final_slivers_apex_rel}};  // tg18
   j["slivers"] = {{"max_edge_rel", o.slivers.max_edge_rel},
                   {"candidates", r.slivers.candidates}, {"collapsed", r.slivers.collapsed},
@@ -210,7 +209,6 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
     rounds.push_back({{"sharpen", {{"moves", rr.sharpen.moves}, {"clamped", rr.sharpen.clamped},
                                    {"blocked", rr.sharpen.blocked},
                                    {"own_side", rr.sharpen.own_side},
-                                   {"flat_capped", rr.sharpen.flat_capped},  // ca19
                                    {"last_max_step", rr.sharpen.last_max_step},
                                    {"junction_crossings_undone", rr.sharpen_crossings_undone}}},
                       {"slicing", {{"caps", rr.slicing.caps}, {"sliced", rr.slicing.sliced}}},
@@ -221,8 +219,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                   {"collapse", collapse_json(r.cleanup.collapse)}};
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
                         {"blocked", r.final_sharpen.blocked},
-                        {"own_side", r.final_sharpen.own_side},
-                        {"flat_capped", r.final_sharpen.flat_capped}};  // ca19
+                        {"own_side", r.final_sharpen.own_side}};
   j["untangle"] = {{"pairs_before", r.untangle.pairs_before},
                    {"pairs_after", r.untangle.pairs_after}, {"moves", r.untangle.moves},
                    {"unfold", {{"folded_before", r.untangle.unfold.folded_before},
@@ -460,11 +457,6 @@ const bool registered = whet::app::register_command("recover", [](CLI::App& root
                   "After --rim-far-planes: a rim point that stands 0.5 mean edges or more out of the plane of a "
                   "flat face within 4 mean edges (a shallow face cutting the edge short) moves no further out "
                   "of it (default true; false = the far planes' moves as they are)");  // ca17
-  sub->add_option("--sharpen-convex-cap", o.sharpen_convex_cap,
-                  "VertexSharpen's moves rise no more than 0.07 mean edges over the plane of a flat face that is "
-                  "the third face of a convex corner at the point (two other flat faces, all three pairwise convex, "
-                  "the point on or below the two, their line crossing the third's plane; a short face cutting an "
-                  "edge short) (default true; not on noisy input)");  // ca19
   sub->add_option("--final-slivers-apex", o.final_slivers_apex_rel,
                   "The sliver clean-ups after the mesh-recovering loop: a point of three triangles over a "
                   "sliver base whose short edges the link condition refuses is collapsed into its nearest base "
