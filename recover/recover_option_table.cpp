@@ -252,6 +252,11 @@ const RecoverOptionSpec kTable[] = {
      "The sliver clean-ups after the mesh-recovering loop: a point of three triangles over a sliver base "
      "whose short edges the link condition refuses is collapsed into its nearest base point within this x "
      "mean edge, then the base goes as a sliver (default 0.25; 0 = off)"},
+    {"sharpen_convex_cap", &RecoverOptions::sharpen_convex_cap, kAny, kInBatch | kInReport,
+     "--sharpen-convex-cap",
+     "VertexSharpen's moves rise no more than 0.06 mean edges over the plane of a flat face that is the "
+     "third face of a convex corner at the point, at the tip of a short cut face only (default true; false "
+     "= Eq. 4's moves as they are; not on noisy input)"},
     {"geometry_slide_cone_deg", &RecoverOptions::geometry_slide_cone_deg, range(0.0, 180.0, false, true),
      kInBatch | kInReport,
      "--geometry-slide",

@@ -624,6 +624,8 @@ class Recoverer {
       v.own_side_cone_deg = options_.sharpen_held_own_side_deg;
       v.own_side_flat_deg = options_.sharpen_held_flat_deg;
     }
+    // ca19: the cap at convex corners' third faces (not on noisy input: its faces are not flat)
+    if (options_.sharpen_convex_cap && !report_.noisy) v.flat_cap.mean_edge = report_.mean_edge;
     return vertex_sharpen(complex_, field, state_, v);
   }
 

@@ -457,6 +457,14 @@ struct RecoverOptions {
   /// base whose edges the link condition refuses is collapsed into its nearest base point
   /// within this x ||e||. 0 = off. >= 0.
   double final_slivers_apex_rel = 0.25;
+  // ---- task ca19 (session 19): cut corners, VertexSharpen capped at convex corners ----
+  /// VertexSharpen's moves shortened so that a point rises no more than 0.06 ||e|| over the
+  /// plane of a flat face that is the third face of a convex corner at it (two other flat
+  /// faces, all three pairwise convex, the point on or below the other two and their line
+  /// running into the third's plane at 10-45 degrees: the tip of a cut face tapering along
+  /// the edge, ca19b; recover/sharpen_flat_cap.h). Not on noisy input. docs/recover-notes.md
+  /// "Cut corners ..., third part" (ca19) and "..., fourth part" (session 19, ca19b).
+  bool sharpen_convex_cap = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.

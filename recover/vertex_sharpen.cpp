@@ -184,9 +184,22 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   const std::span<const HermiteUnit> units = field.units();
   std::vector<Vec3> target(movers.size());
   std::vector<char> has_target(movers.size(), 0);
+  // ca19: the convex-corner flat cap; flat units found once per call, heights limited
+  // from the call's start (from each pass's start the point could creep tol per pass).
+  const bool cap = options.flat_cap.mean_edge > 0.0;
+  std::vector<char> flat;
+  std::vector<Vec3> start;
+  std::vector<char> capped(movers.size(), 0);
+  if (cap) {
+    flat = find_flat_units(field, radius, options.flat_cap);
+    start.reserve(movers.size());
+    for (const PointId p : movers) start.push_back(complex.position(p));
+  }
   for (int pass = 0; pass < options.passes; ++pass) {
     parallel_for(movers.size(), options.threads, [&](std::size_t b, std::size_t e) {
       std::vector<HermiteUnit> scratch;
+      std::vector<std::int32_t> near;
+      std::vector<FlatCapPlane> planes;
       for (std::size_t k = b; k < e; ++k) {
         const Vec3 v = complex.position(movers[k]);
         if (!anchored[k] || !((v - anchor[k]).norm() <= 0.5 * slack)) {
@@ -211,10 +224,25 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
         if (scratch.empty()) continue;
         target[k] = bilateral_predict(v, scratch, options.params);
         has_target[k] = target[k].allFinite() && target[k] != v;
+        capped[k] = 0;
+        if (cap && has_target[k]) {
+          near.clear();
+          for (const std::int32_t i : candidates[k])
+            if ((units[static_cast<std::size_t>(i)].center - v).squaredNorm() < r2) near.push_back(i);
+          planes.clear();
+          convex_corner_planes(v, near, units, flat, options.flat_cap, planes);
+          const double t = flat_cap_fraction(v, start[k], target[k], planes, options.flat_cap);
+          if (t < 1.0) {
+            target[k] = v + t * (target[k] - v);
+            capped[k] = 1;
+            has_target[k] = target[k] != v;
+          }
+        }
       }
     }, 32);
     double max_step = 0.0;
     for (std::size_t k = 0; k < movers.size(); ++k) {
+      rep.flat_capped += capped[k];
       if (!has_target[k]) continue;
       const PointId p = movers[k];
       const Vec3 v = complex.position(p);

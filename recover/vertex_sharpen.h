@@ -12,6 +12,7 @@
 #include "kernel/patch_complex.h"
 #include "recover/bilateral_filter.h"
 #include "recover/hermite.h"
+#include "recover/sharpen_flat_cap.h"
 
 namespace whet {
 
@@ -101,6 +102,11 @@ struct VertexSharpenOptions {
   /// Only points whose input faces all lie within this of their mean normal (degrees; 0 =
   /// every own_side_points point).
   double own_side_flat_deg = 0.0;
+  // ---- task ca19 (session 19): moves capped at the third face of a convex corner ----
+  /// flat_cap.mean_edge > 0: each move is shortened so that the point rises no more than
+  /// flat_cap.tol_rel ||e|| over the plane of a flat unit that is the third face of a
+  /// convex corner at it (recover/sharpen_flat_cap.h). mean_edge 0 = off.
+  SharpenFlatCapOptions flat_cap{};
 };
 
 /// What VertexSharpen did (summed over passes).
@@ -113,6 +119,8 @@ struct VertexSharpenReport {
   /// Movers that used only their own side's units (VertexSharpenOptions::own_side_points;
   /// counted once per call, not per pass; ff14).
   std::size_t own_side = 0;
+  /// Moves shortened by the convex-corner flat cap (VertexSharpenOptions::flat_cap; ca19).
+  std::size_t flat_capped = 0;
 };
 
 /// Sec. 4.2: moves each sharp point `options.passes` times (Gauss-Seidel order) to Eq. 4 on

@@ -40,9 +40,12 @@ MeshSoup shallow_prism_sn64() {
   return test::sample_scene_sn(parse_implicit_scene(j.at("ground_truth").at("implicit")), 64);
 }
 
-QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverReport& rep) {
+// cap: RecoverOptions::sharpen_convex_cap (ca19), which also keeps that cap corner inside
+// the side face; off here so that the slide is measured alone.
+QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverReport& rep, bool cap = false) {
   RecoverOptions o;
   o.geometry_straddle_slide_deg = straddle_deg;
+  o.sharpen_convex_cap = cap;
   const test::Recovered r = test::recover_and_compare(input, test::unseen_truth("shallow_prism"), o);
   rep = r.report;
   return r.quality;
@@ -70,6 +73,11 @@ TEST_CASE("recover: unseen shallow_prism sn64 gets no new flipped triangle (stra
   CHECK(with.f1 >= without.f1 - 0.001);
   CHECK(with.normal_err_deg <= without.normal_err_deg);
   CHECK(with.hausdorff <= without.hausdorff);
+  // ca19: the convex-corner cap alone (no slide) keeps the cap corner inside too
+  RecoverReport cap_rep;
+  const QualityReport cap_only = recovered(input, 0.0, cap_rep, true);
+  REQUIRE(cap_only.input.has_value());
+  CHECK(cap_only.input->new_flipped == 0);
 }
 
 TEST_CASE("recover: the straddle slide's options are checked") {

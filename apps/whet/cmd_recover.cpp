@@ -162,6 +162,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
     rounds.push_back({{"sharpen", {{"moves", rr.sharpen.moves}, {"clamped", rr.sharpen.clamped},
                                    {"blocked", rr.sharpen.blocked},
                                    {"own_side", rr.sharpen.own_side},
+                                   {"flat_capped", rr.sharpen.flat_capped},
                                    {"last_max_step", rr.sharpen.last_max_step},
                                    {"junction_crossings_undone", rr.sharpen_crossings_undone}}},
                       {"slicing", {{"caps", rr.slicing.caps}, {"sliced", rr.slicing.sliced}}},
@@ -172,7 +173,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                   {"collapse", collapse_json(r.cleanup.collapse)}};
   j["final_sharpen"] = {{"moves", r.final_sharpen.moves}, {"clamped", r.final_sharpen.clamped},
                         {"blocked", r.final_sharpen.blocked},
-                        {"own_side", r.final_sharpen.own_side}};
+                        {"own_side", r.final_sharpen.own_side},
+                        {"flat_capped", r.final_sharpen.flat_capped}};
   j["untangle"] = {{"pairs_before", r.untangle.pairs_before},
                    {"pairs_after", r.untangle.pairs_after}, {"moves", r.untangle.moves},
                    {"unfold", {{"folded_before", r.untangle.unfold.folded_before},
