@@ -625,7 +625,15 @@ class Recoverer {
       v.own_side_flat_deg = options_.sharpen_held_flat_deg;
     }
     // ca19: the cap at convex corners' third faces (not on noisy input: its faces are not flat)
-    if (options_.sharpen_convex_cap && !report_.noisy) v.flat_cap.mean_edge = report_.mean_edge;
+    if (options_.sharpen_convex_cap && !report_.noisy) {
+      v.flat_cap.mean_edge = report_.mean_edge;
+      // Every call sharpens against the one field: its flat units are found once.
+      if (flat_units_field_ != &field) {
+        flat_units_ = find_flat_units(field, 2.0 * v.params.sigma_c, v.flat_cap, options_.threads);
+        flat_units_field_ = &field;
+      }
+      v.flat_units = &flat_units_;
+    }
     return vertex_sharpen(complex_, field, state_, v);
   }
 
@@ -896,6 +904,8 @@ class Recoverer {
   bool side_everywhere_ = false;  ///< the region hold was forced: the side guard at every point
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
+  FlatUnits flat_units_;  // find_flat_units of *flat_units_field_ (ca19's cap)
+  const HermiteCollection* flat_units_field_ = nullptr;
   HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
   int slivers_shared_point_ = -1;  // kw17: the final clean-ups' guard in the retry (-1: the option's)

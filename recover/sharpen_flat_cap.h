@@ -12,6 +12,7 @@
 // leave (new flipped triangles). Ours (issue 7), not in the paper: Eq. 4 places the point,
 // the cap only shortens the move. docs/recover-notes.md "Cut corners ..., third part" (ca19)
 // and "..., fourth part" (session 19, ca19b).
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -48,11 +49,19 @@ struct SharpenFlatCapOptions {
                                  ///< new flips: 51-84)
 };
 
-/// Flags (one per unit of `field`) of the flat units (SharpenFlatCapOptions::mates,
-/// mate_deg, plane_rel, spread_rel) with mates searched within `radius` (model units, the
-/// VertexSharpen support, 2 sigma_c) in the unit's own patch. Degenerate units are not flat.
-std::vector<char> find_flat_units(const HermiteCollection& field, double radius,
-                                  const SharpenFlatCapOptions& options);
+/// The flat units of a Hermite field, and the order in which the grouping seeds faces.
+struct FlatUnits {
+  std::vector<char> flat;          ///< per unit: 1 = flat (find_flat_units)
+  std::vector<std::int32_t> rank;  ///< per unit: its place by decreasing area, ties by index
+};
+
+/// The flat units (SharpenFlatCapOptions::mates, mate_deg, plane_rel, spread_rel) of
+/// `field`, with mates searched within `radius` (model units, the VertexSharpen support,
+/// 2 sigma_c) in the unit's own patch; degenerate units are not flat. `threads` as
+/// parallel_for's (kernel/parallel.h); the result does not depend on it. The field's units
+/// never change, so a caller running several VertexSharpen calls on one field finds them once.
+FlatUnits find_flat_units(const HermiteCollection& field, double radius, const SharpenFlatCapOptions& options,
+                          int threads = 1);
 
 /// A capping plane: height h(x) = normal . x - offset (model units), and the move limit.
 struct FlatCapPlane {
@@ -60,6 +69,48 @@ struct FlatCapPlane {
   double offset = 0.0;
   double height(const Vec3& x) const { return normal.dot(x) - offset; }
 };
+
+/// One face of a support: its flat units (ConvexCornerFaces::members[first, first + count),
+/// indices into ConvexCornerFaces::flat_ids) and their area-weighted plane (unit normal,
+/// centre in model units).
+struct CornerFace {
+  std::size_t first = 0, count = 0;
+  Vec3 normal = Vec3::Zero();
+  Vec3 centre = Vec3::Zero();
+};
+
+/// The part of convex_corner_planes that does not depend on the point: a support's flat
+/// units, grouped into faces, and the (F, A, B) face triples that pass every test but (3).
+/// It depends on the list of the support's flat units only, so a VertexSharpen mover keeps
+/// one and rebuilds it only when that list changes (the cap's cost, docs/recover-notes.md
+/// "Cut corners ..., fifth part").
+struct ConvexCornerFaces {
+  std::vector<std::int32_t> flat_ids;  ///< the support's flat units, in sort_by_area order
+  std::vector<CornerFace> faces;       ///< largest seed area first
+  std::vector<std::size_t> members;    ///< the faces' members, face after face
+  /// (f, a, b), a < b, indices into `faces`: tests (1), (2) and (4) hold, F = faces[f]
+  std::vector<std::array<std::uint32_t, 3>> corners;
+  bool built = false;
+  std::vector<char> taken;  ///< scratch of the grouping, kept to spare allocations
+};
+
+/// Sorts unit indices by FlatUnits::rank (decreasing area, ties by increasing index): the
+/// order in which the grouping seeds faces (update_convex_corner_faces' pre-condition).
+void sort_by_area(const FlatUnits& flat, std::vector<std::int32_t>& ids);
+
+/// Makes `out` the ConvexCornerFaces of a support whose flat units (find_flat_units) are
+/// `flat_support` (indices into `units`, the flat units within 2 sigma_c of the point, in
+/// sort_by_area order: a mover sorts its candidates once and filters them as it moves).
+/// Returns false, leaving `out` as it was, when `out` already holds the same list (its
+/// faces would be the same: the grouping is deterministic).
+bool update_convex_corner_faces(std::span<const std::int32_t> flat_support, std::span<const HermiteUnit> units,
+                                const SharpenFlatCapOptions& options, ConvexCornerFaces& out);
+
+/// The planes of the flat units of `faces` (update_convex_corner_faces) whose face is the
+/// third face F of a convex corner at v (convex_corner_planes' test (3) on each stored
+/// triple). Appends to `out` in face order; GT-free.
+void convex_corner_planes(const Vec3& v, const ConvexCornerFaces& faces, std::span<const HermiteUnit> units,
+                          const SharpenFlatCapOptions& options, std::vector<FlatCapPlane>& out);
 
 /// The planes of the flat units (of `support`, indices into `units`, the units within
 /// 2 sigma_c of v) that are the third face F of a convex corner at v: the support's flat
@@ -71,9 +122,10 @@ struct FlatCapPlane {
 /// (4) the A-B line crossing F's plane at least min_turn_deg and at most max_cross_deg
 /// (sin min_turn_deg <= |n_F . (n_A x n_B)| / |n_A x n_B| <= sin max_cross_deg: F's tip, ca19b).
 /// A concave pair (a groove's wall and floor, whose units stand above each
-/// other's planes) never takes part. Appends to `out`; GT-free.
+/// other's planes) never takes part. Appends to `out`; GT-free. The same as
+/// update_convex_corner_faces then the overload above.
 void convex_corner_planes(const Vec3& v, std::span<const std::int32_t> support,
-                          std::span<const HermiteUnit> units, const std::vector<char>& flat,
+                          std::span<const HermiteUnit> units, const FlatUnits& flat,
                           const SharpenFlatCapOptions& options, std::vector<FlatCapPlane>& out);
 
 /// The fraction t in [0, 1] of the move v -> target that keeps the point within the cap

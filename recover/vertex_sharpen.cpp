@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <numbers>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "kernel/errors.h"
 #include "kernel/faces_around.h"
 #include "kernel/measures.h"
 #include "kernel/parallel.h"
@@ -187,11 +189,21 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   // ca19: the convex-corner flat cap; flat units found once per call, heights limited
   // from the call's start (from each pass's start the point could creep tol per pass).
   const bool cap = options.flat_cap.mean_edge > 0.0;
-  std::vector<char> flat;
+  FlatUnits flat_here;
+  const FlatUnits* flat = options.flat_units;
   std::vector<Vec3> start;
   std::vector<char> capped(movers.size(), 0);
+  // Each mover's faces, rebuilt only when its support's flat units change.
+  std::vector<ConvexCornerFaces> corner_faces(cap ? movers.size() : 0);
+  std::vector<std::vector<std::int32_t>> flat_candidates(cap ? movers.size() : 0);
   if (cap) {
-    flat = find_flat_units(field, radius, options.flat_cap);
+    if (!flat) {
+      flat_here = find_flat_units(field, radius, options.flat_cap, options.threads);
+      flat = &flat_here;
+    } else if (flat->flat.size() != units.size() || flat->rank.size() != units.size()) {
+      throw InvalidInput("vertex_sharpen: flat_units has " + std::to_string(flat->flat.size()) +
+                         " flags for " + std::to_string(units.size()) + " units");
+    }
     start.reserve(movers.size());
     for (const PointId p : movers) start.push_back(complex.position(p));
   }
@@ -205,6 +217,12 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
         if (!anchored[k] || !((v - anchor[k]).norm() <= 0.5 * slack)) {
           candidates[k].clear();
           field.gather_indices(v, radius + slack, support[k], candidates[k]);
+          if (cap) {
+            flat_candidates[k].clear();
+            for (const std::int32_t i : candidates[k])
+              if (flat->flat[static_cast<std::size_t>(i)]) flat_candidates[k].push_back(i);
+            sort_by_area(*flat, flat_candidates[k]);  // the order the grouping seeds faces
+          }
           anchor[k] = v;
           anchored[k] = 1;
         }
@@ -227,10 +245,11 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
         capped[k] = 0;
         if (cap && has_target[k]) {
           near.clear();
-          for (const std::int32_t i : candidates[k])
+          for (const std::int32_t i : flat_candidates[k])  // the support's flat units
             if ((units[static_cast<std::size_t>(i)].center - v).squaredNorm() < r2) near.push_back(i);
           planes.clear();
-          convex_corner_planes(v, near, units, flat, options.flat_cap, planes);
+          update_convex_corner_faces(near, units, options.flat_cap, corner_faces[k]);
+          convex_corner_planes(v, corner_faces[k], units, options.flat_cap, planes);
           const double t = flat_cap_fraction(v, start[k], target[k], planes, options.flat_cap);
           if (t < 1.0) {
             target[k] = v + t * (target[k] - v);

@@ -107,6 +107,10 @@ struct VertexSharpenOptions {
   /// flat_cap.tol_rel ||e|| over the plane of a flat unit that is the third face of a
   /// convex corner at it (recover/sharpen_flat_cap.h). mean_edge 0 = off.
   SharpenFlatCapOptions flat_cap{};
+  /// find_flat_units(field, 2 sigma_c, flat_cap) of the field this call is given: a caller
+  /// that runs several calls on one field finds them once (the field's units never
+  /// change). Null = found in this call.
+  const FlatUnits* flat_units = nullptr;
 };
 
 /// What VertexSharpen did (summed over passes).

@@ -16,12 +16,15 @@
 #include "cli_test_support.h"
 #include "io/batch_format.h"
 #include "io/mesh_io.h"
+#include "kernel/errors.h"
 #include "kernel/quality_metrics.h"
 #include "kernel/resampling.h"
 #include "kernel/shape_generators_random.h"
 #include "recover/recover_sharp_edges.h"
 #include "recover/sharpen_flat_cap.h"
+#include "recover/vertex_sharpen.h"
 #include "tests/recovery_case.h"
+#include "tests/test_shapes.h"
 
 using namespace whet;
 
@@ -113,8 +116,8 @@ TEST_CASE("sharpen_flat_cap: a convex corner's third face caps the move, a conca
     add_face(units, Vec3::Zero(), z, x, [](const Vec3& c) { return c.x() < 0 && c.z() < 0; });
     add_face(units, Vec3::Zero(), x, y, [](const Vec3& c) { return c.x() < 0 && c.y() < 0; });
     const HermiteCollection field(units, radius);
-    const std::vector<char> flat = find_flat_units(field, radius, o);
-    CHECK(std::count(flat.begin(), flat.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
+    const FlatUnits flat = find_flat_units(field, radius, o);
+    CHECK(std::count(flat.flat.begin(), flat.flat.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
     // on the x = 0 / y = 0 edge line below the corner: z = 0 is the face the line runs past,
     // but it runs into z = 0 at 90 degrees: a box corner, left alone by default (ca19b)
     const Vec3 v(0.0, 0.0, -0.5);
@@ -152,7 +155,7 @@ TEST_CASE("sharpen_flat_cap: a convex corner's third face caps the move, a conca
     add_face(units, Vec3::Zero(), z, x, [&](const Vec3& c) { return c.x() < 0 && nf.dot(c) < 0; });
     add_face(units, Vec3::Zero(), fu, fw, [&](const Vec3& c) { return c.x() < 0 && c.y() < 0; });
     const HermiteCollection field(units, radius);
-    const std::vector<char> flat = find_flat_units(field, radius, o);
+    const FlatUnits flat = find_flat_units(field, radius, o);
     const Vec3 v(0.0, 0.0, -0.5);
     std::vector<FlatCapPlane> planes;
     convex_corner_planes(v, all_within(field, v, radius), field.units(), flat, o, planes);
@@ -180,13 +183,74 @@ TEST_CASE("sharpen_flat_cap: a convex corner's third face caps the move, a conca
     add_face(units, Vec3::Zero(), y, z, [](const Vec3& c) { return c.y() > 0 && c.z() > 0; });
     add_face(units, Vec3::Zero(), x, z, [](const Vec3& c) { return c.x() > 0 && c.z() > 0; });
     const HermiteCollection field(units, radius);
-    const std::vector<char> flat = find_flat_units(field, radius, o);
-    CHECK(std::count(flat.begin(), flat.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
+    const FlatUnits flat = find_flat_units(field, radius, o);
+    CHECK(std::count(flat.flat.begin(), flat.flat.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
     const Vec3 v(0.2, 0.5, 0.2);
     std::vector<FlatCapPlane> planes;
     convex_corner_planes(v, all_within(field, v, radius), field.units(), flat, o, planes);
     CHECK(planes.empty());
   }
+}
+
+TEST_CASE("sharpen_flat_cap: a mover's kept corner faces give the planes a fresh grouping gives, rebuilt only when its flat units change") {
+  // The cut tip of the case above; the point walks up the x = 0 / y = 0 edge line across the
+  // cut face in small steps, as a VertexSharpen mover does pass by pass (session 20: the
+  // faces are kept per mover, the cap's cost).
+  SharpenFlatCapOptions o;
+  o.mean_edge = 0.25;
+  const double radius = 2.0;
+  const Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
+  const Vec3 nf = Vec3(1.0, 1.0, 0.816).normalized();
+  const Vec3 fu = Vec3(1.0, -1.0, 0.0).normalized();
+  const Vec3 fw = nf.cross(fu);
+  std::vector<HermiteUnit> units;
+  add_face(units, Vec3::Zero(), y, z, [&](const Vec3& c) { return c.y() < 0 && nf.dot(c) < 0; });
+  add_face(units, Vec3::Zero(), z, x, [&](const Vec3& c) { return c.x() < 0 && nf.dot(c) < 0; });
+  add_face(units, Vec3::Zero(), fu, fw, [&](const Vec3& c) { return c.x() < 0 && c.y() < 0; });
+  const HermiteCollection field(units, radius);
+  const FlatUnits flat = find_flat_units(field, radius, o);
+  CHECK(find_flat_units(field, radius, o, 2).flat == flat.flat);  // threads do not matter
+  ConvexCornerFaces kept;
+  int rebuilds = 0, steps = 0, with_planes = 0;
+  for (double zv = -1.0; zv <= 0.5; zv += 0.01, ++steps) {
+    const Vec3 v(-0.001, -0.001, zv);
+    std::vector<std::int32_t> support = all_within(field, v, radius);
+    std::vector<FlatCapPlane> fresh;
+    convex_corner_planes(v, support, field.units(), flat, o, fresh);
+    std::erase_if(support, [&](std::int32_t i) { return !flat.flat[static_cast<std::size_t>(i)]; });
+    sort_by_area(flat, support);
+    rebuilds += update_convex_corner_faces(support, field.units(), o, kept);
+    CHECK_FALSE(update_convex_corner_faces(support, field.units(), o, kept));  // the same list
+    std::vector<FlatCapPlane> cached;
+    convex_corner_planes(v, kept, field.units(), o, cached);
+    REQUIRE(cached.size() == fresh.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      CHECK(cached[i].normal == fresh[i].normal);
+      CHECK(cached[i].offset == fresh[i].offset);
+    }
+    with_planes += !fresh.empty();
+  }
+  MESSAGE("steps " << steps << ", rebuilds " << rebuilds << ", steps with planes " << with_planes);
+  CHECK(with_planes > 0);
+  CHECK(rebuilds < steps);
+}
+
+TEST_CASE("vertex_sharpen: flat units of another field are refused") {
+  PatchComplex c = PatchComplex::from_soup(test::disk_soup(2, 8));
+  MeshRecoveringState state;
+  state.sharp_point.assign(static_cast<std::size_t>(c.points_size()), 1);
+  state.record_normals(c);
+  const HermiteCollection field(encode_hermite_units(c), 1.0);
+  VertexSharpenOptions v;
+  v.params = {0.5, 0.5};
+  v.flat_cap.mean_edge = 0.25;
+  FlatUnits other;
+  other.flat.assign(field.units().size() + 1, 0);
+  other.rank.assign(field.units().size() + 1, 0);
+  v.flat_units = &other;
+  CHECK_THROWS_AS(vertex_sharpen(c, field, state, v), InvalidInput);
+  v.flat_units = nullptr;  // found in the call
+  CHECK_NOTHROW(vertex_sharpen(c, field, state, v));
 }
 
 TEST_CASE("whet recover --sharpen-convex-cap: the option, its report and its batch key") {
