@@ -403,7 +403,7 @@ PointGrid::PointGrid(std::span<const Vec3> points, double cell_width)
   cell_start_.pop_back();
 }
 
-void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>& out) const {
+void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>& out, bool sorted) const {
   if (points_.empty() || !(r > 0.0) || !p.allFinite()) return;
   for (int k = 0; k < 3; ++k) {
     const double lo = (p[k] - r - origin_[k]) / cell_width_;
@@ -449,7 +449,7 @@ void PointGrid::points_within(const Vec3& p, double r, std::vector<std::int32_t>
     }
   // Appending only the hits keeps the caller's capacity at what it was (VertexSharpen
   // keeps one such list per mover).
-  std::sort(o, o + n);
+  if (sorted) std::sort(o, o + n);
   out.insert(out.end(), o, o + n);
 }
 

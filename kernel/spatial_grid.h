@@ -149,8 +149,10 @@ class PointGrid {
   double cell_width() const { return cell_width_; }
   std::size_t size() const { return points_.size(); }
 
-  /// Appends to `out` the indices i with |points[i] - p| < r, sorted ascending.
-  void points_within(const Vec3& p, double r, std::vector<std::int32_t>& out) const;
+  /// Appends to `out` the indices i with |points[i] - p| < r, sorted ascending unless
+  /// `sorted` is false (then in the grid's visiting order: for callers whose use does not
+  /// depend on the order, or that sort a smaller subset themselves).
+  void points_within(const Vec3& p, double r, std::vector<std::int32_t>& out, bool sorted = true) const;
 
  private:
   double cell_width_ = 0.0;

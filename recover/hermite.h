@@ -91,6 +91,12 @@ class HermiteCollection {
     out.erase(keep, out.end());
   }
 
+  /// gather_indices' units in no particular order (the grid's): for a caller that sorts the
+  /// few it keeps (the convex-corner cap's flat-unit search).
+  void gather_indices_unordered(const Vec3& p, double r, std::vector<std::int32_t>& out) const {
+    grid_.points_within(p, r, out, false);
+  }
+
   /// Appends to `out` the units whose center is within r of p and whose patch is in
   /// `only_patches` (sorted; empty = every patch), in index order. `scratch` is reused.
   void gather(const Vec3& p, double r, std::span<const PatchId> only_patches,

@@ -136,23 +136,27 @@ FlatUnits find_flat_units(const HermiteCollection& field, double radius, const S
   const double spread = options.spread_rel * options.mean_edge;
   const double r2 = radius * radius;
   parallel_for(units.size(), threads, [&](std::size_t first, std::size_t last) {
-    std::vector<std::int32_t> near;
+    std::vector<std::int32_t> near, mates;
     std::vector<Vec3> pts;
     for (std::size_t i = first; i < last; ++i) {
       const HermiteUnit& u = units[i];
       if (u.normal.isZero(0.0)) continue;
       near.clear();
-      const std::array<PatchId, 1> own{u.patch};
-      field.gather_indices(u.center, radius, u.patch == kInvalid ? std::span<const PatchId>{} : own, near);
-      pts.clear();
+      field.gather_indices_unordered(u.center, radius, near);
+      mates.clear();
       for (const std::int32_t j : near) {
         const HermiteUnit& w = units[static_cast<std::size_t>(j)];
+        if (u.patch != kInvalid && w.patch != u.patch) continue;  // its own patch only
         if (!((w.center - u.center).squaredNorm() < r2)) continue;
         if (!(w.normal.dot(u.normal) >= mate_cos)) continue;
         if (!(std::abs(u.normal.dot(w.center - u.center)) <= plane)) continue;
-        pts.push_back(w.center);
+        mates.push_back(j);
       }
-      if (static_cast<int>(pts.size()) < options.mates || pts.size() < 2) continue;
+      if (static_cast<int>(mates.size()) < options.mates || mates.size() < 2) continue;
+      // In index order, so the sums below are the same whatever order the grid visits.
+      std::sort(mates.begin(), mates.end());
+      pts.clear();
+      for (const std::int32_t j : mates) pts.push_back(units[static_cast<std::size_t>(j)].center);
       flat[i] = std::sqrt(smaller_in_plane_variance(u.normal, pts)) >= spread;
     }
   });
@@ -166,13 +170,15 @@ FlatUnits find_flat_units(const HermiteCollection& field, double radius, const S
   out.rank.assign(units.size(), 0);
   for (std::size_t r = 0; r < by_area.size(); ++r)
     out.rank[static_cast<std::size_t>(by_area[r])] = static_cast<std::int32_t>(r);
+  out.by_rank = std::move(by_area);
   return out;
 }
 
 void sort_by_area(const FlatUnits& flat, std::vector<std::int32_t>& ids) {
-  std::sort(ids.begin(), ids.end(), [&](std::int32_t x, std::int32_t y) {
-    return flat.rank[static_cast<std::size_t>(x)] < flat.rank[static_cast<std::size_t>(y)];
-  });
+  // Sorting the places themselves (plain ints, no lookup per comparison) and mapping back.
+  for (std::int32_t& i : ids) i = flat.rank[static_cast<std::size_t>(i)];
+  std::sort(ids.begin(), ids.end());
+  for (std::int32_t& i : ids) i = flat.by_rank[static_cast<std::size_t>(i)];
 }
 
 bool update_convex_corner_faces(std::span<const std::int32_t> flat_support, std::span<const HermiteUnit> units,

@@ -52,7 +52,8 @@ struct SharpenFlatCapOptions {
 /// The flat units of a Hermite field, and the order in which the grouping seeds faces.
 struct FlatUnits {
   std::vector<char> flat;          ///< per unit: 1 = flat (find_flat_units)
-  std::vector<std::int32_t> rank;  ///< per unit: its place by decreasing area, ties by index
+  std::vector<std::int32_t> rank;     ///< per unit: its place by decreasing area, ties by index
+  std::vector<std::int32_t> by_rank;  ///< the unit at each place (rank's inverse)
 };
 
 /// The flat units (SharpenFlatCapOptions::mates, mate_deg, plane_rel, spread_rel) of

@@ -51,6 +51,19 @@ void record_face_normals(const PatchComplex& complex, std::vector<std::vector<Ve
   }
 }
 
+// A mover's convex-corner faces (ca19's cap), kept between passes. Its support's flat
+// units (those within `radius` of the point) stay the same while the point moves less than
+// `margin` from `at`, the smallest gap between radius and a flat unit's distance (units
+// outside the candidate list are at least slack - |at - anchor| beyond the radius); so the
+// list is refiltered, and the faces compared, only when the point has moved that far.
+struct MoverCornerFaces {
+  std::vector<std::int32_t> flat_candidates;  // flat units of the candidate list, area order
+  bool candidates_stale = true;               // the candidate list was gathered again
+  ConvexCornerFaces faces;
+  Vec3 at = Vec3::Zero();
+  double margin = -1.0;  // < 0: nothing known
+};
+
 }  // namespace
 
 Vec3 MeshRecoveringState::normal(FaceRef f) const { return face_value(recorded_normal, f); }
@@ -194,13 +207,13 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   std::vector<Vec3> start;
   std::vector<char> capped(movers.size(), 0);
   // Each mover's faces, rebuilt only when its support's flat units change.
-  std::vector<ConvexCornerFaces> corner_faces(cap ? movers.size() : 0);
-  std::vector<std::vector<std::int32_t>> flat_candidates(cap ? movers.size() : 0);
+  std::vector<MoverCornerFaces> corner_faces(cap ? movers.size() : 0);
   if (cap) {
     if (!flat) {
       flat_here = find_flat_units(field, radius, options.flat_cap, options.threads);
       flat = &flat_here;
-    } else if (flat->flat.size() != units.size() || flat->rank.size() != units.size()) {
+    } else if (flat->flat.size() != units.size() || flat->rank.size() != units.size() ||
+               flat->by_rank.size() != units.size()) {
       throw InvalidInput("vertex_sharpen: flat_units has " + std::to_string(flat->flat.size()) +
                          " flags for " + std::to_string(units.size()) + " units");
     }
@@ -217,12 +230,7 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
         if (!anchored[k] || !((v - anchor[k]).norm() <= 0.5 * slack)) {
           candidates[k].clear();
           field.gather_indices(v, radius + slack, support[k], candidates[k]);
-          if (cap) {
-            flat_candidates[k].clear();
-            for (const std::int32_t i : candidates[k])
-              if (flat->flat[static_cast<std::size_t>(i)]) flat_candidates[k].push_back(i);
-            sort_by_area(*flat, flat_candidates[k]);  // the order the grouping seeds faces
-          }
+          if (cap) corner_faces[k].candidates_stale = true;
           anchor[k] = v;
           anchored[k] = 1;
         }
@@ -244,12 +252,28 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
         has_target[k] = target[k].allFinite() && target[k] != v;
         capped[k] = 0;
         if (cap && has_target[k]) {
-          near.clear();
-          for (const std::int32_t i : flat_candidates[k])  // the support's flat units
-            if ((units[static_cast<std::size_t>(i)].center - v).squaredNorm() < r2) near.push_back(i);
+          MoverCornerFaces& mc = corner_faces[k];
+          if (!(mc.margin > 0.0 && (v - mc.at).norm() < mc.margin)) {
+            if (mc.candidates_stale) {
+              mc.flat_candidates.clear();
+              for (const std::int32_t i : candidates[k])
+                if (flat->flat[static_cast<std::size_t>(i)]) mc.flat_candidates.push_back(i);
+              sort_by_area(*flat, mc.flat_candidates);  // the order the grouping seeds faces
+              mc.candidates_stale = false;
+            }
+            near.clear();
+            double margin = slack - (v - anchor[k]).norm();
+            for (const std::int32_t i : mc.flat_candidates) {  // the support's flat units
+              const double d2 = (units[static_cast<std::size_t>(i)].center - v).squaredNorm();
+              if (d2 < r2) near.push_back(i);
+              margin = std::min(margin, std::abs(std::sqrt(d2) - radius));
+            }
+            update_convex_corner_faces(near, units, options.flat_cap, mc.faces);
+            mc.at = v;
+            mc.margin = margin - 1e-9 * radius;  // far above the rounding of the r2 test
+          }
           planes.clear();
-          update_convex_corner_faces(near, units, options.flat_cap, corner_faces[k]);
-          convex_corner_planes(v, corner_faces[k], units, options.flat_cap, planes);
+          convex_corner_planes(v, mc.faces, units, options.flat_cap, planes);
           const double t = flat_cap_fraction(v, start[k], target[k], planes, options.flat_cap);
           if (t < 1.0) {
             target[k] = v + t * (target[k] - v);

@@ -247,6 +247,7 @@ TEST_CASE("vertex_sharpen: flat units of another field are refused") {
   FlatUnits other;
   other.flat.assign(field.units().size() + 1, 0);
   other.rank.assign(field.units().size() + 1, 0);
+  other.by_rank.assign(field.units().size() + 1, 0);
   v.flat_units = &other;
   CHECK_THROWS_AS(vertex_sharpen(c, field, state, v), InvalidInput);
   v.flat_units = nullptr;  // found in the call
