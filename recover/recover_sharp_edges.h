@@ -464,11 +464,11 @@ struct RecoverOptions {
   /// running into the third's plane at 10-45 degrees: the tip of a cut face tapering along
   /// the edge, ca19b; recover/sharpen_flat_cap.h). Not on noisy input. docs/recover-notes.md
   /// "Cut corners ..., third part" (ca19) and "..., fourth part" (session 19, ca19b).
-  /// Off by default: it clears class A's last two rows and every measured set passes with
-  /// it, but its flat-unit search and corner test cost about 0.35 s on the 15k-triangle
-  /// default model (0.60 -> 0.96 s, one thread), which would take the 25k-triangle cost
-  /// benchmark over issue 7's 1 s (docs/decisions.md, session 19).
-  bool sharpen_convex_cap = false;
+  /// On by default since session 20, when its cost came down from about 0.35 s to about
+  /// 0.08 s on the 24k-triangle cost benchmark (flat units found once per field, corner faces
+  /// kept per mover; docs/recover-notes.md "Cut corners ..., fifth part"); session 19 had it
+  /// off for that cost. It clears class A's last two rows and every measured set passes.
+  bool sharpen_convex_cap = true;
 };
 
 /// Counts of one round of the mesh-recovering loop.

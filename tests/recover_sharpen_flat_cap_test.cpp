@@ -81,6 +81,22 @@ std::vector<std::int32_t> all_within(const HermiteCollection& field, const Vec3&
   return ids;
 }
 
+// The tip of a cut face (ca19b): x = 0 (+x) and y = 0 (+y) meet on the z axis, which runs into
+// the cut face nf . p = 0, nf ~ (1, 1, 0.816), at 30 degrees.
+const Vec3 kCutNormal = Vec3(1.0, 1.0, 0.816).normalized();
+
+std::vector<HermiteUnit> cut_tip_units() {
+  const Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
+  const Vec3& nf = kCutNormal;
+  const Vec3 fu = Vec3(1.0, -1.0, 0.0).normalized();
+  const Vec3 fw = nf.cross(fu);  // fu x fw = nf
+  std::vector<HermiteUnit> units;
+  add_face(units, Vec3::Zero(), y, z, [&](const Vec3& c) { return c.y() < 0 && nf.dot(c) < 0; });
+  add_face(units, Vec3::Zero(), z, x, [&](const Vec3& c) { return c.x() < 0 && nf.dot(c) < 0; });
+  add_face(units, Vec3::Zero(), fu, fw, [&](const Vec3& c) { return c.x() < 0 && c.y() < 0; });
+  return units;
+}
+
 }  // namespace
 
 TEST_CASE("recover: VertexSharpen does not run a cut corner on past the cut face (random seed 2 rand_poly_4, sn64)") {
@@ -92,7 +108,7 @@ TEST_CASE("recover: VertexSharpen does not run a cut corner on past the cut face
   const test::Recovered on = seed2_recovered(true);
   MESSAGE("hausdorff input / off / on: " << input_hausdorff << " / " << off.quality.hausdorff << " / "
           << on.quality.hausdorff << ", capped moves " << capped(on.report));
-  CHECK(!RecoverOptions{}.sharpen_convex_cap);              // off by default (its cost)
+  CHECK(RecoverOptions{}.sharpen_convex_cap);               // on by default (session 20)
   CHECK(off.quality.hausdorff > input_hausdorff);           // 0.0074 against 0.0060 measured
   CHECK(on.quality.hausdorff <= input_hausdorff);           // 0.0043
   CHECK(capped(off.report) == 0);
@@ -147,14 +163,8 @@ TEST_CASE("sharpen_flat_cap: a convex corner's third face caps the move, a conca
   {
     // the tip of a cut face (ca19b): x = 0 (+x) and y = 0 (+y) meet on the z axis, which runs
     // into the cut face n_F . p = 0, n_F ~ (1, 1, 0.816), at 30 degrees (under max_cross_deg)
-    const Vec3 nf = Vec3(1.0, 1.0, 0.816).normalized();
-    const Vec3 fu = Vec3(1.0, -1.0, 0.0).normalized();
-    const Vec3 fw = nf.cross(fu);  // fu x fw = nf
-    std::vector<HermiteUnit> units;
-    add_face(units, Vec3::Zero(), y, z, [&](const Vec3& c) { return c.y() < 0 && nf.dot(c) < 0; });
-    add_face(units, Vec3::Zero(), z, x, [&](const Vec3& c) { return c.x() < 0 && nf.dot(c) < 0; });
-    add_face(units, Vec3::Zero(), fu, fw, [&](const Vec3& c) { return c.x() < 0 && c.y() < 0; });
-    const HermiteCollection field(units, radius);
+    const Vec3& nf = kCutNormal;
+    const HermiteCollection field(cut_tip_units(), radius);
     const FlatUnits flat = find_flat_units(field, radius, o);
     const Vec3 v(0.0, 0.0, -0.5);
     std::vector<FlatCapPlane> planes;
@@ -199,15 +209,7 @@ TEST_CASE("sharpen_flat_cap: a mover's kept corner faces give the planes a fresh
   SharpenFlatCapOptions o;
   o.mean_edge = 0.25;
   const double radius = 2.0;
-  const Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
-  const Vec3 nf = Vec3(1.0, 1.0, 0.816).normalized();
-  const Vec3 fu = Vec3(1.0, -1.0, 0.0).normalized();
-  const Vec3 fw = nf.cross(fu);
-  std::vector<HermiteUnit> units;
-  add_face(units, Vec3::Zero(), y, z, [&](const Vec3& c) { return c.y() < 0 && nf.dot(c) < 0; });
-  add_face(units, Vec3::Zero(), z, x, [&](const Vec3& c) { return c.x() < 0 && nf.dot(c) < 0; });
-  add_face(units, Vec3::Zero(), fu, fw, [&](const Vec3& c) { return c.x() < 0 && c.y() < 0; });
-  const HermiteCollection field(units, radius);
+  const HermiteCollection field(cut_tip_units(), radius);
   const FlatUnits flat = find_flat_units(field, radius, o);
   CHECK(find_flat_units(field, radius, o, 2).flat == flat.flat);  // threads do not matter
   ConvexCornerFaces kept;
@@ -277,10 +279,10 @@ TEST_CASE("whet recover --sharpen-convex-cap: the option, its report and its bat
   CHECK(!j0.at("parameters").at("sharpen_convex_cap").get<bool>());
   CHECK(capped_in(j0) == 0);
   REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --report " + report.string(), log) ==
-          0);  // the default: off
+          0);  // the default: on
   const auto jd = nlohmann::json::parse(test::slurp(report));
-  CHECK(!jd.at("parameters").at("sharpen_convex_cap").get<bool>());
-  CHECK(capped_in(jd) == 0);
+  CHECK(jd.at("parameters").at("sharpen_convex_cap").get<bool>());
+  CHECK(capped_in(jd) == capped_in(j));
   const nlohmann::json good = {{"recover", {{"sharpen_convex_cap", false}}}};
   CHECK(check_batch_options(good, "/defaults").empty());
   const nlohmann::json bad_key = {{"recover", {{"sharpen_convex_cap", 3.0}}}};
