@@ -255,8 +255,8 @@ const RecoverOptionSpec kTable[] = {
     {"sharpen_convex_cap", &RecoverOptions::sharpen_convex_cap, kAny, kInBatch | kInReport,
      "--sharpen-convex-cap",
      "VertexSharpen's moves rise no more than 0.06 mean edges over the plane of a flat face that is the "
-     "third face of a convex corner at the point, at the tip of a short cut face only (default true; false "
-     "= Eq. 4's moves as they are; not on noisy input)"},
+     "third face of a convex corner at the point, at the tip of a short cut face only; clears class A's "
+     "cut corners but costs about 0.12 s on the 24k-triangle benchmark (default false; not on noisy input)"},
     {"geometry_slide_cone_deg", &RecoverOptions::geometry_slide_cone_deg, range(0.0, 180.0, false, true),
      kInBatch | kInReport,
      "--geometry-slide",

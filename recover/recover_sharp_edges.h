@@ -464,11 +464,12 @@ struct RecoverOptions {
   /// running into the third's plane at 10-45 degrees: the tip of a cut face tapering along
   /// the edge, ca19b; recover/sharpen_flat_cap.h). Not on noisy input. docs/recover-notes.md
   /// "Cut corners ..., third part" (ca19) and "..., fourth part" (session 19, ca19b).
-  /// On by default since session 20, when its cost came down from about 0.35 s to about
-  /// 0.08 s on the 24k-triangle cost benchmark (flat units found once per field, corner faces
-  /// kept per mover; docs/recover-notes.md "Cut corners ..., fifth part"); session 19 had it
-  /// off for that cost. It clears class A's last two rows and every measured set passes.
-  bool sharpen_convex_cap = true;
+  /// Off by default for its cost: it clears class A's last two rows and every measured set
+  /// passes with it, but even after session 20 cut its cost from about 0.4 s to about
+  /// 0.12 s on the 24k-triangle cost benchmark (flat units found once per field, corner faces
+  /// kept per mover; docs/recover-notes.md "Cut corners ..., fifth part") the benchmark
+  /// measured 0.93-1.03 s with it on this VM, against issue 7's 1 s (docs/decisions.md).
+  bool sharpen_convex_cap = false;
 };
 
 /// Counts of one round of the mesh-recovering loop.

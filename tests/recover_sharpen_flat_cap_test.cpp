@@ -108,7 +108,7 @@ TEST_CASE("recover: VertexSharpen does not run a cut corner on past the cut face
   const test::Recovered on = seed2_recovered(true);
   MESSAGE("hausdorff input / off / on: " << input_hausdorff << " / " << off.quality.hausdorff << " / "
           << on.quality.hausdorff << ", capped moves " << capped(on.report));
-  CHECK(RecoverOptions{}.sharpen_convex_cap);               // on by default (session 20)
+  CHECK(!RecoverOptions{}.sharpen_convex_cap);              // off by default (its cost)
   CHECK(off.quality.hausdorff > input_hausdorff);           // 0.0074 against 0.0060 measured
   CHECK(on.quality.hausdorff <= input_hausdorff);           // 0.0043
   CHECK(capped(off.report) == 0);
@@ -279,10 +279,10 @@ TEST_CASE("whet recover --sharpen-convex-cap: the option, its report and its bat
   CHECK(!j0.at("parameters").at("sharpen_convex_cap").get<bool>());
   CHECK(capped_in(j0) == 0);
   REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --report " + report.string(), log) ==
-          0);  // the default: on
+          0);  // the default: off
   const auto jd = nlohmann::json::parse(test::slurp(report));
-  CHECK(jd.at("parameters").at("sharpen_convex_cap").get<bool>());
-  CHECK(capped_in(jd) == capped_in(j));
+  CHECK(!jd.at("parameters").at("sharpen_convex_cap").get<bool>());
+  CHECK(capped_in(jd) == 0);
   const nlohmann::json good = {{"recover", {{"sharpen_convex_cap", false}}}};
   CHECK(check_batch_options(good, "/defaults").empty());
   const nlohmann::json bad_key = {{"recover", {{"sharpen_convex_cap", 3.0}}}};
