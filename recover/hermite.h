@@ -91,8 +91,9 @@ class HermiteCollection {
     out.erase(keep, out.end());
   }
 
-  /// gather_indices' units in no particular order (the grid's): for a caller that sorts the
-  /// few it keeps (the convex-corner cap's flat-unit search).
+  /// Appends to `out` the indices of every unit (any patch) whose center is within r of p,
+  /// in no particular order (the grid's): for a caller that filters them and sorts the few
+  /// it keeps (the convex-corner cap's flat-unit search).
   void gather_indices_unordered(const Vec3& p, double r, std::vector<std::int32_t>& out) const {
     grid_.points_within(p, r, out, false);
   }

@@ -64,6 +64,34 @@ struct MoverCornerFaces {
   double margin = -1.0;  // < 0: nothing known
 };
 
+// The mover's faces at v: `candidates` are its units within radius + slack of `anchor`
+// (|v - anchor| <= slack / 2); `near` is scratch.
+const ConvexCornerFaces& corner_faces_at(MoverCornerFaces& mc, const Vec3& v, std::span<const std::int32_t> candidates,
+                                         const Vec3& anchor, double radius, double slack,
+                                         std::span<const HermiteUnit> units, const FlatUnits& flat,
+                                         const SharpenFlatCapOptions& options, std::vector<std::int32_t>& near) {
+  if (mc.margin > 0.0 && (v - mc.at).norm() < mc.margin) return mc.faces;
+  if (mc.candidates_stale) {
+    mc.flat_candidates.clear();
+    for (const std::int32_t i : candidates)
+      if (flat.flat[static_cast<std::size_t>(i)]) mc.flat_candidates.push_back(i);
+    sort_by_area(flat, mc.flat_candidates);  // the order the grouping seeds faces
+    mc.candidates_stale = false;
+  }
+  const double r2 = radius * radius;
+  near.clear();
+  double margin = slack - (v - anchor).norm();
+  for (const std::int32_t i : mc.flat_candidates) {  // the support's flat units
+    const double d2 = (units[static_cast<std::size_t>(i)].center - v).squaredNorm();
+    if (d2 < r2) near.push_back(i);
+    margin = std::min(margin, std::abs(std::sqrt(d2) - radius));
+  }
+  update_convex_corner_faces(near, units, options, mc.faces);
+  mc.at = v;
+  mc.margin = margin - 1e-9 * radius;  // far above the rounding of the r2 test
+  return mc.faces;
+}
+
 }  // namespace
 
 Vec3 MeshRecoveringState::normal(FaceRef f) const { return face_value(recorded_normal, f); }
@@ -199,8 +227,9 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   const std::span<const HermiteUnit> units = field.units();
   std::vector<Vec3> target(movers.size());
   std::vector<char> has_target(movers.size(), 0);
-  // ca19: the convex-corner flat cap; flat units found once per call, heights limited
-  // from the call's start (from each pass's start the point could creep tol per pass).
+  // ca19: the convex-corner flat cap; flat units from the caller (once per field) or found
+  // here, heights limited from the call's start (from each pass's start the point could
+  // creep tol per pass).
   const bool cap = options.flat_cap.mean_edge > 0.0;
   FlatUnits flat_here;
   const FlatUnits* flat = options.flat_units;
@@ -252,28 +281,10 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
         has_target[k] = target[k].allFinite() && target[k] != v;
         capped[k] = 0;
         if (cap && has_target[k]) {
-          MoverCornerFaces& mc = corner_faces[k];
-          if (!(mc.margin > 0.0 && (v - mc.at).norm() < mc.margin)) {
-            if (mc.candidates_stale) {
-              mc.flat_candidates.clear();
-              for (const std::int32_t i : candidates[k])
-                if (flat->flat[static_cast<std::size_t>(i)]) mc.flat_candidates.push_back(i);
-              sort_by_area(*flat, mc.flat_candidates);  // the order the grouping seeds faces
-              mc.candidates_stale = false;
-            }
-            near.clear();
-            double margin = slack - (v - anchor[k]).norm();
-            for (const std::int32_t i : mc.flat_candidates) {  // the support's flat units
-              const double d2 = (units[static_cast<std::size_t>(i)].center - v).squaredNorm();
-              if (d2 < r2) near.push_back(i);
-              margin = std::min(margin, std::abs(std::sqrt(d2) - radius));
-            }
-            update_convex_corner_faces(near, units, options.flat_cap, mc.faces);
-            mc.at = v;
-            mc.margin = margin - 1e-9 * radius;  // far above the rounding of the r2 test
-          }
+          const ConvexCornerFaces& faces = corner_faces_at(corner_faces[k], v, candidates[k], anchor[k], radius,
+                                                           slack, units, *flat, options.flat_cap, near);
           planes.clear();
-          convex_corner_planes(v, mc.faces, units, options.flat_cap, planes);
+          convex_corner_planes(v, faces, units, options.flat_cap, planes);
           const double t = flat_cap_fraction(v, start[k], target[k], planes, options.flat_cap);
           if (t < 1.0) {
             target[k] = v + t * (target[k] - v);
