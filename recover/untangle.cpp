@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "kernel/bvh.h"
@@ -46,10 +47,18 @@ class PairFinder {
   // most overlapping boxes are neighbours in one patch, and their exact tests are most of
   // the cost.
   // With `shared_point`, pairs sharing exactly one point are tested too (sp15).
+  // With `reach` (one position per soup point), the points only ever move within the box
+  // of their soup position and their reach position (undo_crossing_moves: from after the
+  // step back towards before it): the tree is built once over those swept boxes, a
+  // superset of every box a face takes, and each query filters by the faces' current
+  // boxes, so no face goes stale and the tree is never rebuilt (the same pairs).
   PairFinder(const MeshSoup& soup, std::vector<char> moved_point, int threads,
-             const std::vector<PatchId>* face_patch = nullptr, bool shared_point = false)
+             const std::vector<PatchId>* face_patch = nullptr, bool shared_point = false,
+             std::span<const Vec3> reach = {})
       : soup_(soup), moved_point_(std::move(moved_point)), threads_(threads), face_patch_(face_patch),
-        shared_point_(shared_point) {
+        shared_point_(shared_point), reach_(reach) {
+    if (!reach_.empty() && reach_.size() != soup_.positions.size())
+      throw InvalidInput("PairFinder: one reach position per point expected");
     const std::size_t n = soup_.triangles.size();
     degenerate_.assign(n, 0);
     for (std::size_t f = 0; f < n; ++f) degenerate_[f] = is_degenerate(static_cast<FaceId>(f));
@@ -76,9 +85,10 @@ class PairFinder {
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     for (const FaceId f : touched) {
+      degenerate_[static_cast<std::size_t>(f)] = is_degenerate(f);
+      if (swept()) continue;  // its swept box in the tree still holds it
       if (!dirty_[static_cast<std::size_t>(f)]) dirty_list_.push_back(f);
       dirty_[static_cast<std::size_t>(f)] = 1;
-      degenerate_[static_cast<std::size_t>(f)] = is_degenerate(f);
     }
     // Every query also scans the dirty list; past a few hundred stale boxes (a step that
     // moved every sharp point) that scan is quadratic, and a fresh tree is cheaper.
@@ -97,12 +107,22 @@ class PairFinder {
  private:
   static constexpr std::size_t kMaxDirty = 256;
 
+  bool swept() const { return !reach_.empty(); }
+
   // The tree over every face's current box (degenerate faces: none); no box is stale.
+  // Swept: every face's box over its current and reach positions (a degenerate face may
+  // stop being one).
   void rebuild_tree() {
     const std::size_t n = soup_.triangles.size();
     std::vector<Aabb> boxes(n);
-    for (std::size_t f = 0; f < n; ++f)
-      if (!degenerate_[f]) boxes[f] = box(static_cast<FaceId>(f));
+    for (std::size_t f = 0; f < n; ++f) {
+      if (swept()) {
+        boxes[f] = box(static_cast<FaceId>(f));
+        for (const PointId p : soup_.triangles[f]) boxes[f].extend(reach_[static_cast<std::size_t>(p)]);
+      } else if (!degenerate_[f]) {
+        boxes[f] = box(static_cast<FaceId>(f));
+      }
+    }
     tree_ = AabbTree(std::move(boxes));
     dirty_.assign(n, 0);
     dirty_list_.clear();
@@ -173,7 +193,11 @@ class PairFinder {
           if (intersect(a, b)) hits[k].push_back({std::min(a, b), std::max(a, b)});
         };
         tree_.for_each_overlap(qa, [&](std::int32_t b) {
-          if (!dirty_[static_cast<std::size_t>(b)]) consider(b);  // a dirty box is stale
+          if (swept()) {
+            if (box(b).overlaps(qa)) consider(b);  // the tree's box holds the current one
+          } else if (!dirty_[static_cast<std::size_t>(b)]) {
+            consider(b);  // a dirty box is stale
+          }
         });
         for (const FaceId b : dirty_list_)
           if (box(b).overlaps(qa)) consider(b);
@@ -191,6 +215,7 @@ class PairFinder {
   int threads_;
   const std::vector<PatchId>* face_patch_;
   bool shared_point_ = false;
+  std::span<const Vec3> reach_;
   AabbTree tree_;
   std::vector<char> degenerate_, dirty_;
   std::vector<FaceId> dirty_list_;
@@ -302,7 +327,9 @@ std::size_t undo_crossing_moves(PatchComplex& complex, std::span<const Vec3> bef
       for (FaceId f = 0; f < m.faces_size(); ++f)
         if (!m.is_deleted_face(f)) face_patch.push_back(i);
     }
-  PairFinder finder(soup, moved_flag, threads, between_patches_only ? &face_patch : nullptr);
+  // Every point stays between where it was before the step and where the step put it.
+  const std::vector<Vec3> after = complex.positions();
+  PairFinder finder(soup, moved_flag, threads, between_patches_only ? &face_patch : nullptr, false, after);
   const std::vector<Pair> allowed = finder.all_pairs();
   std::vector<Pair> pairs = allowed;
   // A point of a new pair goes half way back, up to `halvings` times, then all the way:

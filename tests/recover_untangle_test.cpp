@@ -274,3 +274,21 @@ TEST_CASE("recover: undo_crossing_moves finds the crossings when most of the mes
   }
   CHECK(kept == 625 - 16 * 7);
 }
+
+TEST_CASE("recover: undo_crossing_moves finds a crossing of two triangles that were degenerate before the step") {
+  // PairFinder builds its tree once, over each face's box swept from before the step to
+  // after it (session 21); a face degenerate before the step must have its box there too,
+  // or a crossing of two such faces is missed. Two triangles, each a segment before (its
+  // third point on the other two's line), opened by the step so that they cross.
+  MeshSoup s;
+  s.positions = {{0, 0, 0}, {2, 0, 0}, {1, 2, 0}, {1, 1, -1}, {1, 1, 1}, {1, -1, 0}};
+  s.triangles = {{0, 1, 2}, {3, 4, 5}};
+  PatchComplex c = PatchComplex::from_soup(s);
+  REQUIRE(intersecting_pairs(c) == 1);
+  std::vector<Vec3> before = c.positions();
+  before[2] = Vec3(1, 0, 0);  // on the segment 0-1
+  before[5] = Vec3(1, 1, 0);  // on the segment 3-4
+  CHECK(undo_crossing_moves(c, before, 0) == 2);
+  CHECK(c.position(2) == before[2]);
+  CHECK(c.position(5) == before[5]);
+}
