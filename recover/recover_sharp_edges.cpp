@@ -419,6 +419,7 @@ class Recoverer {
                       Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
     const CompactionMaps maps = complex_.garbage_collection();
     state_.compact(maps);
+    sharpen_cache_.compact(maps.point_map);
     if (!held_.empty()) held_ = compact_by_map(held_, maps.point_map, char{0});
     reference_ = compact_by_map(reference_, maps.point_map,
                                 Vec3::Constant(std::numeric_limits<double>::quiet_NaN()).eval());
@@ -627,13 +628,11 @@ class Recoverer {
     // ca19: the cap at convex corners' third faces (not on noisy input: its faces are not flat)
     if (options_.sharpen_convex_cap && !report_.noisy) {
       v.flat_cap.mean_edge = report_.mean_edge;
-      // Every call sharpens against the one field: its flat units are found once.
-      if (flat_units_field_ != &field) {
-        flat_units_ = find_flat_units(field, 2.0 * v.params.sigma_c, v.flat_cap, options_.threads);
-        flat_units_field_ = &field;
-      }
+      // Every call sharpens against the one field: one set of flat units, decided as asked.
+      if (flat_units_.field() != &field) flat_units_ = FlatUnits(field, 2.0 * v.params.sigma_c, v.flat_cap);
       v.flat_units = &flat_units_;
     }
+    v.cache = &sharpen_cache_;  // the movers' supports, kept from call to call
     return vertex_sharpen(complex_, field, state_, v);
   }
 
@@ -904,8 +903,8 @@ class Recoverer {
   bool side_everywhere_ = false;  ///< the region hold was forced: the side guard at every point
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
-  FlatUnits flat_units_;  // find_flat_units of *flat_units_field_ (ca19's cap)
-  const HermiteCollection* flat_units_field_ = nullptr;
+  FlatUnits flat_units_;  // the flat units of the field (ca19's cap)
+  VertexSharpenCache sharpen_cache_;  // every sharpen() call's movers' supports (one field)
   HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
   int slivers_shared_point_ = -1;  // kw17: the final clean-ups' guard in the retry (-1: the option's)

@@ -125,41 +125,9 @@ void find_corner_triples(std::span<const HermiteUnit> units, const SharpenFlatCa
 
 }  // namespace
 
-FlatUnits find_flat_units(const HermiteCollection& field, double radius, const SharpenFlatCapOptions& options,
-                          int threads) {
+FlatUnits::FlatUnits(const HermiteCollection& field, double radius, const SharpenFlatCapOptions& options)
+    : field_(&field), radius_(radius), options_(options) {
   const std::span<const HermiteUnit> units = field.units();
-  FlatUnits out;
-  std::vector<char>& flat = out.flat;
-  flat.assign(units.size(), 0);
-  const double mate_cos = deg_cos(options.mate_deg);
-  const double plane = options.plane_rel * options.mean_edge;
-  const double spread = options.spread_rel * options.mean_edge;
-  const double r2 = radius * radius;
-  parallel_for(units.size(), threads, [&](std::size_t first, std::size_t last) {
-    std::vector<std::int32_t> near, mates;
-    std::vector<Vec3> pts;
-    for (std::size_t i = first; i < last; ++i) {
-      const HermiteUnit& u = units[i];
-      if (u.normal.isZero(0.0)) continue;
-      near.clear();
-      field.gather_indices_unordered(u.center, radius, near);
-      mates.clear();
-      for (const std::int32_t j : near) {
-        const HermiteUnit& w = units[static_cast<std::size_t>(j)];
-        if (u.patch != kInvalid && w.patch != u.patch) continue;  // its own patch only
-        if (!((w.center - u.center).squaredNorm() < r2)) continue;
-        if (!(w.normal.dot(u.normal) >= mate_cos)) continue;
-        if (!(std::abs(u.normal.dot(w.center - u.center)) <= plane)) continue;
-        mates.push_back(j);
-      }
-      if (static_cast<int>(mates.size()) < options.mates || mates.size() < 2) continue;
-      // In index order, so the sums below are the same whatever order the grid visits.
-      std::sort(mates.begin(), mates.end());
-      pts.clear();
-      for (const std::int32_t j : mates) pts.push_back(units[static_cast<std::size_t>(j)].center);
-      flat[i] = std::sqrt(smaller_in_plane_variance(u.normal, pts)) >= spread;
-    }
-  });
   std::vector<std::int32_t> by_area(units.size());
   std::iota(by_area.begin(), by_area.end(), 0);
   std::sort(by_area.begin(), by_area.end(), [&](std::int32_t x, std::int32_t y) {
@@ -167,18 +135,70 @@ FlatUnits find_flat_units(const HermiteCollection& field, double radius, const S
     const double ay = units[static_cast<std::size_t>(y)].area;
     return ax > ay || (ax == ay && x < y);
   });
-  out.rank.assign(units.size(), 0);
+  rank_.assign(units.size(), 0);
   for (std::size_t r = 0; r < by_area.size(); ++r)
-    out.rank[static_cast<std::size_t>(by_area[r])] = static_cast<std::int32_t>(r);
-  out.by_rank = std::move(by_area);
+    rank_[static_cast<std::size_t>(by_area[r])] = static_cast<std::int32_t>(r);
+  by_rank_ = std::move(by_area);
+  state_ = std::make_unique<std::atomic<std::int8_t>[]>(units.size());
+  for (std::size_t i = 0; i < units.size(); ++i) state_[i].store(-1, std::memory_order_relaxed);
+}
+
+bool FlatUnits::is_flat(std::int32_t i) const {
+  const auto k = static_cast<std::size_t>(i);
+  const std::int8_t s = state_[k].load(std::memory_order_relaxed);
+  if (s >= 0) return s != 0;
+  const bool flat = decide(k);
+  state_[k].store(flat ? 1 : 0, std::memory_order_relaxed);
+  return flat;
+}
+
+std::vector<char> FlatUnits::all(int threads) const {
+  std::vector<char> out(size(), 0);
+  parallel_for(size(), threads, [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) out[i] = is_flat(static_cast<std::int32_t>(i));
+  });
+  return out;
+}
+
+bool FlatUnits::decide(std::size_t i) const {
+  const std::span<const HermiteUnit> units = field_->units();
+  const HermiteUnit& u = units[i];
+  if (u.normal.isZero(0.0)) return false;
+  const double mate_cos = deg_cos(options_.mate_deg);
+  const double plane = options_.plane_rel * options_.mean_edge;
+  thread_local std::vector<std::int32_t> near, mates;
+  thread_local std::vector<Vec3> pts;
+  near.clear();
+  // The grid's own test |c - u.c|^2 < radius^2: every unit returned is within the radius.
+  field_->gather_indices_unordered(u.center, radius_, near);
+  mates.clear();
+  for (const std::int32_t j : near) {
+    const HermiteUnit& w = units[static_cast<std::size_t>(j)];
+    if (u.patch != kInvalid && w.patch != u.patch) continue;  // its own patch only
+    if (!(w.normal.dot(u.normal) >= mate_cos)) continue;
+    if (!(std::abs(u.normal.dot(w.center - u.center)) <= plane)) continue;
+    mates.push_back(j);
+  }
+  if (static_cast<int>(mates.size()) < options_.mates || mates.size() < 2) return false;
+  // In index order, so the sums below are the same whatever order the grid visits.
+  std::sort(mates.begin(), mates.end());
+  pts.clear();
+  for (const std::int32_t j : mates) pts.push_back(units[static_cast<std::size_t>(j)].center);
+  return std::sqrt(smaller_in_plane_variance(u.normal, pts)) >= options_.spread_rel * options_.mean_edge;
+}
+
+FlatUnits find_flat_units(const HermiteCollection& field, double radius, const SharpenFlatCapOptions& options,
+                          int threads) {
+  FlatUnits out(field, radius, options);
+  out.all(threads);
   return out;
 }
 
 void sort_by_area(const FlatUnits& flat, std::vector<std::int32_t>& ids) {
   // Sorting the places themselves (plain ints, no lookup per comparison) and mapping back.
-  for (std::int32_t& i : ids) i = flat.rank[static_cast<std::size_t>(i)];
+  for (std::int32_t& i : ids) i = flat.rank()[static_cast<std::size_t>(i)];
   std::sort(ids.begin(), ids.end());
-  for (std::int32_t& i : ids) i = flat.by_rank[static_cast<std::size_t>(i)];
+  for (std::int32_t& i : ids) i = flat.by_rank()[static_cast<std::size_t>(i)];
 }
 
 bool update_convex_corner_faces(std::span<const std::int32_t> flat_support, std::span<const HermiteUnit> units,
@@ -222,7 +242,7 @@ void convex_corner_planes(const Vec3& v, std::span<const std::int32_t> support,
                           const SharpenFlatCapOptions& options, std::vector<FlatCapPlane>& out) {
   std::vector<std::int32_t> ids;
   for (const std::int32_t i : support)
-    if (flat.flat[static_cast<std::size_t>(i)]) ids.push_back(i);
+    if (flat.is_flat(i)) ids.push_back(i);
   sort_by_area(flat, ids);
   ConvexCornerFaces faces;
   update_convex_corner_faces(ids, units, options, faces);

@@ -13,7 +13,9 @@
 // the cap only shortens the move. docs/recover-notes.md "Cut corners ..., third part" (ca19)
 // and "..., fourth part" (session 19, ca19b).
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -47,20 +49,50 @@ struct SharpenFlatCapOptions {
                                  ///< tapers along the A-B edge (class A: 24 and 39 degrees),
                                  ///< not a box-like corner (90; the corners where ca19's cap made
                                  ///< new flips: 51-84)
+  bool operator==(const SharpenFlatCapOptions&) const = default;
 };
 
-/// The flat units of a Hermite field, and the order in which the grouping seeds faces.
-struct FlatUnits {
-  std::vector<char> flat;          ///< per unit: 1 = flat (find_flat_units)
-  std::vector<std::int32_t> rank;     ///< per unit: its place by decreasing area, ties by index
-  std::vector<std::int32_t> by_rank;  ///< the unit at each place (rank's inverse)
+/// The flat units of a Hermite field and the order in which the grouping seeds faces. A
+/// unit is flat when at least SharpenFlatCapOptions::mates units (itself included) of its
+/// patch lie within `radius` (model units, the VertexSharpen support, 2 sigma_c), within
+/// mate_deg of its normal and plane_rel ||e|| of its plane, and their centres spread
+/// spread_rel ||e|| both ways; degenerate units are not flat. Each flag is decided the
+/// first time it is asked (VertexSharpen asks only for the units near sharp points, about
+/// 60 % of the benchmark model's), and may be asked from many threads at once: a flag's
+/// value does not depend on which thread decides it. The field's units never change, so a
+/// caller running several VertexSharpen calls on one field keeps one FlatUnits. The field
+/// must outlive it.
+class FlatUnits {
+ public:
+  FlatUnits() = default;
+  /// Nothing decided yet; the area order is sorted here (O(n log n)).
+  FlatUnits(const HermiteCollection& field, double radius, const SharpenFlatCapOptions& options);
+  /// The field the flags are of (null for a default-constructed one).
+  const HermiteCollection* field() const { return field_; }
+  std::size_t size() const { return rank_.size(); }
+  /// Whether unit i (< size()) is flat; decided now if it was not yet.
+  bool is_flat(std::int32_t i) const;
+  /// Every flag (1 = flat), deciding those not decided yet; `threads` as parallel_for's
+  /// (kernel/parallel.h); the result does not depend on it.
+  std::vector<char> all(int threads = 1) const;
+  /// Per unit: its place by decreasing area, ties by index.
+  const std::vector<std::int32_t>& rank() const { return rank_; }
+  /// The unit at each place (rank's inverse).
+  const std::vector<std::int32_t>& by_rank() const { return by_rank_; }
+
+ private:
+  bool decide(std::size_t i) const;
+
+  const HermiteCollection* field_ = nullptr;
+  double radius_ = 0.0;
+  SharpenFlatCapOptions options_{};
+  std::vector<std::int32_t> rank_, by_rank_;
+  /// Per unit: -1 not decided yet, else the flag. Relaxed atomics: two threads deciding
+  /// one unit store the same value.
+  std::unique_ptr<std::atomic<std::int8_t>[]> state_;
 };
 
-/// The flat units (SharpenFlatCapOptions::mates, mate_deg, plane_rel, spread_rel) of
-/// `field`, with mates searched within `radius` (model units, the VertexSharpen support,
-/// 2 sigma_c) in the unit's own patch; degenerate units are not flat. `threads` as
-/// parallel_for's (kernel/parallel.h); the result does not depend on it. The field's units
-/// never change, so a caller running several VertexSharpen calls on one field finds them once.
+/// FlatUnits(field, radius, options) with every flag decided now, on `threads` threads.
 FlatUnits find_flat_units(const HermiteCollection& field, double radius, const SharpenFlatCapOptions& options,
                           int threads = 1);
 
@@ -95,7 +127,7 @@ struct ConvexCornerFaces {
   std::vector<char> taken;  ///< scratch of the grouping, kept to spare allocations
 };
 
-/// Sorts unit indices by FlatUnits::rank (decreasing area, ties by increasing index): the
+/// Sorts unit indices by FlatUnits::rank() (decreasing area, ties by increasing index): the
 /// order in which the grouping seeds faces (update_convex_corner_faces' pre-condition).
 void sort_by_area(const FlatUnits& flat, std::vector<std::int32_t>& ids);
 

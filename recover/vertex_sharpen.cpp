@@ -51,19 +51,6 @@ void record_face_normals(const PatchComplex& complex, std::vector<std::vector<Ve
   }
 }
 
-// A mover's convex-corner faces (ca19's cap), kept between passes. Its support's flat
-// units (those within `radius` of the point) stay the same while the point moves less than
-// `margin` from `at`, the smallest gap between radius and a flat unit's distance (units
-// outside the candidate list are at least slack - |at - anchor| beyond the radius); so the
-// list is refiltered, and the faces compared, only when the point has moved that far.
-struct MoverCornerFaces {
-  std::vector<std::int32_t> flat_candidates;  // flat units of the candidate list, area order
-  bool candidates_stale = true;               // the candidate list was gathered again
-  ConvexCornerFaces faces;
-  Vec3 at = Vec3::Zero();
-  double margin = -1.0;  // < 0: nothing known
-};
-
 // The mover's faces at v: `candidates` are its units within radius + slack of `anchor`
 // (|v - anchor| <= slack / 2); `near` is scratch.
 const ConvexCornerFaces& corner_faces_at(MoverCornerFaces& mc, const Vec3& v, std::span<const std::int32_t> candidates,
@@ -74,7 +61,7 @@ const ConvexCornerFaces& corner_faces_at(MoverCornerFaces& mc, const Vec3& v, st
   if (mc.candidates_stale) {
     mc.flat_candidates.clear();
     for (const std::int32_t i : candidates)
-      if (flat.flat[static_cast<std::size_t>(i)]) mc.flat_candidates.push_back(i);
+      if (flat.is_flat(i)) mc.flat_candidates.push_back(i);
     sort_by_area(flat, mc.flat_candidates);  // the order the grouping seeds faces
     mc.candidates_stale = false;
   }
@@ -221,9 +208,19 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   // instructions, 0.12 -> 650 M, 0.25 -> 664 M, 0.4 -> 706 M.
   const double slack = 0.12 * radius;
   const double r2 = radius * radius;
-  std::vector<Vec3> anchor(movers.size());
-  std::vector<std::vector<std::int32_t>> candidates(movers.size());
-  std::vector<char> anchored(movers.size(), 0);
+  // Each mover's support (candidates, corner faces): the caller's cache, else this call's.
+  std::vector<MoverSupport> local(options.cache ? 0 : movers.size());
+  if (options.cache)
+    options.cache->prepare(field, radius, options.flat_cap, static_cast<std::size_t>(complex.points_size()));
+  std::vector<MoverSupport*> sup(movers.size());
+  for (std::size_t k = 0; k < movers.size(); ++k) {
+    MoverSupport& s = options.cache ? options.cache->at(movers[k]) : local[k];
+    if (s.patches != support[k]) {  // gathered from other patches (or never): start again
+      s = MoverSupport{};
+      s.patches = support[k];
+    }
+    sup[k] = &s;
+  }
   const std::span<const HermiteUnit> units = field.units();
   std::vector<Vec3> target(movers.size());
   std::vector<char> has_target(movers.size(), 0);
@@ -235,16 +232,13 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   const FlatUnits* flat = options.flat_units;
   std::vector<Vec3> start;
   std::vector<char> capped(movers.size(), 0);
-  // Each mover's faces, rebuilt only when its support's flat units change.
-  std::vector<MoverCornerFaces> corner_faces(cap ? movers.size() : 0);
   if (cap) {
     if (!flat) {
-      flat_here = find_flat_units(field, radius, options.flat_cap, options.threads);
+      flat_here = FlatUnits(field, radius, options.flat_cap);
       flat = &flat_here;
-    } else if (flat->flat.size() != units.size() || flat->rank.size() != units.size() ||
-               flat->by_rank.size() != units.size()) {
-      throw InvalidInput("vertex_sharpen: flat_units has " + std::to_string(flat->flat.size()) +
-                         " flags for " + std::to_string(units.size()) + " units");
+    } else if (flat->field() != &field) {
+      throw InvalidInput("vertex_sharpen: flat_units are of another Hermite field (" +
+                         std::to_string(flat->size()) + " units, this one " + std::to_string(units.size()) + ")");
     }
     start.reserve(movers.size());
     for (const PointId p : movers) start.push_back(complex.position(p));
@@ -256,22 +250,23 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
       std::vector<FlatCapPlane> planes;
       for (std::size_t k = b; k < e; ++k) {
         const Vec3 v = complex.position(movers[k]);
-        if (!anchored[k] || !((v - anchor[k]).norm() <= 0.5 * slack)) {
-          candidates[k].clear();
-          field.gather_indices(v, radius + slack, support[k], candidates[k]);
-          if (cap) corner_faces[k].candidates_stale = true;
-          anchor[k] = v;
-          anchored[k] = 1;
+        MoverSupport& ms = *sup[k];
+        if (!ms.anchored || !((v - ms.anchor).norm() <= 0.5 * slack)) {
+          ms.candidates.clear();
+          field.gather_indices(v, radius + slack, ms.patches, ms.candidates);
+          ms.corner.candidates_stale = true;
+          ms.anchor = v;
+          ms.anchored = true;
         }
         scratch.clear();
         const bool own = !own_normal[k].isZero(0.0);
-        for (const std::int32_t i : candidates[k]) {
+        for (const std::int32_t i : ms.candidates) {
           const HermiteUnit& u = units[static_cast<std::size_t>(i)];
           if ((u.center - v).squaredNorm() < r2 && (!own || u.normal.dot(own_normal[k]) >= own_cos))
             scratch.push_back(u);
         }
         if (own && scratch.empty())  // no unit on its own side: every unit, as before
-          for (const std::int32_t i : candidates[k]) {
+          for (const std::int32_t i : ms.candidates) {
             const HermiteUnit& u = units[static_cast<std::size_t>(i)];
             if ((u.center - v).squaredNorm() < r2) scratch.push_back(u);
           }
@@ -281,7 +276,7 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
         has_target[k] = target[k].allFinite() && target[k] != v;
         capped[k] = 0;
         if (cap && has_target[k]) {
-          const ConvexCornerFaces& faces = corner_faces_at(corner_faces[k], v, candidates[k], anchor[k], radius,
+          const ConvexCornerFaces& faces = corner_faces_at(ms.corner, v, ms.candidates, ms.anchor, radius,
                                                            slack, units, *flat, options.flat_cap, near);
           planes.clear();
           convex_corner_planes(v, faces, units, options.flat_cap, planes);

@@ -13,6 +13,7 @@
 #include "recover/bilateral_filter.h"
 #include "recover/hermite.h"
 #include "recover/sharpen_flat_cap.h"
+#include "recover/vertex_sharpen_cache.h"
 
 namespace whet {
 
@@ -107,10 +108,15 @@ struct VertexSharpenOptions {
   /// flat_cap.tol_rel ||e|| over the plane of a flat unit that is the third face of a
   /// convex corner at it (recover/sharpen_flat_cap.h). mean_edge 0 = off.
   SharpenFlatCapOptions flat_cap{};
-  /// find_flat_units(field, 2 sigma_c, flat_cap) of the field this call is given: a caller
-  /// that runs several calls on one field finds them once (the field's units never
-  /// change). Null = found in this call.
+  /// FlatUnits(field, 2 sigma_c, flat_cap) of the field this call is given (throws
+  /// InvalidInput when they are of another field): a caller that runs several calls on one
+  /// field keeps them, each flag decided once (the field's units never change). Null =
+  /// made in this call.
   const FlatUnits* flat_units = nullptr;
+  /// The movers' candidate units and corner faces kept from earlier calls on the same field
+  /// (recover/vertex_sharpen_cache.h); updated by this call. Null = kept for this call only.
+  /// The result is the same either way, bit for bit.
+  VertexSharpenCache* cache = nullptr;
 };
 
 /// What VertexSharpen did (summed over passes).

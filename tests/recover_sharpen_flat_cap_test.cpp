@@ -133,7 +133,8 @@ TEST_CASE("sharpen_flat_cap: a convex corner's third face caps the move, a conca
     add_face(units, Vec3::Zero(), x, y, [](const Vec3& c) { return c.x() < 0 && c.y() < 0; });
     const HermiteCollection field(units, radius);
     const FlatUnits flat = find_flat_units(field, radius, o);
-    CHECK(std::count(flat.flat.begin(), flat.flat.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
+    const std::vector<char> flags = flat.all();
+    CHECK(std::count(flags.begin(), flags.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
     // on the x = 0 / y = 0 edge line below the corner: z = 0 is the face the line runs past,
     // but it runs into z = 0 at 90 degrees: a box corner, left alone by default (ca19b)
     const Vec3 v(0.0, 0.0, -0.5);
@@ -194,7 +195,8 @@ TEST_CASE("sharpen_flat_cap: a convex corner's third face caps the move, a conca
     add_face(units, Vec3::Zero(), x, z, [](const Vec3& c) { return c.x() > 0 && c.z() > 0; });
     const HermiteCollection field(units, radius);
     const FlatUnits flat = find_flat_units(field, radius, o);
-    CHECK(std::count(flat.flat.begin(), flat.flat.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
+    const std::vector<char> flags = flat.all();
+    CHECK(std::count(flags.begin(), flags.end(), 1) > static_cast<std::ptrdiff_t>(units.size() / 2));
     const Vec3 v(0.2, 0.5, 0.2);
     std::vector<FlatCapPlane> planes;
     convex_corner_planes(v, all_within(field, v, radius), field.units(), flat, o, planes);
@@ -211,7 +213,7 @@ TEST_CASE("sharpen_flat_cap: a mover's kept corner faces give the planes a fresh
   const double radius = 2.0;
   const HermiteCollection field(cut_tip_units(), radius);
   const FlatUnits flat = find_flat_units(field, radius, o);
-  CHECK(find_flat_units(field, radius, o, 2).flat == flat.flat);  // threads do not matter
+  CHECK(find_flat_units(field, radius, o, 2).all() == flat.all());  // threads do not matter
   ConvexCornerFaces kept;
   int rebuilds = 0, steps = 0, with_planes = 0;
   for (double zv = -1.0; zv <= 0.5; zv += 0.01, ++steps) {
@@ -219,7 +221,7 @@ TEST_CASE("sharpen_flat_cap: a mover's kept corner faces give the planes a fresh
     std::vector<std::int32_t> support = all_within(field, v, radius);
     std::vector<FlatCapPlane> fresh;
     convex_corner_planes(v, support, field.units(), flat, o, fresh);
-    std::erase_if(support, [&](std::int32_t i) { return !flat.flat[static_cast<std::size_t>(i)]; });
+    std::erase_if(support, [&](std::int32_t i) { return !flat.is_flat(i); });
     sort_by_area(flat, support);
     rebuilds += update_convex_corner_faces(support, field.units(), o, kept);
     CHECK_FALSE(update_convex_corner_faces(support, field.units(), o, kept));  // the same list
@@ -246,12 +248,16 @@ TEST_CASE("vertex_sharpen: flat units of another field are refused") {
   VertexSharpenOptions v;
   v.params = {0.5, 0.5};
   v.flat_cap.mean_edge = 0.25;
-  FlatUnits other;
-  other.flat.assign(field.units().size() + 1, 0);
-  other.rank.assign(field.units().size() + 1, 0);
-  other.by_rank.assign(field.units().size() + 1, 0);
+  const HermiteCollection copy(encode_hermite_units(c), 1.0);  // the same units, another field
+  const FlatUnits other(copy, 1.0, v.flat_cap);
   v.flat_units = &other;
   CHECK_THROWS_AS(vertex_sharpen(c, field, state, v), InvalidInput);
+  const FlatUnits none;
+  v.flat_units = &none;
+  CHECK_THROWS_AS(vertex_sharpen(c, field, state, v), InvalidInput);
+  const FlatUnits own(field, 1.0, v.flat_cap);
+  v.flat_units = &own;
+  CHECK_NOTHROW(vertex_sharpen(c, field, state, v));
   v.flat_units = nullptr;  // found in the call
   CHECK_NOTHROW(vertex_sharpen(c, field, state, v));
 }
