@@ -419,7 +419,6 @@ class Recoverer {
                       Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
     const CompactionMaps maps = complex_.garbage_collection();
     state_.compact(maps);
-    sharpen_cache_.compact(maps.point_map);
     if (!held_.empty()) held_ = compact_by_map(held_, maps.point_map, char{0});
     reference_ = compact_by_map(reference_, maps.point_map,
                                 Vec3::Constant(std::numeric_limits<double>::quiet_NaN()).eval());
@@ -632,7 +631,6 @@ class Recoverer {
       if (flat_units_.field() != &field) flat_units_ = FlatUnits(field, 2.0 * v.params.sigma_c, v.flat_cap);
       v.flat_units = &flat_units_;
     }
-    v.cache = &sharpen_cache_;  // the movers' supports, kept from call to call
     return vertex_sharpen(complex_, field, state_, v);
   }
 
@@ -904,7 +902,6 @@ class Recoverer {
   SliverCleanupOptions sliver_options_;
   std::vector<Vec3> reference_;
   FlatUnits flat_units_;  // the flat units of the field (ca19's cap)
-  VertexSharpenCache sharpen_cache_;  // every sharpen() call's movers' supports (one field)
   HermiteCollection input_units_;  // the input's triangles, for the fold repair
   double min_area_ = 0.0;
   int slivers_shared_point_ = -1;  // kw17: the final clean-ups' guard in the retry (-1: the option's)

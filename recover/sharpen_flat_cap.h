@@ -49,7 +49,6 @@ struct SharpenFlatCapOptions {
                                  ///< tapers along the A-B edge (class A: 24 and 39 degrees),
                                  ///< not a box-like corner (90; the corners where ca19's cap made
                                  ///< new flips: 51-84)
-  bool operator==(const SharpenFlatCapOptions&) const = default;
 };
 
 /// The flat units of a Hermite field and the order in which the grouping seeds faces. A

@@ -51,6 +51,29 @@ void record_face_normals(const PatchComplex& complex, std::vector<std::vector<Ve
   }
 }
 
+// A mover's convex-corner faces. Its support's flat units (those within the radius of the
+// point) stay the same while the point moves less than `margin` from `at`, the smallest
+// gap between the radius and a flat unit's distance (units outside the candidate list are
+// at least slack - |at - anchor| beyond the radius); so the list is refiltered, and the
+// faces compared, only when the point has moved that far.
+struct MoverCornerFaces {
+  std::vector<std::int32_t> flat_candidates;  // flat units of the candidate list, area order
+  bool candidates_stale = true;               // the candidate list was gathered again
+  ConvexCornerFaces faces;
+  Vec3 at = Vec3::Zero();
+  double margin = -1.0;  // < 0: nothing known
+};
+
+// One mover's support, kept from pass to pass: its candidate units (within radius + slack
+// of `anchor`, ascending; valid while the point stays within slack / 2 of the anchor) and
+// its corner faces.
+struct MoverSupport {
+  Vec3 anchor = Vec3::Zero();
+  bool anchored = false;  // false: gather at the next pass
+  std::vector<std::int32_t> candidates;
+  MoverCornerFaces corner;
+};
+
 // The mover's faces at v: `candidates` are its units within radius + slack of `anchor`
 // (|v - anchor| <= slack / 2); `near` is scratch.
 const ConvexCornerFaces& corner_faces_at(MoverCornerFaces& mc, const Vec3& v, std::span<const std::int32_t> candidates,
@@ -208,19 +231,8 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
   // instructions, 0.12 -> 650 M, 0.25 -> 664 M, 0.4 -> 706 M.
   const double slack = 0.12 * radius;
   const double r2 = radius * radius;
-  // Each mover's support (candidates, corner faces): the caller's cache, else this call's.
-  std::vector<MoverSupport> local(options.cache ? 0 : movers.size());
-  if (options.cache)
-    options.cache->prepare(field, radius, options.flat_cap, static_cast<std::size_t>(complex.points_size()));
-  std::vector<MoverSupport*> sup(movers.size());
-  for (std::size_t k = 0; k < movers.size(); ++k) {
-    MoverSupport& s = options.cache ? options.cache->at(movers[k]) : local[k];
-    if (s.patches != support[k]) {  // gathered from other patches (or never): start again
-      s = MoverSupport{};
-      s.patches = support[k];
-    }
-    sup[k] = &s;
-  }
+  // Each mover's support: its candidate units and corner faces, kept from pass to pass.
+  std::vector<MoverSupport> sup(movers.size());
   const std::span<const HermiteUnit> units = field.units();
   std::vector<Vec3> target(movers.size());
   std::vector<char> has_target(movers.size(), 0);
@@ -250,10 +262,10 @@ VertexSharpenReport vertex_sharpen(PatchComplex& complex, const HermiteCollectio
       std::vector<FlatCapPlane> planes;
       for (std::size_t k = b; k < e; ++k) {
         const Vec3 v = complex.position(movers[k]);
-        MoverSupport& ms = *sup[k];
+        MoverSupport& ms = sup[k];
         if (!ms.anchored || !((v - ms.anchor).norm() <= 0.5 * slack)) {
           ms.candidates.clear();
-          field.gather_indices(v, radius + slack, ms.patches, ms.candidates);
+          field.gather_indices(v, radius + slack, support[k], ms.candidates);
           ms.corner.candidates_stale = true;
           ms.anchor = v;
           ms.anchored = true;

@@ -13,7 +13,6 @@
 #include "recover/bilateral_filter.h"
 #include "recover/hermite.h"
 #include "recover/sharpen_flat_cap.h"
-#include "recover/vertex_sharpen_cache.h"
 
 namespace whet {
 
@@ -113,10 +112,6 @@ struct VertexSharpenOptions {
   /// field keeps them, each flag decided once (the field's units never change). Null =
   /// made in this call.
   const FlatUnits* flat_units = nullptr;
-  /// The movers' candidate units and corner faces kept from earlier calls on the same field
-  /// (recover/vertex_sharpen_cache.h); updated by this call. Null = kept for this call only.
-  /// The result is the same either way, bit for bit.
-  VertexSharpenCache* cache = nullptr;
 };
 
 /// What VertexSharpen did (summed over passes).

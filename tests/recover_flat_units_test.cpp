@@ -1,13 +1,11 @@
-// VertexSharpen's kept work (session 21, docs/recover-notes.md "Cut corners ..., sixth part"):
-// the movers' candidate units and corner faces kept between calls (recover/vertex_sharpen_cache.h)
-// and the convex-corner cap's flat units decided as they are asked (recover/sharpen_flat_cap.h).
-// Both only save work: the positions must be the same bit for bit as without them, whichever
-// point an entry was made for.
+// The convex-corner cap's flat units decided as they are asked (recover/sharpen_flat_cap.h,
+// FlatUnits; session 21, docs/recover-notes.md "Cut corners ..., sixth part"): the Recoverer
+// keeps one FlatUnits for all its VertexSharpen calls. It only saves work: the flags and the
+// positions must be the same bit for bit as flags decided all at once, or in each call.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <thread>
 #include <vector>
 
@@ -51,7 +49,7 @@ void jolt(PatchComplex& c, double size, unsigned salt) {
 
 }  // namespace
 
-TEST_CASE("vertex_sharpen: a cache kept between calls gives the positions of fresh calls, bit for bit") {
+TEST_CASE("vertex_sharpen: flat units kept between calls give the positions of flat units made in each call") {
   const PatchComplex input = cut_corners();
   const double e = mean_edge_length(input);
   const HermiteCollection field(encode_hermite_units(input), e);
@@ -59,42 +57,31 @@ TEST_CASE("vertex_sharpen: a cache kept between calls gives the positions of fre
   state.sharp_point.assign(static_cast<std::size_t>(input.points_size()), 1);
   state.record_input_normals(input);
   state.record_normals(input);
-  for (const bool cap : {false, true}) {
-    CAPTURE(cap);
-    VertexSharpenOptions v;
-    v.params = BilateralParams{1.5 * e, 0.5 * e};
-    v.passes = 4;
-    v.threads = 2;
-    if (cap) v.flat_cap.mean_edge = e;
-    const FlatUnits flat(field, 2.0 * v.params.sigma_c, v.flat_cap);
-    PatchComplex kept = input, fresh = input;
-    VertexSharpenCache cache;
-    std::size_t capped = 0;
-    for (int call = 0; call < 5; ++call) {
-      CAPTURE(call);
-      VertexSharpenOptions with = v, without = v;
-      with.cache = &cache;
-      if (cap) with.flat_units = &flat;  // decided as asked, kept between calls
-      const VertexSharpenReport a = vertex_sharpen(kept, field, state, with);
-      const VertexSharpenReport b = vertex_sharpen(fresh, field, state, without);
-      CHECK(kept.positions() == fresh.positions());
-      CHECK(a.moves == b.moves);
-      CHECK(a.clamped == b.clamped);
-      CHECK(a.flat_capped == b.flat_capped);
-      capped += a.flat_capped;
-      // small moves (most entries stay valid) and, every other call, moves past the slack
-      const double size = call % 2 == 0 ? 0.02 * e : 0.6 * e;
-      jolt(kept, size, static_cast<unsigned>(call));
-      jolt(fresh, size, static_cast<unsigned>(call));
-      if (call == 2) {
-        // entries handed to other points (a compaction's renumbering gone wrong): still exact
-        std::vector<PointId> reversed(static_cast<std::size_t>(input.points_size()));
-        std::iota(reversed.rbegin(), reversed.rend(), 0);
-        cache.compact(reversed);
-      }
-    }
-    if (cap) CHECK(capped > 0);
+  VertexSharpenOptions v;
+  v.params = BilateralParams{1.5 * e, 0.5 * e};
+  v.passes = 4;
+  v.threads = 2;
+  v.flat_cap.mean_edge = e;
+  const FlatUnits kept_flags(field, 2.0 * v.params.sigma_c, v.flat_cap);
+  PatchComplex kept = input, fresh = input;
+  std::size_t capped = 0;
+  for (int call = 0; call < 4; ++call) {
+    CAPTURE(call);
+    VertexSharpenOptions with = v;
+    with.flat_units = &kept_flags;  // decided as asked, kept between calls
+    const VertexSharpenReport a = vertex_sharpen(kept, field, state, with);
+    const VertexSharpenReport b = vertex_sharpen(fresh, field, state, v);  // made in the call
+    CHECK(kept.positions() == fresh.positions());
+    CHECK(a.moves == b.moves);
+    CHECK(a.clamped == b.clamped);
+    CHECK(a.flat_capped == b.flat_capped);
+    capped += a.flat_capped;
+    // the operators between two calls move points (small moves, then moves past the slack)
+    const double size = call % 2 == 0 ? 0.02 * e : 0.6 * e;
+    jolt(kept, size, static_cast<unsigned>(call));
+    jolt(fresh, size, static_cast<unsigned>(call));
   }
+  CHECK(capped > 0);
 }
 
 TEST_CASE("sharpen_flat_cap: flat units decided as asked, in any order and from several threads, are the eager ones") {
