@@ -1,7 +1,7 @@
 // Stage-by-stage trace of the triangles flipped against the ground truth during
 // recover_sharp_edges (issue 7's no-new-flip guarantee; docs/recover-notes.md, session 10).
 //
-//   flip_trace INPUT GT [--at x,y,z,r] [--si] [--corners on|off]
+//   flip_trace INPUT GT [--at x,y,z,r] [--si] [--corners on|off] [--set KEY=VALUE ...]
 //
 // Runs recover_sharp_edges with the default options on INPUT (a mesh file, welded on
 // exact coordinates as the harness does) and, after every step of the pipeline (the
@@ -13,7 +13,8 @@
 // area in mean edges squared, and the points there. --corners on|off sets
 // RecoverOptions::collapse_keeps_corners (session 11; default: the option's default). At
 // the end, the flipped triangles of the result with the same details and whether their
-// corners are sharp points; with --si, also the result's self-intersecting pairs (with
+// corners are sharp points; --set KEY=VALUE sets any option of the option table by its
+// JSON key (recover/recover_option_table.cpp; booleans as true/false), repeatable; with --si, also the result's self-intersecting pairs (with
 // --at, after every step, the pairs with a triangle near the place).
 // Session 10 (docs/recover-notes.md, "Session 10: new flips outside the bundled harness").
 #include <algorithm>
@@ -24,12 +25,16 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "io/mesh_io.h"
 #include "kernel/bvh.h"
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
 #include "kernel/quality_metrics.h"
+#include "recover/recover_option_table.h"
 #include "recover/recover_sharp_edges.h"
 
 namespace {
@@ -57,7 +62,7 @@ double angle_to_gt(const Gt& gt, const Vec3& a, const Vec3& b, const Vec3& c, Ve
 
 int run(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "flip_trace INPUT GT [--at x,y,z,r] [--si] [--corners on|off]\n";
+    std::cerr << "flip_trace INPUT GT [--at x,y,z,r] [--si] [--corners on|off] [--set KEY=VALUE ...]\n";
     return 2;
   }
   bool at = false;
@@ -65,6 +70,7 @@ int run(int argc, char** argv) {
   double at_r = 0.0;
   bool with_si = false;
   int corners = -1;  // --corners on|off: RecoverOptions::collapse_keeps_corners (default: the default)
+  std::vector<std::pair<std::string, std::string>> sets;  // --set KEY=VALUE
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--at" && i + 1 < argc) {
@@ -74,6 +80,14 @@ int run(int argc, char** argv) {
       with_si = true;
     } else if (a == "--corners" && i + 1 < argc) {
       corners = std::string(argv[++i]) == "on" ? 1 : 0;
+    } else if (a == "--set" && i + 1 < argc) {
+      const std::string kv = argv[++i];
+      const std::size_t eq = kv.find('=');
+      if (eq == std::string::npos) {
+        std::cerr << "flip_trace: --set wants KEY=VALUE, got " << kv << "\n";
+        return 2;
+      }
+      sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     } else {
       std::cerr << "flip_trace: unknown argument " << a << "\n";
       return 2;
@@ -96,6 +110,24 @@ int run(int argc, char** argv) {
   std::printf("mean edge %.6g, input flipped %zu\n", me, count());
   whet::RecoverOptions o;
   if (corners >= 0) o.collapse_keeps_corners = corners == 1;
+  for (const auto& [key, value] : sets) {
+    bool found = false;
+    for (const whet::RecoverOptionSpec& spec : whet::recover_option_table()) {
+      if (spec.key != key) continue;
+      found = true;
+      whet::visit_option(o, spec, [&](auto& field) {
+        using T = std::remove_reference_t<decltype(field)>;
+        if constexpr (std::is_same_v<T, bool>)
+          field = value == "true" || value == "1";
+        else
+          field = static_cast<T>(std::stod(value));
+      });
+    }
+    if (!found) {
+      std::cerr << "flip_trace: no option " << key << "\n";
+      return 2;
+    }
+  }
   auto describe = [&](whet::PatchId i, whet::FaceId f) {
     const whet::PatchMesh& m = complex.patch(i);
     const whet::Tri t = m.face_points(f);
