@@ -5,7 +5,6 @@
 #include <numbers>
 #include <vector>
 
-#include "kernel/faces_around.h"
 #include "recover/bilateral_filter.h"
 
 namespace whet {
@@ -80,19 +79,6 @@ HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const
     return HermiteCollection(std::move(units), 2.0 * std::max(s, 1e-12));
   }
   const double cone_cos = cos_deg(o.cluster_deg), far_cos = cos_deg(o.far_deg), tilt_cos = cos_deg(o.tilt_deg);
-  // The corners of isolated faces (inverted triangles the builder cut off into patches of
-  // their own; held, recover/isolated_face_hold.h): no corner within the far ring of one
-  // is refitted (the hostile duplicated + inverted box: a refit beside one moved round 1's
-  // sharpening, and EdgeCollapse left a triangle turned over against the box next to it).
-  std::vector<Vec3> isolated;
-  if (o.clear_of_isolated)
-    for (PatchId i = 0; i < complex.num_patches(); ++i) {
-      const PatchMesh& m = complex.patch(i);
-      for (FaceId f = 0; f < m.faces_size(); ++f)
-        if (!m.is_deleted_face(f) && is_isolated_face(m, f))
-          for (const PointId q : m.face_points(f)) isolated.push_back(complex.position(q));
-    }
-  const double clear2 = o.far_rel * s * o.far_rel * s;
   std::vector<Vec3> nsum(units.size(), Vec3::Zero());
   std::vector<std::int32_t> near, far;
   std::vector<double> w;
@@ -101,8 +87,6 @@ HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const
     const PointKind k = complex.kind(p);
     if (k == PointKind::Unused || k == PointKind::Boundary) continue;
     const Vec3 v = complex.position(p);
-    if (std::any_of(isolated.begin(), isolated.end(), [&](const Vec3& x) { return (x - v).squaredNorm() < clear2; }))
-      continue;
     const std::vector<PatchId> sup = support_patches(complex, p);
     near.clear();
     field.gather_indices(v, 2.0 * s, sup, near);

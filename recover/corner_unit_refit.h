@@ -31,11 +31,6 @@ struct CornerUnitRefitOptions {
   double far_deg = 12.0;      ///< far units within this of the near fit's normal ...
   double far_band_rel = 1.0;  ///< ... and this far (x sigma_c) of its plane
   int far_min_units = 5;      ///< fewer far units: no far fit, the face is left alone
-  /// No corner within far_rel sigma_c of a corner of an isolated face (kernel/faces_around.h
-  /// is_isolated_face: an inverted triangle the builder cut off, held by
-  /// recover/isolated_face_hold.h) is refitted: the hostile duplicated + inverted box took
-  /// a flip beside one (session 21, ke21).
-  bool clear_of_isolated = true;
 };
 
 /// What the refit did.

@@ -266,7 +266,7 @@ const RecoverOptionSpec kTable[] = {
      "--corner-refit",
      "After geometry recovering, at corners of three faces: a face whose units within 2 sigma_c fit a plane "
      "turned more than this (degrees) from the same face's units 2-4 sigma_c out takes the far fit's normal "
-     "on those units (default 6; 0 = off; not on noisy input)"},
+     "on those units (default 5.5; 0 = off; not on noisy input)"},
     {"geometry_slide_cone_deg", &RecoverOptions::geometry_slide_cone_deg, range(0.0, 180.0, false, true),
      kInBatch | kInReport,
      "--geometry-slide",

@@ -484,11 +484,10 @@ struct RecoverOptions {
   /// sharp point whose support holds three faces spanning a corner, the near units (within
   /// 2 sigma_c) of a face whose fit differs by more than this from the same face's fit
   /// 2-4 sigma_c out take the far fit's normal (recover/corner_unit_refit.h). Not on noisy
-  /// input; not within 4 sigma_c of a corner of an isolated face (CornerUnitRefitOptions::
-  /// clear_of_isolated). 6 (kd20's candidate: 5.5) with keel_collapse_turn_guard (session 21).
+  /// input.
   /// docs/recover-notes.md "..., class C: the corner units refitted from the far ring
-  /// (session 20, kd20)" and its session 21 sequel (ke21).
-  double corner_refit_deg = 6.0;
+  /// (session 20, kd20)".
+  double corner_refit_deg = 5.5;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -171,9 +171,9 @@ TEST_CASE("recover: the corner units refitted from the far ring halve kc19's cor
   MESSAGE("new flipped off / on: " << a.quality.input->new_flipped << " / " << b.quality.input->new_flipped
           << ", f1 " << a.quality.f1 << " / " << b.quality.f1 << ", normal error " << a.quality.normal_err_deg
           << " / " << b.quality.normal_err_deg << ", refitted units " << b.report.corner_refit.units);
-  CHECK(RecoverOptions{}.corner_refit_deg == 6.0);  // on by default (5.5 in kd20's candidate; 6 with the keel turn guard, session 21)
+  CHECK(RecoverOptions{}.corner_refit_deg == 5.5);  // on by default
   CHECK(a.quality.input->new_flipped >= 5);          // 6 measured (kc19's cluster)
-  CHECK(b.quality.input->new_flipped <= 3);          // 3 measured at tilt 6 and at 5.5 (0 at tilt 6, far cone 10, band 0.7)
+  CHECK(b.quality.input->new_flipped <= 3);          // 3 measured (0 at tilt 6, far cone 10, band 0.7)
   CHECK(a.report.corner_refit.units == 0);
   CHECK(b.report.corner_refit.corners > 0);
   CHECK(b.report.corner_refit.units > 0);
