@@ -86,11 +86,6 @@ const RecoverOptionSpec kTable[] = {
      kInBatch | kInReport,
      "--keel-collapse-fold-recorded",
      "The fold guard's angle (degrees) from the recorded normal (default 60)"},
-    {"keel_collapse_turn_guard", &RecoverOptions::keel_collapse_turn_guard, kAny, kInBatch | kInReport,
-     "--keel-collapse-turn-guard",
-     "The keel-sliver collapse's short collapses are refused when a surviving triangle ends turned over "
-     "against both its recorded and its input normal, which it was not before (default true; false = they "
-     "judge a triangle only against itself)"},
     {"keel_collapse_side_flat_deg", &RecoverOptions::keel_collapse_side_flat_deg, within(0.0, 90.0),
      kInBatch | kInReport | kValidated,
      "--keel-collapse-side",

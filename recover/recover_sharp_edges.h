@@ -300,14 +300,6 @@ struct RecoverOptions {
   /// keel-sliver collapse's bent rule (session 12, rim12)".
   double keel_collapse_fold_turn_deg = 30.0;
   double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
-  /// The keel-sliver collapse's turn-over guard for its short collapses
-  /// (KeelCollapseOptions::short_turn_guard): a collapse no longer than keel_collapse_rel
-  /// is refused when a surviving triangle ends with a non-positive cosine against both its
-  /// recorded and its input normal, which it did not have before. Sweep rd64r freeform with
-  /// corner_refit_deg: a strip triangle already 63 degrees off its recorded normal turned
-  /// 74 degrees more (to 130 / 124 degrees off its recorded / input normal) in a 0.37 ||e||
-  /// collapse and stayed flipped. docs/recover-notes.md, session 21 (ke21).
-  bool keel_collapse_turn_guard = true;
   // ---- task geo13 (session 13): cut corners, the straddle slide's wide range ----
   /// Geometry recovering's wide straddle (GeometryRecoveringOptions::straddle_wide_max_deg,
   /// degrees; 0 = off; needs geometry_straddle_slide_deg > 0): a point also slides beside a
