@@ -1,6 +1,5 @@
 #include "recover/recover_sharp_edges.h"
 
-#include "recover/corner_unit_refit.h"
 #include "recover/recover_option_table.h"
 #include "recover/recover_warnings.h"
 #include "recover/isolated_face_hold.h"
@@ -545,15 +544,6 @@ class Recoverer {
         unmark_sharp_points(mask);
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
-    }
-    // kd20: at corners of three faces, a face's near units tilted against its far ring are
-    // re-encoded from the far fit (recover/corner_unit_refit.h); not on noisy input (noise
-    // turns every unit, so near and far fits differ everywhere)
-    if (options_.corner_refit_deg > 0.0 && !report_.noisy) {
-      CornerUnitRefitOptions ro;
-      ro.sigma_c = report_.params.sigma_c;
-      ro.tilt_deg = options_.corner_refit_deg;
-      field = corner_unit_refit(complex_, state_.sharp_point, field, ro, &report_.corner_refit);
     }
     report_.seconds.geometry = seconds_since(t0);
     progress("geometry recovering");

@@ -12,7 +12,6 @@
 
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
-#include "recover/corner_unit_refit.h"
 #include "recover/edge_collapse.h"
 #include "recover/edge_collapse_keel.h"
 #include "recover/edge_ring_sharpen.h"
@@ -471,15 +470,6 @@ struct RecoverOptions {
   /// kept per mover; docs/recover-notes.md "Cut corners ..., fifth part") the benchmark
   /// measured 0.93-1.03 s with it on this VM, against issue 7's 1 s (docs/decisions.md).
   bool sharpen_convex_cap = false;
-  // ---- task kd20 (session 20): class C, the corner units refitted from the far ring ----
-  /// CornerUnitRefitOptions::tilt_deg (degrees; 0 = off): after geometry recovering, at each
-  /// sharp point whose support holds three faces spanning a corner, the near units (within
-  /// 2 sigma_c) of a face whose fit differs by more than this from the same face's fit
-  /// 2-4 sigma_c out take the far fit's normal (recover/corner_unit_refit.h). Not on noisy
-  /// input.
-  /// docs/recover-notes.md "..., class C: the corner units refitted from the far ring
-  /// (session 20, kd20)".
-  double corner_refit_deg = 5.5;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -535,7 +525,6 @@ struct RecoverReport {
   GeometryRecoveringReport geometry;
   HoldCheckReport hold_check;  ///< the region hold's outcome check (frf11)
   SlotOutcomeReport slot_hold;  ///< narrow slots held by their outcome (sw15)
-  CornerUnitRefitReport corner_refit;  ///< the corner units refitted from the far ring (kd20)
   LaplacianRelaxationReport relaxation;
   std::vector<RecoverRoundReport> rounds;
   VertexSharpenReport final_sharpen;

@@ -155,9 +155,6 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                                             {"share", c.share},
                                             {"median_gap_rel", c.median_gap_rel},
                                             {"held", c.held}});
-  j["corner_refit"] = {{"corners", r.corner_refit.corners},  // kd20
-                       {"faces", r.corner_refit.faces},
-                       {"units", r.corner_refit.units}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
   nlohmann::json rounds = nlohmann::json::array();
