@@ -108,10 +108,21 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   // `strict` (a collapse longer than max_length): the surviving triangles must also pass
   // the sharpening's flip guard (state.keeps_orientation: recorded and input normals) and
   // the fold guard; `folded` tells which refused it.
-  bool folded = false;
+  bool folded = false, turned = false;
+  // short_turn_guard: a face turned over against every normal it has on record by the
+  // collapse (not before it).
+  auto turns_over = [&](FaceRef f, const Vec3& after, const Vec3& before) {
+    const Vec3 rec = state.normal(f), in = state.input_normal_of(f);
+    if (rec.squaredNorm() == 0.0 && in.squaredNorm() == 0.0) return false;
+    auto over = [&](const Vec3& c) {
+      return (rec.squaredNorm() == 0.0 || !(c.dot(rec) > 0.0)) && (in.squaredNorm() == 0.0 || !(c.dot(in) > 0.0));
+    };
+    return over(after) && !over(before);
+  };
   auto keeps_orientation = [&](PointId p, PointId q, bool strict) {
     bool ok = true;
     folded = false;
+    turned = false;
     const Vec3& to = complex.position(q);
     for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
       if (!ok || t[0] == q || t[1] == q || t[2] == q) return;
@@ -123,6 +134,13 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0) ||
           (strict && !state.keeps_orientation(f, after, before))) {
         ok = false;
+        return;
+      }
+      // Not into a point on several patches (a junction): there a refused collapse left
+      // two folded pairs (random seed 1 rounded64 rand_mm_4).
+      if (!strict && options.short_turn_guard && complex.users(q).size() == 1 && turns_over(f, after, before)) {
+        ok = false;
+        turned = true;
         return;
       }
       if (strict && folds(f, after, before)) {
@@ -210,7 +228,7 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
       continue;
     }
     if (!keeps_orientation(p, q, l > options.max_length)) {
-      ++(folded ? rep.refused_fold : rep.refused_flip);
+      ++(folded ? rep.refused_fold : turned ? rep.refused_turn : rep.refused_flip);
       continue;
     }
     if (side_guard && l > options.max_length && (options.side_at(p) || options.side_at(q)) &&

@@ -81,6 +81,16 @@ struct KeelCollapseOptions {
   /// towards the other side of the crease at q. 0 = off.
   double near_side_flat_deg = 0.0;
   std::function<bool(PointId)> near_side_at;  ///< empty: no point
+  // ---- task ke21 (session 21): the short collapses' turn-over guard ----
+  /// A collapse no longer than max_length is also refused when a surviving triangle ends
+  /// turned over against its own history: a non-positive cosine with its recorded normal
+  /// and with its input normal (each where recorded; a face with neither is not
+  /// checked), which it did not have before the collapse; only where the kept point q is
+  /// on one patch (into a junction, refusing such collapses left two folded pairs on random
+  /// seed 1 rounded64 rand_mm_4). The short collapses otherwise
+  /// judge a triangle only against itself, and a strip triangle already 60 degrees off
+  /// both could turn by 75 degrees more and pass.
+  bool short_turn_guard = false;
 };
 
 /// What collapse_keel_slivers() did.
@@ -93,6 +103,7 @@ struct KeelCollapseReport {
   std::size_t bent = 0;                  ///< collapses of edges longer than max_length (bent input)
   std::size_t refused_fold = 0;          ///< a longer collapse would fold a surviving triangle (fold_turn_deg)
   std::size_t refused_side = 0;          ///< a longer collapse would sink a flat side towards the other (side_flat_deg)
+  std::size_t refused_turn = 0;          ///< a short collapse would turn a triangle over against its history (short_turn_guard)
 };
 
 /// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
@@ -104,7 +115,9 @@ struct KeelCollapseReport {
 /// surviving triangle turns over (against its own normal before the collapse: the
 /// recorded normals of `state` belong to the sharpening and the last strip beside an
 /// edge has long left them) or keeps an area below min_area, and no surviving triangle
-/// passes through one it did not pass through (CollapseIntersectionGuard), and, for the
+/// passes through one it did not pass through (CollapseIntersectionGuard), with
+/// options.short_turn_guard none of the short collapses turns a triangle over against both
+/// its recorded and its input normal, and, for the
 /// longer collapses, none folds (options.fold_turn_deg) and none sinks a flat side
 /// towards the other side of the crease (options.side_flat_deg). p's
 /// sharp-region edges in `state` move to q. It may leave caps (an angle above

@@ -86,6 +86,11 @@ const RecoverOptionSpec kTable[] = {
      kInBatch | kInReport,
      "--keel-collapse-fold-recorded",
      "The fold guard's angle (degrees) from the recorded normal (default 60)"},
+    {"keel_collapse_turn_guard", &RecoverOptions::keel_collapse_turn_guard, kAny, kInBatch | kInReport,
+     "--keel-collapse-turn-guard",
+     "The keel-sliver collapse's short collapses are refused when a surviving triangle ends turned over "
+     "against both its recorded and its input normal, which it was not before, where the kept point is on "
+     "one patch (default true; false = they judge a triangle only against itself)"},
     {"keel_collapse_side_flat_deg", &RecoverOptions::keel_collapse_side_flat_deg, within(0.0, 90.0),
      kInBatch | kInReport | kValidated,
      "--keel-collapse-side",
@@ -257,6 +262,11 @@ const RecoverOptionSpec kTable[] = {
      "VertexSharpen's moves rise no more than 0.06 mean edges over the plane of a flat face that is the "
      "third face of a convex corner at the point, at the tip of a short cut face only; clears class A's "
      "cut corners but costs about 0.12 s on the 24k-triangle benchmark (default false; not on noisy input)"},
+    {"corner_refit_deg", &RecoverOptions::corner_refit_deg, within(0.0, 90.0), kInBatch | kInReport | kValidated,
+     "--corner-refit",
+     "After geometry recovering, at corners of three faces: a face whose units within 2 sigma_c fit a plane "
+     "turned more than this (degrees) from the same face's units 2-4 sigma_c out takes the far fit's normal "
+     "on those units (default 6; 0 = off; not on noisy input)"},
     {"geometry_slide_cone_deg", &RecoverOptions::geometry_slide_cone_deg, range(0.0, 180.0, false, true),
      kInBatch | kInReport,
      "--geometry-slide",

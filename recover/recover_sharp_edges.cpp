@@ -1,5 +1,6 @@
 #include "recover/recover_sharp_edges.h"
 
+#include "recover/corner_unit_refit.h"
 #include "recover/recover_option_table.h"
 #include "recover/recover_warnings.h"
 #include "recover/isolated_face_hold.h"
@@ -545,6 +546,15 @@ class Recoverer {
         field = recover_geometry(complex_, state_.sharp_point, report_.params, g, &report_.geometry);
       }
     }
+    // kd20: at corners of three faces, a face's near units tilted against its far ring are
+    // re-encoded from the far fit (recover/corner_unit_refit.h); not on noisy input (noise
+    // turns every unit, so near and far fits differ everywhere)
+    if (options_.corner_refit_deg > 0.0 && !report_.noisy) {
+      CornerUnitRefitOptions ro;
+      ro.sigma_c = report_.params.sigma_c;
+      ro.tilt_deg = options_.corner_refit_deg;
+      field = corner_unit_refit(complex_, state_.sharp_point, field, ro, &report_.corner_refit);
+    }
     report_.seconds.geometry = seconds_since(t0);
     progress("geometry recovering");
     return field;
@@ -783,6 +793,7 @@ class Recoverer {
     k.cap_min_angle_deg = options_.cap_min_angle_deg;
     k.fold_turn_deg = options_.keel_collapse_fold_turn_deg;
     k.fold_recorded_deg = options_.keel_collapse_fold_recorded_deg;
+    k.short_turn_guard = options_.keel_collapse_turn_guard;
     // fe13: the side guard at the points the region hold kept.
     if (side_everywhere_) {
       k.side_flat_deg = options_.keel_collapse_side_flat_deg;

@@ -12,6 +12,7 @@
 
 #include "kernel/measures.h"
 #include "kernel/patch_complex.h"
+#include "recover/corner_unit_refit.h"
 #include "recover/edge_collapse.h"
 #include "recover/edge_collapse_keel.h"
 #include "recover/edge_ring_sharpen.h"
@@ -299,6 +300,15 @@ struct RecoverOptions {
   /// keel-sliver collapse's bent rule (session 12, rim12)".
   double keel_collapse_fold_turn_deg = 30.0;
   double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
+  /// The keel-sliver collapse's turn-over guard for its short collapses
+  /// (KeelCollapseOptions::short_turn_guard): a collapse no longer than keel_collapse_rel
+  /// is refused when a surviving triangle ends with a non-positive cosine against both its
+  /// recorded and its input normal, which it did not have before (where the kept point is on
+  /// one patch). Sweep rd64r freeform with
+  /// corner_refit_deg: a strip triangle already 63 degrees off its recorded normal turned
+  /// 74 degrees more (to 130 / 124 degrees off its recorded / input normal) in a 0.37 ||e||
+  /// collapse and stayed flipped. docs/recover-notes.md, session 21 (ke21).
+  bool keel_collapse_turn_guard = true;
   // ---- task geo13 (session 13): cut corners, the straddle slide's wide range ----
   /// Geometry recovering's wide straddle (GeometryRecoveringOptions::straddle_wide_max_deg,
   /// degrees; 0 = off; needs geometry_straddle_slide_deg > 0): a point also slides beside a
@@ -470,6 +480,16 @@ struct RecoverOptions {
   /// kept per mover; docs/recover-notes.md "Cut corners ..., fifth part") the benchmark
   /// measured 0.93-1.03 s with it on this VM, against issue 7's 1 s (docs/decisions.md).
   bool sharpen_convex_cap = false;
+  // ---- task kd20 (session 20): class C, the corner units refitted from the far ring ----
+  /// CornerUnitRefitOptions::tilt_deg (degrees; 0 = off): after geometry recovering, at each
+  /// sharp point whose support holds three faces spanning a corner, the near units (within
+  /// 2 sigma_c) of a face whose fit differs by more than this from the same face's fit
+  /// 2-4 sigma_c out take the far fit's normal (recover/corner_unit_refit.h). Not on noisy
+  /// input; not within 4 sigma_c of a corner of an isolated face (CornerUnitRefitOptions::
+  /// clear_of_isolated). 6 (kd20's candidate: 5.5) with keel_collapse_turn_guard (session 21).
+  /// docs/recover-notes.md "..., class C: the corner units refitted from the far ring
+  /// (session 20, kd20)" and its session 21 sequel (ke21).
+  double corner_refit_deg = 6.0;
 };
 
 /// Counts of one round of the mesh-recovering loop.
@@ -525,6 +545,7 @@ struct RecoverReport {
   GeometryRecoveringReport geometry;
   HoldCheckReport hold_check;  ///< the region hold's outcome check (frf11)
   SlotOutcomeReport slot_hold;  ///< narrow slots held by their outcome (sw15)
+  CornerUnitRefitReport corner_refit;  ///< the corner units refitted from the far ring (kd20)
   LaplacianRelaxationReport relaxation;
   std::vector<RecoverRoundReport> rounds;
   VertexSharpenReport final_sharpen;

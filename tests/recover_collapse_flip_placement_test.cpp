@@ -94,7 +94,11 @@ TEST_CASE("recover: thin_rib at surface nets 64^3: no new flipped triangle at th
     return std::count(f.begin(), f.end(), 1);
   };
   REQUIRE(flipped(pc.to_soup()) == 0);
-  const RecoverReport rep = recover_sharp_edges(pc);  // the rule is on by default (session 11)
+  // The corner unit refit (session 20-21) changes which corner merges here: off in both runs,
+  // so that this checks the corner rule.
+  RecoverOptions defaults;
+  defaults.corner_refit_deg = 0.0;
+  const RecoverReport rep = recover_sharp_edges(pc, defaults);  // the rule is on by default (session 11)
   CHECK(rep.valid);
   CHECK(rep.topology_unchanged);
   CHECK(flipped(pc.to_soup()) == 0);
@@ -102,6 +106,7 @@ TEST_CASE("recover: thin_rib at surface nets 64^3: no new flipped triangle at th
   PatchComplex paper = PatchComplex::from_soup(input);
   RecoverOptions midpoint;
   midpoint.collapse_keeps_corners = false;
+  midpoint.corner_refit_deg = 0.0;
   recover_sharp_edges(paper, midpoint);
   CHECK(flipped(paper.to_soup()) > 0);
 }

@@ -163,6 +163,9 @@ TEST_CASE("recover: no new flipped triangle on the cylinder at rounded 64^3 (edg
     // The far-keel rim planes (rnd10) move the rims onto the side as well, so without the
     // edge ring the flips no longer appear: off here for the same reason.
     o.rim_far_planes_move_rel = 0.0;
+    // The corner unit refit (session 20-21) changes which rim flips the rounds leave: off
+    // for the same reason.
+    o.corner_refit_deg = 0.0;
     rep = recover_sharp_edges(c, o);
     return compare_quality(c.to_soup(), truth, q, &input);
   };

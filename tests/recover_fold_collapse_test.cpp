@@ -27,6 +27,9 @@ Outcome run(const test::SweepInput& sweep, double fold_collapse_rel) {
   // sliver clean-ups' apex rule removes before the untangling (session 18, tg18;
   // tests/recover_sliver_cleanup_apex_test.cpp).
   o.final_slivers_apex_rel = 0.0;
+  // The corner unit refit (session 20-21) removes these folds by itself: off, so that
+  // this checks the fold collapse.
+  o.corner_refit_deg = 0.0;
   const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
   CHECK(r.report.topology_unchanged);
   CHECK(r.report.valid);

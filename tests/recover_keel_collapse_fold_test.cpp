@@ -35,6 +35,7 @@ test::Recovered seed3_rand_poly_1(double fold_turn_deg) {
   rounded.rounded = true;
   RecoverOptions o;
   o.keel_collapse_fold_turn_deg = fold_turn_deg;
+  o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the fold by itself
   return test::recover_and_compare(resample_scene(it->scene, 64, rounded), it->ground_truth, o);
 }
 

@@ -32,6 +32,11 @@ test::Recovered random_mc64(unsigned seed, const std::string& name, int mode) {
   REQUIRE(it != models.end());
   RecoverOptions o;
   o.keel_collapse_shared_point = mode;
+  // The keel turn guard (session 21) refuses these crossing collapses by itself (the
+  // crossing triangle also turns over against its recorded and input normals), and the
+  // corner unit refit changes the field: both off, so that this checks the shared-point test.
+  o.keel_collapse_turn_guard = false;
+  o.corner_refit_deg = 0.0;
   return test::recover_and_compare(resample_scene(it->scene, 64, ResamplingOptions{}), it->ground_truth, o);
 }
 

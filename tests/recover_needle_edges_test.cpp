@@ -103,6 +103,7 @@ TEST_CASE("recover: no new flipped needle on concave_corner at rounded marching 
   auto new_flipped = [&](double needle_rel, RecoverReport* rep_out) {
     RecoverOptions o;
     o.collapse_needle_rel = needle_rel;
+    o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the needle by itself
     const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
     CHECK(r.report.topology_unchanged);
     if (rep_out) *rep_out = r.report;

@@ -46,6 +46,7 @@ MeshSoup seed2_input() {
 test::Recovered seed2_recovered(bool cap) {
   RecoverOptions o;
   o.sharpen_convex_cap = cap;
+  o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the cut corner by itself
   return test::recover_and_compare(seed2_input(), seed2_poly4().ground_truth, o);
 }
 

@@ -82,9 +82,13 @@ TEST_CASE("recover: rounded 48^3 two_grooves' needle cone at the V bottom goes, 
   const test::SweepInput sweep = test::sweep_input("two_grooves", 48, rounded);
   RecoverOptions o;
   CHECK(o.final_slivers_apex_rel == doctest::Approx(0.25));  // on by default
+  // The corner unit refit (session 20-21) removes the needle cone by itself: off in both
+  // runs, so that this checks the apex rule.
+  o.corner_refit_deg = 0.0;
+  RecoverOptions defaults = o;
   o.final_slivers_apex_rel = 0.0;
   const test::Recovered off = test::recover_and_compare(sweep.input, sweep.truth, o);
-  const test::Recovered on = test::recover_and_compare(sweep.input, sweep.truth, RecoverOptions{});
+  const test::Recovered on = test::recover_and_compare(sweep.input, sweep.truth, defaults);
   for (const test::Recovered* r : {&off, &on}) {
     CHECK(r->report.topology_unchanged);
     CHECK(r->report.valid);
@@ -109,12 +113,14 @@ TEST_CASE("whet recover --final-slivers-apex: the option, its report and its bat
   ResamplingOptions rounded;
   rounded.rounded = true;
   write_mesh(in, test::sweep_input("two_grooves", 48, rounded).input);
-  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --report " + report.string(), log) ==
-          0);
+  // (--corner-refit 0: the corner unit refit removes the needle cone by itself, session 20-21)
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --corner-refit 0 --report " +
+                             report.string(),
+                         log) == 0);
   const auto j = nlohmann::json::parse(test::slurp(report));
   CHECK(j.at("parameters").at("final_slivers_apex_rel").get<double>() == doctest::Approx(0.25));
   CHECK(j.at("slivers").at("final").at("apexes_collapsed").get<std::size_t>() >= 1);
-  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --final-slivers-apex 0 --report " +
+  REQUIRE(test::run_whet("recover " + in.string() + " -q -o " + out.string() + " --final-slivers-apex 0 --corner-refit 0 --report " +
                              report.string(),
                          log) == 0);
   const auto j0 = nlohmann::json::parse(test::slurp(report));

@@ -46,6 +46,7 @@ QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverRepor
   RecoverOptions o;
   o.geometry_straddle_slide_deg = straddle_deg;
   o.sharpen_convex_cap = cap;
+  o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the flip by itself
   const test::Recovered r = test::recover_and_compare(input, test::unseen_truth("shallow_prism"), o);
   rep = r.report;
   return r.quality;

@@ -105,7 +105,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                         {"refused_intersection", r.keel_collapse.refused_intersection},
                         {"bent", r.keel_collapse.bent},
                         {"refused_fold", r.keel_collapse.refused_fold},
-                        {"refused_side", r.keel_collapse.refused_side}};
+                        {"refused_side", r.keel_collapse.refused_side},
+                        {"refused_turn", r.keel_collapse.refused_turn}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
@@ -155,6 +156,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                                             {"share", c.share},
                                             {"median_gap_rel", c.median_gap_rel},
                                             {"held", c.held}});
+  j["corner_refit"] = {{"corners", r.corner_refit.corners},  // kd20
+                       {"faces", r.corner_refit.faces},
+                       {"units", r.corner_refit.units}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
   nlohmann::json rounds = nlohmann::json::array();

@@ -1,0 +1,151 @@
+#include "recover/corner_unit_refit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "kernel/faces_around.h"
+#include "recover/bilateral_filter.h"
+
+namespace whet {
+namespace {
+
+double cos_deg(double d) { return std::cos(d * std::numbers::pi / 180.0); }
+
+struct Face {
+  Vec3 n = Vec3::Zero();  // near fit: the weighted mean normal
+  Vec3 c = Vec3::Zero();  // weighted centroid
+  double w = 0.0;
+  std::vector<std::int32_t> members;
+};
+
+// Greedy clustering by normal (kc19's corner clamp): the heaviest free unit seeds a face,
+// whose mean normal is refined twice over the free units within the cone.
+std::vector<Face> cluster_faces(std::span<const HermiteUnit> all, std::span<const std::int32_t> idx,
+                                std::span<const double> w, double cone_cos) {
+  std::vector<char> used(idx.size(), 0);
+  std::vector<Face> faces;
+  const auto unit = [&](std::size_t i) -> const HermiteUnit& { return all[static_cast<std::size_t>(idx[i])]; };
+  for (;;) {
+    std::size_t best = idx.size();
+    for (std::size_t i = 0; i < idx.size(); ++i)
+      if (!used[i] && w[i] > 0 && (best == idx.size() || w[i] > w[best])) best = i;
+    if (best == idx.size()) break;
+    Vec3 n0 = unit(best).normal;
+    for (int it = 0; it < 2; ++it) {
+      Vec3 s = Vec3::Zero();
+      for (std::size_t i = 0; i < idx.size(); ++i)
+        if (!used[i] && w[i] > 0 && unit(i).normal.dot(n0) >= cone_cos) s += w[i] * unit(i).normal;
+      if (s.norm() > 0) n0 = s.normalized();
+    }
+    Face f;
+    f.n = n0;
+    for (std::size_t i = 0; i < idx.size(); ++i)
+      if (!used[i] && w[i] > 0 && unit(i).normal.dot(n0) >= cone_cos) {
+        used[i] = 1;
+        f.w += w[i];
+        f.c += w[i] * unit(i).center;
+        f.members.push_back(idx[i]);
+      }
+    used[best] = 1;  // the refined cone may have left its seed out
+    if (f.w > 0) {
+      f.c /= f.w;
+      faces.push_back(std::move(f));
+    }
+  }
+  return faces;
+}
+
+bool spans_corner(const std::vector<Face>& faces, double det) {
+  for (std::size_t a = 0; a < faces.size(); ++a)
+    for (std::size_t b = a + 1; b < faces.size(); ++b)
+      for (std::size_t c = b + 1; c < faces.size(); ++c)
+        if (std::abs(faces[a].n.dot(faces[b].n.cross(faces[c].n))) >= det) return true;
+  return false;
+}
+
+}  // namespace
+
+HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const char> sharp_point,
+                                    const HermiteCollection& field,
+                                    const CornerUnitRefitOptions& o,
+                                    CornerUnitRefitReport* report) {
+  const double s = o.sigma_c;
+  const std::span<const HermiteUnit> all = field.units();
+  std::vector<HermiteUnit> units(all.begin(), all.end());
+  CornerUnitRefitReport rep;
+  if (!(s > 0.0) || !(o.tilt_deg > 0.0)) {
+    if (report) *report = rep;
+    return HermiteCollection(std::move(units), 2.0 * std::max(s, 1e-12));
+  }
+  const double cone_cos = cos_deg(o.cluster_deg), far_cos = cos_deg(o.far_deg), tilt_cos = cos_deg(o.tilt_deg);
+  // The corners of isolated faces (inverted triangles the builder cut off into patches of
+  // their own; held, recover/isolated_face_hold.h): no corner within the far ring of one
+  // is refitted (the hostile duplicated + inverted box: a refit beside one moved round 1's
+  // sharpening, and EdgeCollapse left a triangle turned over against the box next to it).
+  std::vector<Vec3> isolated;
+  if (o.clear_of_isolated)
+    for (PatchId i = 0; i < complex.num_patches(); ++i) {
+      const PatchMesh& m = complex.patch(i);
+      for (FaceId f = 0; f < m.faces_size(); ++f)
+        if (!m.is_deleted_face(f) && is_isolated_face(m, f))
+          for (const PointId q : m.face_points(f)) isolated.push_back(complex.position(q));
+    }
+  const double clear2 = o.far_rel * s * o.far_rel * s;
+  std::vector<Vec3> nsum(units.size(), Vec3::Zero());
+  std::vector<std::int32_t> near, far;
+  std::vector<double> w;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (static_cast<std::size_t>(p) >= sharp_point.size() || !sharp_point[static_cast<std::size_t>(p)]) continue;
+    const PointKind k = complex.kind(p);
+    if (k == PointKind::Unused || k == PointKind::Boundary) continue;
+    const Vec3 v = complex.position(p);
+    if (std::any_of(isolated.begin(), isolated.end(), [&](const Vec3& x) { return (x - v).squaredNorm() < clear2; }))
+      continue;
+    const std::vector<PatchId> sup = support_patches(complex, p);
+    near.clear();
+    field.gather_indices(v, 2.0 * s, sup, near);
+    w.assign(near.size(), 0.0);
+    double wt = 0.0;
+    for (std::size_t i = 0; i < near.size(); ++i) {  // a_f W_c, as Eq. 4 weighs the support
+      const HermiteUnit& u = all[static_cast<std::size_t>(near[i])];
+      if (u.normal.isZero(0.0)) continue;
+      w[i] = u.area * std::exp(-(u.center - v).squaredNorm() / (2 * s * s));
+      wt += w[i];
+    }
+    if (!(wt > 0)) continue;
+    std::vector<Face> faces = cluster_faces(all, near, w, cone_cos);
+    std::erase_if(faces, [&](const Face& f) { return f.w < o.min_share * wt; });
+    if (!spans_corner(faces, o.corner_det)) continue;
+    ++rep.corners;
+    far.clear();
+    field.gather_indices(v, o.far_rel * s, sup, far);
+    for (const Face& f : faces) {
+      const double d = f.n.dot(f.c);
+      Vec3 sn = Vec3::Zero();
+      int count = 0;
+      for (const std::int32_t i : far) {
+        const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+        if (u.normal.isZero(0.0) || (u.center - v).squaredNorm() < 4.0 * s * s) continue;
+        if (u.normal.dot(f.n) < far_cos || std::abs(f.n.dot(u.center) - d) > o.far_band_rel * s) continue;
+        sn += u.area * u.normal;
+        ++count;
+      }
+      if (count < o.far_min_units || !(sn.norm() > 0)) continue;
+      const Vec3 nf = sn.normalized();
+      if (!(nf.dot(f.n) < tilt_cos)) continue;  // near and far agree: leave the face alone
+      ++rep.faces;
+      for (const std::int32_t i : f.members) nsum[static_cast<std::size_t>(i)] += nf;
+    }
+  }
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    if (!(nsum[i].norm() > 0)) continue;
+    units[i].normal = nsum[i].normalized();
+    ++rep.units;
+  }
+  if (report) *report = rep;
+  return HermiteCollection(std::move(units), 2.0 * s);
+}
+
+}  // namespace whet

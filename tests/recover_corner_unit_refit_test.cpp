@@ -1,0 +1,192 @@
+// The corner units refitted from the far ring (recover/corner_unit_refit.h, RecoverOptions::
+// corner_refit_deg; session 20, kd20): at corners of three faces, a face's units within
+// 2 sigma_c that fit a plane turned more than 5.5 degrees from the same face's units 2-4 sigma_c
+// out take the far fit's normal before the mesh-recovering loop. Random seed 2 rand_poly_0 at
+// rounded 64^3 (the quality harness's rounded64 of `whet make-models --set random --count 12
+// --seed 2`): 6 new flipped triangles without it (kc19's traced corner), 3 with it
+// (docs/recover-notes.md "..., class C: the corner units refitted from the far ring").
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <tuple>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "kernel/mesh_soup.h"
+#include "kernel/patch_complex.h"
+#include "kernel/resampling.h"
+#include "kernel/shape_generators_random.h"
+#include "recover/corner_unit_refit.h"
+#include "recover/hermite.h"
+#include "recover/recover_option_table.h"
+#include "recover/recover_sharp_edges.h"
+#include "tests/recovery_case.h"
+
+using namespace whet;
+
+namespace {
+
+const BundledModel& seed2_poly0() {
+  static const std::vector<BundledModel> models = random_models(RandomModelOptions{12, 2});
+  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "rand_poly_0"; });
+  REQUIRE(it != models.end());
+  return *it;
+}
+
+// Three faces of the octant x, y, z >= 0 seen from outside (normals -x, -y, -z), n x n unit
+// cells each, meeting at the origin (an inner point of the surface: its fan is closed).
+MeshSoup octant_corner(int n) {
+  MeshSoup s;
+  std::map<std::tuple<int, int, int>, std::int32_t> id;
+  auto point = [&](int x, int y, int z) {
+    const auto key = std::make_tuple(x, y, z);
+    const auto it = id.find(key);
+    if (it != id.end()) return it->second;
+    const auto i = static_cast<std::int32_t>(s.positions.size());
+    s.positions.push_back(Vec3(x, y, z));
+    id.emplace(key, i);
+    return i;
+  };
+  auto add = [&](std::int32_t a, std::int32_t b, std::int32_t c, const Vec3& want) {
+    const Vec3 cr = (s.positions[b] - s.positions[a]).cross(s.positions[c] - s.positions[a]);
+    if (cr.dot(want) > 0) s.triangles.push_back({a, b, c});
+    else s.triangles.push_back({a, c, b});
+  };
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 want = Vec3::Zero();
+    want[axis] = -1.0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        auto at = [&](int u, int v) {
+          int c[3];
+          c[axis] = 0;
+          c[(axis + 1) % 3] = u;
+          c[(axis + 2) % 3] = v;
+          return point(c[0], c[1], c[2]);
+        };
+        add(at(i, j), at(i + 1, j), at(i + 1, j + 1), want);
+        add(at(i, j), at(i + 1, j + 1), at(i, j + 1), want);
+      }
+  }
+  s.triangle_patch.assign(s.triangles.size(), 0);
+  s.patches.push_back(PatchInfo{"corner"});
+  return s;
+}
+
+struct Corner {
+  PatchComplex complex;
+  std::vector<char> sharp;
+  std::vector<HermiteUnit> units;  // the z = 0 face's near units tilted by `tilt_deg`
+};
+
+// sigma_c 1.5 (2 sigma_c = 3 cells); the z = 0 face's units within 3 of the origin turned
+// `tilt_deg` about the x axis, their centres left where they are.
+Corner tilted_corner(double tilt_deg) {
+  Corner c{PatchComplex::from_soup(octant_corner(8)), {}, {}};
+  c.sharp.assign(static_cast<std::size_t>(c.complex.points_size()), 0);
+  for (PointId p = 0; p < c.complex.points_size(); ++p)
+    if (c.complex.position(p).isZero(0.0)) c.sharp[static_cast<std::size_t>(p)] = 1;
+  c.units = encode_hermite_units(c.complex);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(tilt_deg * std::numbers::pi / 180.0, Vec3::UnitX()).toRotationMatrix();
+  for (HermiteUnit& u : c.units)
+    if (u.normal.z() < -0.99 && u.center.norm() < 3.0) u.normal = R * u.normal;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("corner_unit_refit: a face's near units tilted against its far ring take the far normal, nothing else moves") {
+  const Corner c = tilted_corner(8.0);
+  REQUIRE(std::count(c.sharp.begin(), c.sharp.end(), 1) == 1);
+  const HermiteCollection field(c.units, 3.0);
+  CornerUnitRefitOptions o;
+  o.sigma_c = 1.5;
+  CornerUnitRefitReport rep;
+  const HermiteCollection out = corner_unit_refit(c.complex, c.sharp, field, o, &rep);
+  CHECK(rep.corners == 1);
+  CHECK(rep.faces == 1);
+  REQUIRE(out.units().size() == c.units.size());
+  int refitted = 0;
+  for (std::size_t i = 0; i < c.units.size(); ++i) {
+    const HermiteUnit& before = c.units[i];
+    const HermiteUnit& after = out.units()[i];
+    CHECK(after.center == before.center);
+    CHECK(after.area == before.area);
+    const bool tilted_near = before.normal.z() < -0.9 && before.normal.z() > -0.999 && before.center.norm() < 3.0;
+    if (tilted_near) {
+      CHECK((after.normal - Vec3(0, 0, -1)).norm() < 1e-9);  // the far ring's (untilted) normal
+      ++refitted;
+    } else {
+      CHECK(after.normal == before.normal);  // the other faces and the far ring as they were
+    }
+  }
+  CHECK(refitted > 0);
+  CHECK(rep.units == refitted);
+}
+
+TEST_CASE("corner_unit_refit: near and far fits within the tilt, a point off the sharp region, or the option off: the field as it was") {
+  CornerUnitRefitOptions o;
+  o.sigma_c = 1.5;
+  auto unchanged = [](const std::vector<HermiteUnit>& a, const HermiteCollection& b) {
+    REQUIRE(b.units().size() == a.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!(b.units()[i].normal == a[i].normal) || !(b.units()[i].center == a[i].center)) return false;
+    return true;
+  };
+  {
+    const Corner c = tilted_corner(4.0);  // under the 5.5-degree default
+    CornerUnitRefitReport rep;
+    CHECK(unchanged(c.units, corner_unit_refit(c.complex, c.sharp, HermiteCollection(c.units, 3.0), o, &rep)));
+    CHECK(rep.corners == 1);
+    CHECK(rep.faces == 0);
+  }
+  {
+    Corner c = tilted_corner(8.0);
+    std::fill(c.sharp.begin(), c.sharp.end(), 0);  // no sharp point: no corner looked at
+    CornerUnitRefitReport rep;
+    CHECK(unchanged(c.units, corner_unit_refit(c.complex, c.sharp, HermiteCollection(c.units, 3.0), o, &rep)));
+    CHECK(rep.corners == 0);
+  }
+  {
+    const Corner c = tilted_corner(8.0);
+    CornerUnitRefitOptions off = o;
+    off.tilt_deg = 0.0;
+    CHECK(unchanged(c.units, corner_unit_refit(c.complex, c.sharp, HermiteCollection(c.units, 3.0), off)));
+  }
+}
+
+TEST_CASE("recover: the corner units refitted from the far ring halve kc19's corner flips (random seed 2 rand_poly_0, rounded64)") {
+  ResamplingOptions rounded;
+  rounded.rounded = true;
+  const MeshSoup input = resample_scene(seed2_poly0().scene, 64, rounded);
+  RecoverOptions off;
+  off.corner_refit_deg = 0.0;
+  const test::Recovered a = test::recover_and_compare(input, seed2_poly0().ground_truth, off);
+  const test::Recovered b = test::recover_and_compare(input, seed2_poly0().ground_truth, RecoverOptions{});
+  MESSAGE("new flipped off / on: " << a.quality.input->new_flipped << " / " << b.quality.input->new_flipped
+          << ", f1 " << a.quality.f1 << " / " << b.quality.f1 << ", normal error " << a.quality.normal_err_deg
+          << " / " << b.quality.normal_err_deg << ", refitted units " << b.report.corner_refit.units);
+  CHECK(RecoverOptions{}.corner_refit_deg == 6.0);  // on by default (5.5 in kd20's candidate; 6 with the keel turn guard, session 21)
+  CHECK(a.quality.input->new_flipped >= 5);          // 6 measured (kc19's cluster)
+  CHECK(b.quality.input->new_flipped <= 3);          // 3 measured at tilt 6 and at 5.5 (0 at tilt 6, far cone 10, band 0.7)
+  CHECK(a.report.corner_refit.units == 0);
+  CHECK(b.report.corner_refit.corners > 0);
+  CHECK(b.report.corner_refit.units > 0);
+  CHECK(b.quality.input->new_self_intersections == 0);
+  CHECK(b.report.topology_unchanged);
+  CHECK(b.quality.f1 >= a.quality.f1);                            // 0.9342 -> 0.94
+  CHECK(b.quality.normal_err_deg <= a.quality.normal_err_deg);   // 1.266 -> 1.22
+}
+
+TEST_CASE("recover option table: corner_refit_deg is range-checked (0 = off .. 90)") {
+  RecoverOptions o;
+  o.corner_refit_deg = -1.0;
+  CHECK_THROWS_WITH(check_option_ranges(o), doctest::Contains("corner_refit_deg must be >= 0 and <= 90"));
+  o.corner_refit_deg = 0.0;
+  CHECK_NOTHROW(check_option_ranges(o));
+}
