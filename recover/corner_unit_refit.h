@@ -19,10 +19,11 @@ namespace whet {
 /// Options of the corner unit refit. Lengths as multiples of sigma_c.
 struct CornerUnitRefitOptions {
   double sigma_c = 0.0;       ///< model units; 0 = off (the field comes back as it is)
-  double tilt_deg = 5.5;      ///< refit a face whose near and far fits differ by more than
+  double tilt_deg = 6.0;      ///< refit a face whose near and far fits differ by more than
                               ///< this (degrees; 0 = off). Measured at corners: a gap of 6 or
                               ///< more has the far fit nearer the truth in every case, under 5
-                              ///< in 40-95 % (docs/recover-notes.md, kd20)
+                              ///< in 40-95 % (docs/recover-notes.md, kd20). The pipeline's
+                              ///< RecoverOptions::corner_refit_deg, same default (session 22)
   double cluster_deg = 20.0;  ///< units within this of a face's mean normal form the face
   double min_share = 0.1;     ///< a face holds at least this share of the support's weight
   double corner_det = 0.35;   ///< three faces with |n1 . (n2 x n3)| >= this make a corner

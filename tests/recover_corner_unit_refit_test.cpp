@@ -1,6 +1,6 @@
 // The corner units refitted from the far ring (recover/corner_unit_refit.h, RecoverOptions::
 // corner_refit_deg; session 20, kd20): at corners of three faces, a face's units within
-// 2 sigma_c that fit a plane turned more than 5.5 degrees from the same face's units 2-4 sigma_c
+// 2 sigma_c that fit a plane turned more than 6 degrees from the same face's units 2-4 sigma_c
 // out take the far fit's normal before the mesh-recovering loop. Random seed 2 rand_poly_0 at
 // rounded 64^3 (the quality harness's rounded64 of `whet make-models --set random --count 12
 // --seed 2`): 6 new flipped triangles without it (kc19's traced corner), 3 with it
@@ -98,6 +98,48 @@ Corner tilted_corner(double tilt_deg) {
   return c;
 }
 
+// A three-sided pyramid's tip at the origin: three planar faces meeting in rays
+// (cos phi_k, sin phi_k, -slope), phi_k = 0, 120, 240 degrees, each sector cut into a
+// triangle grid of n levels to length about `length`, normals outwards (up). A steep
+// pyramid's face normals lie near the horizontal plane: |n1 . (n2 x n3)| is small.
+MeshSoup pyramid_tip(double slope, int n, double length) {
+  MeshSoup s;
+  const double pi = std::numbers::pi;
+  Vec3 ray[3];
+  for (int k = 0; k < 3; ++k) ray[k] = Vec3(std::cos(2 * pi * k / 3), std::sin(2 * pi * k / 3), -slope).normalized();
+  std::map<std::tuple<int, int, int>, std::int32_t> id;
+  // Point j of level i of sector k; its end points lie on the rays the sectors share.
+  auto point = [&](int k, int i, int j) {
+    std::tuple<int, int, int> key = i == 0 ? std::make_tuple(0, 0, 0) : j == i ? std::make_tuple((k + 1) % 3, i, 0) : std::make_tuple(k, i, j);
+    const auto it = id.find(key);
+    if (it != id.end()) return it->second;
+    const auto [kk, ii, jj] = key;
+    const double t = ii == 0 ? 0.0 : static_cast<double>(jj) / ii;
+    const Vec3 p = (length * ii / n) * ((1 - t) * ray[kk] + t * ray[(kk + 1) % 3]);
+    const auto idx = static_cast<std::int32_t>(s.positions.size());
+    s.positions.push_back(p);
+    id.emplace(key, idx);
+    return idx;
+  };
+  for (int k = 0; k < 3; ++k) {
+    Vec3 want = ray[k].cross(ray[(k + 1) % 3]);
+    if (want.z() < 0) want = -want;
+    auto add = [&](std::int32_t a, std::int32_t b, std::int32_t c) {
+      const Vec3 cr = (s.positions[b] - s.positions[a]).cross(s.positions[c] - s.positions[a]);
+      if (cr.dot(want) > 0) s.triangles.push_back({a, b, c});
+      else s.triangles.push_back({a, c, b});
+    };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j <= i; ++j) {
+        add(point(k, i, j), point(k, i + 1, j), point(k, i + 1, j + 1));
+        if (j < i) add(point(k, i, j), point(k, i + 1, j + 1), point(k, i, j + 1));
+      }
+  }
+  s.triangle_patch.assign(s.triangles.size(), 0);
+  s.patches.push_back(PatchInfo{"pyramid"});
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("corner_unit_refit: a face's near units tilted against its far ring take the far normal, nothing else moves") {
@@ -139,7 +181,7 @@ TEST_CASE("corner_unit_refit: near and far fits within the tilt, a point off the
     return true;
   };
   {
-    const Corner c = tilted_corner(4.0);  // under the 5.5-degree default
+    const Corner c = tilted_corner(4.0);  // under the 6-degree default
     CornerUnitRefitReport rep;
     CHECK(unchanged(c.units, corner_unit_refit(c.complex, c.sharp, HermiteCollection(c.units, 3.0), o, &rep)));
     CHECK(rep.corners == 1);
@@ -157,6 +199,40 @@ TEST_CASE("corner_unit_refit: near and far fits within the tilt, a point off the
     CornerUnitRefitOptions off = o;
     off.tilt_deg = 0.0;
     CHECK(unchanged(c.units, corner_unit_refit(c.complex, c.sharp, HermiteCollection(c.units, 3.0), off)));
+  }
+}
+
+TEST_CASE("corner_unit_refit: a shallow corner (three faces whose normals lie 8.6-12.8 degrees off one plane) is still a corner") {
+  // The refit skips the clustering where the support's normals keep so near one plane that
+  // no three faces can reach corner_det (an edge). The bound must not hide a real corner:
+  // here |n1 . (n2 x n3)| is 0.38-0.55, just above corner_det 0.35, while the normals lie
+  // only 8.6-12.8 degrees off the horizontal plane.
+  for (const double slope : {2.2, 2.6, 3.3}) {
+    CAPTURE(slope);
+    const MeshSoup soup = pyramid_tip(slope, 10, 10.0);
+    const PatchComplex complex = PatchComplex::from_soup(soup);
+    std::vector<char> sharp(static_cast<std::size_t>(complex.points_size()), 0);
+    for (PointId p = 0; p < complex.points_size(); ++p)
+      if (complex.position(p).isZero(0.0)) sharp[static_cast<std::size_t>(p)] = 1;
+    REQUIRE(std::count(sharp.begin(), sharp.end(), 1) == 1);
+    const std::vector<HermiteUnit> units = encode_hermite_units(complex);
+    std::vector<Vec3> face_normals;
+    for (const HermiteUnit& u : units)
+      if (std::none_of(face_normals.begin(), face_normals.end(), [&](const Vec3& n) { return n.dot(u.normal) > 0.999; }))
+        face_normals.push_back(u.normal);
+    REQUIRE(face_normals.size() == 3);
+    const double det = std::abs(face_normals[0].dot(face_normals[1].cross(face_normals[2])));
+    CHECK(det > 0.35);
+    CHECK(det < 0.6);
+    CornerUnitRefitOptions o;
+    o.sigma_c = 1.5;
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = corner_unit_refit(complex, sharp, HermiteCollection(units, 3.0), o, &rep);
+    CHECK(rep.corners == 1);
+    CHECK(rep.faces == 0);  // planar faces: near and far fits agree
+    o.corner_det = det + 0.01;  // the same corner under a stricter test is not one
+    corner_unit_refit(complex, sharp, HermiteCollection(units, 3.0), o, &rep);
+    CHECK(rep.corners == 0);
   }
 }
 
