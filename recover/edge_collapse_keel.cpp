@@ -1,8 +1,6 @@
 #include "recover/edge_collapse_keel.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <numbers>
 #include <queue>
@@ -111,7 +109,6 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   // the sharpening's flip guard (state.keeps_orientation: recorded and input normals) and
   // the fold guard; `folded` tells which refused it.
   bool folded = false, turned = false;
-  const int kf_mode = std::getenv("WHET_KF_MODE") ? std::atoi(std::getenv("WHET_KF_MODE")) : 0;
   // short_turn_guard: a face turned over against every normal it has on record by the
   // collapse (not before it).
   auto turns_over = [&](FaceRef f, const Vec3& after, const Vec3& before) {
@@ -145,21 +142,6 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
         ok = false;
         turned = true;
         return;
-      }
-      if (strict && kf_mode > 0) {  // scratch (kf22): a new triangle of three sharp corners
-        bool all_after = true, all_before = true;
-        for (const PointId r : t) {
-          all_after = all_after && state.is_sharp_point(r == p ? q : r);
-          all_before = all_before && state.is_sharp_point(r);
-        }
-        const Vec3 rec = state.normal(f);
-        const bool farther = rec.squaredNorm() > 0.0 && after.normalized().dot(rec) < before.normalized().dot(rec);
-        const bool turned_far = after.normalized().dot(before.normalized()) < fold_turn_cos;
-        if (all_after && !all_before && (kf_mode == 1 || (kf_mode == 2 && farther) || (kf_mode == 3 && farther && turned_far))) {
-          ok = false;
-          folded = true;
-          return;
-        }
       }
       if (strict && folds(f, after, before)) {
         ok = false;
@@ -262,41 +244,6 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     if (guard.creates_intersection(complex, p, q)) {
       ++rep.refused_intersection;
       continue;
-    }
-    if (const char* at = std::getenv("WHET_KF_AT")) {  // scratch (kf22)
-      double ax, ay, az, ar;
-      if (std::sscanf(at, "%lf,%lf,%lf,%lf", &ax, &ay, &az, &ar) == 4 &&
-          (complex.position(q) - Vec3(ax, ay, az)).norm() < ar) {
-        const Vec3& x = complex.position(q);
-        Vec3 own = Vec3::Zero();
-        for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
-          own += triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-        });
-        own.normalize();
-        Vec3 nb = Vec3::Zero(); double other = 0.0;
-        for_each_face_around(complex, q, [&](FaceRef, const Tri& t) {
-          if (t[0] == p || t[1] == p || t[2] == p) return;
-          const Vec3& a = complex.position(t[0]); const Vec3& b = complex.position(t[1]); const Vec3& c = complex.position(t[2]);
-          const Vec3 cr = triangle_cross(a, b, c); const double ll = cr.norm();
-          if (ll > 0.0 && cr.dot(own) / ll < options.cos_theta) { nb += cr; other += 0.5 * ll * ((a + b + c) / 3.0 - x).dot(own); }
-        });
-        if (nb.norm() > 0) nb.normalize();
-        std::fprintf(stderr, "KF collapse p %d q %d l %.5f max %.5f users(q) %zu q (%.5f %.5f %.5f) own (%.3f %.3f %.3f) nb (%.3f %.3f %.3f) other %.3g\n",
-                     (int)p, (int)q, l, options.max_length, complex.users(q).size(), x.x(), x.y(), x.z(), own.x(), own.y(), own.z(), nb.x(), nb.y(), nb.z(), other);
-        for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
-          if (t[0] == q || t[1] == q || t[2] == q) return;
-          const Vec3& a = complex.position(t[0]); const Vec3& b = complex.position(t[1]); const Vec3& c = complex.position(t[2]);
-          const Vec3 bef = triangle_normal(a, b, c);
-          const Vec3 A = t[0] == p ? x : a, B = t[1] == p ? x : b, C = t[2] == p ? x : c;
-          const Vec3 aft = triangle_normal(A, B, C);
-          const Vec3 rec = state.normal(f), in = state.input_normal_of(f);
-          const Vec3 cen = (A + B + C) / 3.0;
-          std::fprintf(stderr, "  KF face cen (%.5f %.5f %.5f) before (%.3f %.3f %.3f) after (%.3f %.3f %.3f) turn %.1f rec.after %.3f in.after %.3f rec.before %.3f in.before %.3f overhang %.4f sharp %d%d%d\n",
-                       cen.x(), cen.y(), cen.z(), bef.x(), bef.y(), bef.z(), aft.x(), aft.y(), aft.z(),
-                       std::acos(std::clamp(bef.dot(aft), -1.0, 1.0)) * 180 / std::numbers::pi, rec.dot(aft), in.dot(aft), rec.dot(bef), in.dot(bef),
-                       (cen - x).dot(nb) / options.cell, (int)state.is_sharp_point(t[0]==p?q:t[0]), (int)state.is_sharp_point(t[1]==p?q:t[1]), (int)state.is_sharp_point(t[2]==p?q:t[2]));
-        });
-      }
     }
     for (const PointId r : complex.point_neighbours(p)) {
       if (!state.is_sharp_edge(p, r)) continue;

@@ -1,4 +1,3 @@
-#include <cstdlib>
 #include "recover/rim_far_planes.h"
 
 #include <cmath>
@@ -248,8 +247,6 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   // than max_turn_deg from its normal before the move (a short move that turns a
   // triangle that much is folding a small one, not straightening it).
   const double turn_cos = std::cos(o.max_turn_deg * std::numbers::pi / 180.0);
-  const bool kf_start = std::getenv("WHET_KF_RIM") != nullptr;  // scratch (kf22)
-  const std::vector<Vec3> start = complex.positions();
   auto safe = [&](PointId p, const Vec3& x) {
     if (!move_keeps_orientation(complex, state, p, x, o.min_area)) return false;
     if (!(o.max_turn_deg < 180.0)) return true;
@@ -257,9 +254,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
       if (!ok) return;
       Vec3 a = complex.position(t[0]), b = complex.position(t[1]), c = complex.position(t[2]);
-      const Vec3 before = kf_start ? triangle_cross(start[static_cast<std::size_t>(t[0])], start[static_cast<std::size_t>(t[1])],
-                                                    start[static_cast<std::size_t>(t[2])])
-                                   : triangle_cross(a, b, c);
+      const Vec3 before = triangle_cross(a, b, c);
       (t[0] == p ? a : t[1] == p ? b : c) = x;
       const Vec3 after = triangle_cross(a, b, c);
       if (!(before.norm() > 0.0 && after.norm() > 0.0)) return;
