@@ -85,7 +85,7 @@ const RecoverOptionSpec kTable[] = {
     {"keel_collapse_fold_recorded_deg", &RecoverOptions::keel_collapse_fold_recorded_deg, within(0.0, 180.0),
      kInBatch | kInReport,
      "--keel-collapse-fold-recorded",
-     "The fold guard's angle (degrees) from the recorded normal (default 55; 60 before session 22)"},
+     "The fold guard's angle (degrees) from the recorded normal (default 60)"},
     {"keel_collapse_turn_guard", &RecoverOptions::keel_collapse_turn_guard, kAny, kInBatch | kInReport,
      "--keel-collapse-turn-guard",
      "The keel-sliver collapse's short collapses are refused when a surviving triangle ends turned over "

@@ -297,13 +297,9 @@ struct RecoverOptions {
   /// keel_collapse_fold_recorded_deg from its recorded normal, farther than before.
   /// Removes random seed 3 rand_poly_1 rounded64's 2 new flipped triangles (folded about
   /// 40 degrees across a 90-degree rim); docs/recover-notes.md "Folds made by the
-  /// keel-sliver collapse's bent rule (session 12, rim12)". The recorded limit is 55 since
-  /// session 22 (kf22): at 60, a longer collapse on the sweep's rd64r cylinder turned a
-  /// wall triangle by 32 degrees to 59 degrees off its recorded normal (from 27), 124
-  /// degrees from the bottom face at the end; 45-55 remove it and move no flip elsewhere
-  /// on the probe rows (docs/recover-notes.md, session 22, kf22).
+  /// keel-sliver collapse's bent rule (session 12, rim12)".
   double keel_collapse_fold_turn_deg = 30.0;
-  double keel_collapse_fold_recorded_deg = 55.0;  ///< degrees; see keel_collapse_fold_turn_deg
+  double keel_collapse_fold_recorded_deg = 60.0;  ///< degrees; see keel_collapse_fold_turn_deg
   /// The keel-sliver collapse's turn-over guard for its short collapses
   /// (KeelCollapseOptions::short_turn_guard): a collapse no longer than keel_collapse_rel
   /// is refused when a surviving triangle ends with a non-positive cosine against both its

@@ -59,10 +59,6 @@ TEST_CASE("recover: the edge-ring guard keeps held freeform's side free of slive
   // change the same edge ring's moves and the keel collapse after it: off in both runs too.
   on.edge_ring_held_inward = 0;
   on.keel_collapse_held_rings = 0;
-  // The keel fold guard's recorded limit of session 12-21 (60; 55 since session 22, kf22):
-  // at 55, with the guards above off, the guarded run's hausdorff is 0.00169 against
-  // 0.00165 without the edge-ring guard.
-  on.keel_collapse_fold_recorded_deg = 60.0;
   RecoverOptions off = on;
   off.edge_ring_held_guard = false;
   const test::Recovered a = test::recover_and_compare(in.input, in.truth, on);

@@ -104,10 +104,6 @@ TEST_CASE("recover: no new flipped needle on concave_corner at rounded marching 
     RecoverOptions o;
     o.collapse_needle_rel = needle_rel;
     o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the needle by itself
-    // The keel fold guard's recorded limit of session 12-21: at 55 (session 22, kf22), with
-    // the refit off, the row takes one more flipped triangle (2 / 1 without / with the needle
-    // cone); with the defaults (refit on) it has none either way.
-    o.keel_collapse_fold_recorded_deg = 60.0;
     const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
     CHECK(r.report.topology_unchanged);
     if (rep_out) *rep_out = r.report;
