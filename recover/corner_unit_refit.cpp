@@ -70,11 +70,12 @@ bool spans_corner(const std::vector<Face>& faces, double det) {
 // True when no three faces that cluster_faces can make from the units of `idx` (those with
 // a normal: a superset of the weighted ones, which only loosens the bound) can reach
 // |n1 . (n2 x n3)| >= det: a cheap, exact pre-test (most sharp points lie on an edge, whose
-// normals keep near one great circle; 71 % of the benchmark model's are skipped). With m the unit normal of the plane the
-// units' normals are nearest (least squares), delta = max |m . u|: a face normal is a
-// normalised sum of units within the cone of a unit vector, so |m . n| <= delta / cone_cos;
-// and writing n_i = p_i + z_i m (p_i in the plane, |p_i| <= 1), det(p1, p2, p3) = 0 and
-// every term with m twice vanishes, so |n1 . (n2 x n3)| <= |z1| + |z2| + |z3|.
+// normals keep near one great circle; 71 % of the benchmark model's are skipped). With m the
+// unit normal of the plane the units' normals are nearest (least squares) and
+// delta = max |m . u|: a face normal is a normalised sum of units within the cone of a unit
+// vector (the seed or the previous mean), so |m . n| <= delta / cone_cos; and writing
+// n_i = p_i + z_i m (p_i in the plane, |p_i| <= 1), det(p1, p2, p3) = 0 and every term with
+// m twice vanishes, so |n1 . (n2 x n3)| <= |z1| + |z2| + |z3|.
 bool cannot_span_corner(std::span<const HermiteUnit> all, std::span<const std::int32_t> idx,
                         double cone_cos, double det) {
   if (!(cone_cos > 0.0)) return false;  // a cone of 90 degrees or more: no bound
