@@ -104,6 +104,8 @@ struct KeelCollapseReport {
   std::size_t refused_fold = 0;          ///< a longer collapse would fold a surviving triangle (fold_turn_deg)
   std::size_t refused_side = 0;          ///< a longer collapse would sink a flat side towards the other (side_flat_deg)
   std::size_t refused_turn = 0;          ///< a short collapse would turn a triangle over against its history (short_turn_guard)
+  std::size_t slid = 0;                  ///< longer collapses whose kept point slid along its edge
+  std::size_t retargeted = 0;            ///< longer collapses sent to another edge point than the nearest
 };
 
 /// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
