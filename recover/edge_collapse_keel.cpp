@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <queue>
 #include <string>
@@ -230,59 +229,10 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     if (guard.creates_intersection(complex, p, q)) return 4;
     return 0;
   };
-  static const bool target_mode = [] {
-    const char* e = std::getenv("WHET_KG_TARGET");
-    return e != nullptr && e[0] == '1';
-  }();
-  static const int score_mode = [] {
-    const char* e = std::getenv("WHET_KG_SCORE");
-    return e != nullptr ? std::atoi(e) : 0;
-  }();
-  static const bool slide_mode = [] {
-    const char* e = std::getenv("WHET_KG_SLIDE");
-    return e != nullptr && std::atof(e) > 0.0;
-  }();
-  static const double slide_bound = [] {
-    const char* e = std::getenv("WHET_KG_SLIDE");
-    return e != nullptr ? std::atof(e) : 0.0;
-  }();
-  static const bool slide_all = std::getenv("WHET_KG_SLIDE_ALL") != nullptr;
-  static const double slide_cos = [] {
-    const char* e = std::getenv("WHET_KG_SLIDE_DEG");
-    return e != nullptr ? std::cos(std::atof(e) * std::numbers::pi / 180.0) : 2.0;
-  }();
-  static const double target_cos = [] {
-    const char* e = std::getenv("WHET_KG_TARGET_DEG");
-    return e != nullptr ? std::cos(std::atof(e) * std::numbers::pi / 180.0) : 2.0;
-  }();
-  // The smallest cosine between a surviving triangle around p and its recorded normal
-  // after p -> q (faces without one are skipped; 1 when none is recorded).
-  auto worst_recorded_cos = [&](PointId p, PointId q) {
-    double worst = 1.0;
-    const Vec3& to = complex.position(q);
-    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) {
-      if (t[0] == q || t[1] == q || t[2] == q) return;
-      const Vec3 rec = state.normal(f);
-      if (rec.squaredNorm() == 0.0) return;
-      const Vec3 after = triangle_normal(t[0] == p ? to : complex.position(t[0]), t[1] == p ? to : complex.position(t[1]),
-                                         t[2] == p ? to : complex.position(t[2]));
-      if (score_mode == 1) {
-        bool all_sharp = true;
-        for (const PointId r : t) all_sharp = all_sharp && state.is_sharp_point(r == p ? q : r);
-        if (!all_sharp) return;
-      }
-      worst = std::min(worst, after.dot(rec));
-      if (score_mode == 2) {
-        const Vec3 in = state.input_normal_of(f);
-        if (in.squaredNorm() > 0.0) worst = std::min(worst, after.dot(in));
-      }
-    });
-    return worst;
-  };
-  // The place of a longer collapse (kg22 probe): p -> q with q moved to x; every face
-  // around p or q that survives, at its new corners, must pass the longer collapses'
-  // triangle rules; `score` is then the smallest cosine between a surviving triangle of
-  // three sharp corners and its recorded normal (1 when none).
+  // The slide of a longer collapse (options.slide_rel): p -> q with q moved to x; every
+  // face around p or q that survives, at its new corners, must pass the longer
+  // collapses' triangle rules; `score` is then the smallest cosine between a surviving
+  // triangle of three sharp corners and its recorded normal (1 when none).
   auto place_ok = [&](PointId p, PointId q, const Vec3& x, double& score) {
     bool ok = true;
     score = 1.0;
@@ -308,24 +258,58 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
         return;
       }
       const Vec3 rec = state.normal(f);
-      if ((all_sharp || slide_all) && rec.squaredNorm() > 0.0) score = std::min(score, after.normalized().dot(rec));
+      if (all_sharp && rec.squaredNorm() > 0.0) score = std::min(score, after.normalized().dot(rec));
     };
     for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) { check(p, f, t); });
     for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) { check(q, f, t); });
     return ok;
   };
+  // Where q goes in a longer collapse p -> q that passed every guard at q: when a
+  // surviving triangle of three sharp corners would end more than slide_deg from its
+  // recorded normal, the point of the line through q's two recovered-edge neighbours
+  // (other than p; the edge stays on its line) within slide_rel of q's distance to the
+  // nearer one, in 8 steps, that brings those triangles nearest their recorded normals
+  // and passes the triangle rules and the intersection guard; else q's own position.
+  const bool slide = options.slide_rel > 0.0;
+  const double slide_cos = std::cos(options.slide_deg * deg);
+  auto slid_place = [&](PointId p, PointId q, const Vec3& x0) {
+    std::vector<PointId> ends;
+    for (const PointId r : complex.point_neighbours(q))
+      if (r != p && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, q, r, options.cos_theta))
+        ends.push_back(r);
+    if (ends.size() != 2) return x0;
+    double best = 0.0;
+    if (!place_ok(p, q, x0, best)) best = -2.0;  // q's own place passes the guards that ran
+    else if (best >= slide_cos) return x0;      // near enough
+    const Vec3 a = complex.position(ends[0]), b = complex.position(ends[1]);
+    const Vec3 d = (b - a).normalized();
+    const double reach = options.slide_rel * std::min((x0 - a).norm(), (x0 - b).norm());
+    constexpr int kSteps = 4;
+    Vec3 place = x0;
+    for (int i = -kSteps; i <= kSteps; ++i) {
+      if (i == 0) continue;
+      const Vec3 x = x0 + (reach * i / kSteps) * d;
+      double score = 0.0;
+      if (!place_ok(p, q, x, score) || !(score > best + 1e-9)) continue;
+      if (guard.creates_intersection(complex, p, q, x)) continue;
+      best = score;
+      place = x;
+    }
+    return place;
+  };
   while (!heap.empty()) {
     const auto [l, p, q] = heap.top();
     heap.pop();
-    if (slide_mode && complex.kind(p) != PointKind::Unused && complex.kind(q) != PointKind::Unused) {
+    if (slide && complex.kind(p) != PointKind::Unused && complex.kind(q) != PointKind::Unused) {
       const double now = length(p, q);  // q may have slid since p -> q was queued
       if (now != l) {
         if (short_enough(p, q, now)) heap.emplace(now, p, q);
         continue;
       }
     }
-    // No position changes here, so a queued length stays valid while both points live;
-    // a collapse can change which points are on an edge, so that is checked again.
+    // Only a slide changes a position (its item is queued again above), so a queued length
+    // is valid while both points live; a collapse can change which points are on an edge,
+    // so that is checked again.
     if (complex.kind(p) == PointKind::Unused || complex.kind(q) == PointKind::Unused) continue;
     if (complex.edge_copies(p, q).empty() || !removable(p) || !on_edge(q)) continue;
     const int why = refusal(p, q, l);
@@ -334,71 +318,20 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     if (why == 3) ++rep.refused_side;
     if (why == 4) ++rep.refused_intersection;
     if (why != 0) continue;
-    // The target of a longer collapse (kg22 probe): among p's neighbours on a recovered
-    // edge that the same rules admit, the one whose surviving triangles end nearest
-    // their recorded normals (the largest angle to it, smallest wins; ties: q).
-    PointId to = q;
-    double to_len = l;
-    if (target_mode && l > options.max_length) {
-      double best = worst_recorded_cos(p, q);
-      if (best < target_cos) {
-      std::vector<PointId> others;
-      for (const PointId r : complex.point_neighbours(p))
-        if (r != q) others.push_back(r);
-      for (const PointId r : others) {
-        const double lr = length(p, r);
-        if (!on_edge(r) || !short_enough(p, r, lr)) continue;
-        if (refusal(p, r, lr) != 0) continue;
-        const double c = worst_recorded_cos(p, r);
-        if (c > best) {
-          best = c;
-          to = r;
-          to_len = lr;
-        }
-      }
-      }
-    }
-    if (to != q) ++rep.retargeted;
-    Vec3 place = complex.position(to);
-    if (slide_mode && to_len > options.max_length) {
-      // The two recovered-edge neighbours of `to` (other than p): slide along their line.
-      std::vector<PointId> ends;
-      for (const PointId r : complex.point_neighbours(to))
-        if (r != p && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, to, r, options.cos_theta))
-          ends.push_back(r);
-      if (ends.size() == 2) {
-        const Vec3 a = complex.position(ends[0]), b = complex.position(ends[1]);
-        const Vec3& x0 = complex.position(to);
-        const Vec3 d = (b - a).normalized();
-        const double reach = slide_bound * std::min((x0 - a).norm(), (x0 - b).norm());
-        double best = 0.0;
-        bool have = place_ok(p, to, x0, best) ;
-        if (!have) best = -2.0;
-        if (have && best >= slide_cos) best = 2.0;  // near enough: stays
-        constexpr int kSteps = 4;
-        for (int i = -kSteps; i <= kSteps; ++i) {
-          if (i == 0) continue;
-          const Vec3 x = x0 + (reach * i / kSteps) * d;
-          double sc = 0.0;
-          if (!place_ok(p, to, x, sc) || !(sc > best + 1e-9)) continue;
-          if (guard.creates_intersection(complex, p, to, x)) continue;
-          best = sc;
-          place = x;
-        }
-        if (place != x0) ++rep.slid;
-      }
-    }
+    Vec3 place = complex.position(q);
+    if (slide && l > options.max_length) place = slid_place(p, q, place);
+    if (place != complex.position(q)) ++rep.slid;
     for (const PointId r : complex.point_neighbours(p)) {
       if (!state.is_sharp_edge(p, r)) continue;
       state.remove_sharp_edge(p, r);
-      if (r != to) state.add_sharp_edge(to, r);
+      if (r != q) state.add_sharp_edge(q, r);
     }
-    complex.collapse(p, to, place);
-    guard.after_collapse(complex, to);
+    complex.collapse(p, q, place);
+    guard.after_collapse(complex, q);
     ++rep.collapsed;
-    if (to_len > options.max_length) ++rep.bent;
-    for (const PointId r : complex.point_neighbours(to))
-      if (short_enough(r, to, length(r, to)) && removable(r)) heap.emplace(length(r, to), r, to);
+    if (l > options.max_length) ++rep.bent;
+    for (const PointId r : complex.point_neighbours(q))
+      if (short_enough(r, q, length(r, q)) && removable(r)) heap.emplace(length(r, q), r, q);
   }
   return rep;
 }

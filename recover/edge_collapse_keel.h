@@ -91,6 +91,21 @@ struct KeelCollapseOptions {
   /// judge a triangle only against itself, and a strip triangle already 60 degrees off
   /// both could turn by 75 degrees more and pass.
   bool short_turn_guard = false;
+  // ---- task kg22 (session 22): where a longer collapse puts the kept point ----
+  /// A collapse longer than max_length that passes every guard, but would leave a
+  /// triangle of three sharp corners more than slide_deg from its recorded normal, slides
+  /// q along the line through its two recovered-edge neighbours (the edge stays on its
+  /// line), by up to slide_rel times q's distance to the nearer of them (8 places), to
+  /// the place that brings those triangles nearest their recorded normals and passes the
+  /// longer collapses' triangle rules (area, orientation, flip guard, fold guard, caps)
+  /// for every face around p and q, and the intersection guard; none better: q stays. A
+  /// longer collapse reshapes a strip triangle into one of three sharp corners turned by
+  /// 7-32 degrees (kf22: four of the nine new flipped triangles by default); refusing it
+  /// leaves the strip for the final slicing, which makes as many elsewhere.
+  /// 0 = off. docs/recover-notes.md, "The keel-sliver collapse's longer collapses: where
+  /// the kept point goes (session 22, kg22)".
+  double slide_rel = 0.0;
+  double slide_deg = 20.0;
 };
 
 /// What collapse_keel_slivers() did.
@@ -105,7 +120,6 @@ struct KeelCollapseReport {
   std::size_t refused_side = 0;          ///< a longer collapse would sink a flat side towards the other (side_flat_deg)
   std::size_t refused_turn = 0;          ///< a short collapse would turn a triangle over against its history (short_turn_guard)
   std::size_t slid = 0;                  ///< longer collapses whose kept point slid along its edge
-  std::size_t retargeted = 0;            ///< longer collapses sent to another edge point than the nearest
 };
 
 /// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
