@@ -55,6 +55,9 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   if (!(options.side_flat_deg >= 0.0 && options.side_flat_deg <= 90.0))
     throw InvalidInput("collapse_keel_slivers: side_flat_deg must be in [0, 90] (got " +
                        std::to_string(options.side_flat_deg) + ")");
+  if (!(options.slide_rel >= 0.0 && options.slide_rel <= 1.0) || !(options.slide_deg >= 0.0 && options.slide_deg <= 180.0))
+    throw InvalidInput("collapse_keel_slivers: slide_rel must be in [0, 1] and slide_deg in [0, 180] (got " +
+                       std::to_string(options.slide_rel) + ", " + std::to_string(options.slide_deg) + ")");
   KeelCollapseReport rep;
   // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
   // held parts of the model, e.g. next to an open boundary, keep their input edges).

@@ -135,14 +135,16 @@ struct KeelCollapseReport {
 /// options.short_turn_guard none of the short collapses turns a triangle over against both
 /// its recorded and its input normal, and, for the
 /// longer collapses, none folds (options.fold_turn_deg) and none sinks a flat side
-/// towards the other side of the crease (options.side_flat_deg). p's
+/// towards the other side of the crease (options.side_flat_deg); a longer collapse may
+/// then move q along its recovered edge (options.slide_rel), the only position change. p's
 /// sharp-region edges in `state` move to q. It may leave caps (an angle above
 /// cap_min_angle_deg) only among sharp points, e.g. along an edge (a point beside several
 /// edge points collapsed into a middle one): the final MeshSlicing + EdgeCollapse of
 /// recover_sharp_edges() remove those; other caps are refused. Leaves deleted elements:
 /// garbage_collection() and state.compact() afterwards. Throws InvalidInput when
 /// options.cell is not > 0 or max_length / min_area / fold_turn_deg / fold_recorded_deg /
-/// side_flat_deg are negative or not finite, or side_flat_deg is above 90.
+/// side_flat_deg are negative or not finite, side_flat_deg is above 90, slide_rel is not
+/// in [0, 1] or slide_deg not in [0, 180].
 KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
                                          const KeelCollapseOptions& options);
 
