@@ -55,9 +55,6 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   if (!(options.side_flat_deg >= 0.0 && options.side_flat_deg <= 90.0))
     throw InvalidInput("collapse_keel_slivers: side_flat_deg must be in [0, 90] (got " +
                        std::to_string(options.side_flat_deg) + ")");
-  if (!(options.slide_rel >= 0.0 && options.slide_rel <= 1.0) || !(options.slide_deg >= 0.0 && options.slide_deg <= 180.0))
-    throw InvalidInput("collapse_keel_slivers: slide_rel must be in [0, 1] and slide_deg in [0, 180] (got " +
-                       std::to_string(options.slide_rel) + ", " + std::to_string(options.slide_deg) + ")");
   KeelCollapseReport rep;
   // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
   // held parts of the model, e.g. next to an open boundary, keep their input edges).
@@ -219,117 +216,41 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   if (heap.empty()) return rep;
   CollapseIntersectionGuard guard(complex, options.cell);
   guard.set_shared_point_crossings(to_shared_point_mode(options.shared_point_crossings));
-  // Which guard refuses p -> q (0: none; 1 topology, 2 orientation / fold / turn, 3 side,
-  // 4 intersection).
-  auto refusal = [&](PointId p, PointId q, double l) {
-    if (!complex.is_collapse_ok(p, q)) return 1;
-    if (!keeps_orientation(p, q, l > options.max_length)) return 2;
-    if (side_guard && l > options.max_length && (options.side_at(p) || options.side_at(q)) &&
-        sinks_to_other_side(p, q, side_flat_cos))
-      return 3;
-    if (near_guard && l > options.max_length && options.near_side_at(p) && sinks_to_other_side(p, q, near_flat_cos))
-      return 3;
-    if (guard.creates_intersection(complex, p, q)) return 4;
-    return 0;
-  };
-  // The slide of a longer collapse (options.slide_rel): p -> q with q moved to x; every
-  // face around p or q that survives, at its new corners, must pass the longer
-  // collapses' triangle rules; `score` is then the smallest cosine between a surviving
-  // triangle of three sharp corners and its recorded normal (1 when none).
-  auto place_ok = [&](PointId p, PointId q, const Vec3& x, double& score) {
-    bool ok = true;
-    score = 1.0;
-    auto check = [&](PointId c, FaceRef f, const Tri& t) {
-      if (!ok) return;
-      const bool has_p = t[0] == p || t[1] == p || t[2] == p;
-      const bool has_q = t[0] == q || t[1] == q || t[2] == q;
-      if (has_p && has_q) return;  // removed by the collapse
-      if (c == q && has_p) return;  // seen from p
-      Vec3 v[3];
-      for (int i = 0; i < 3; ++i) v[i] = (t[i] == p || t[i] == q) ? x : complex.position(t[i]);
-      const Vec3 before = triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
-      const Vec3 after = triangle_cross(v[0], v[1], v[2]);
-      if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0) ||
-          !state.keeps_orientation(f, after, before) || folds(f, after, before)) {
-        ok = false;
-        return;
-      }
-      bool all_sharp = true;
-      for (const PointId r : t) all_sharp = all_sharp && state.is_sharp_point(r == p ? q : r);
-      if (!all_sharp && largest_cos(v[0], v[1], v[2]) < cap_cos) {
-        ok = false;
-        return;
-      }
-      const Vec3 rec = state.normal(f);
-      if (all_sharp && rec.squaredNorm() > 0.0) score = std::min(score, after.normalized().dot(rec));
-    };
-    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) { check(p, f, t); });
-    for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) { check(q, f, t); });
-    return ok;
-  };
-  // Where q goes in a longer collapse p -> q that passed every guard at q: when a
-  // surviving triangle of three sharp corners would end more than slide_deg from its
-  // recorded normal, the point of the line through q's two recovered-edge neighbours
-  // (other than p; the edge stays on its line) within slide_rel of q's distance to the
-  // nearer one, in 8 steps, that brings those triangles nearest their recorded normals
-  // and passes the triangle rules and the intersection guard; else q's own position.
-  const bool slide = options.slide_rel > 0.0;
-  const double slide_cos = std::cos(options.slide_deg * deg);
-  auto slid_place = [&](PointId p, PointId q, const Vec3& x0) {
-    std::vector<PointId> ends;
-    for (const PointId r : complex.point_neighbours(q))
-      if (r != p && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, q, r, options.cos_theta))
-        ends.push_back(r);
-    if (ends.size() != 2) return x0;
-    double best = 0.0;
-    if (!place_ok(p, q, x0, best)) best = -2.0;  // q's own place passes the guards that ran
-    else if (best >= slide_cos) return x0;      // near enough
-    const Vec3 a = complex.position(ends[0]), b = complex.position(ends[1]);
-    const Vec3 d = (b - a).normalized();
-    const double reach = options.slide_rel * std::min((x0 - a).norm(), (x0 - b).norm());
-    constexpr int kSteps = 4;
-    Vec3 place = x0;
-    for (int i = -kSteps; i <= kSteps; ++i) {
-      if (i == 0) continue;
-      const Vec3 x = x0 + (reach * i / kSteps) * d;
-      double score = 0.0;
-      if (!place_ok(p, q, x, score) || !(score > best + 1e-9)) continue;
-      if (guard.creates_intersection(complex, p, q, x)) continue;
-      best = score;
-      place = x;
-    }
-    return place;
-  };
   while (!heap.empty()) {
     const auto [l, p, q] = heap.top();
     heap.pop();
-    if (slide && complex.kind(p) != PointKind::Unused && complex.kind(q) != PointKind::Unused) {
-      const double now = length(p, q);  // q may have slid since p -> q was queued
-      if (now != l) {
-        if (short_enough(p, q, now)) heap.emplace(now, p, q);
-        continue;
-      }
-    }
-    // Only a slide changes a position (its item is queued again above), so a queued length
-    // is valid while both points live; a collapse can change which points are on an edge,
-    // so that is checked again.
+    // No position changes here, so a queued length stays valid while both points live;
+    // a collapse can change which points are on an edge, so that is checked again.
     if (complex.kind(p) == PointKind::Unused || complex.kind(q) == PointKind::Unused) continue;
     if (complex.edge_copies(p, q).empty() || !removable(p) || !on_edge(q)) continue;
-    const int why = refusal(p, q, l);
-    if (why == 1) ++rep.refused_topology;
-    if (why == 2) ++(folded ? rep.refused_fold : turned ? rep.refused_turn : rep.refused_flip);
-    if (why == 3) ++rep.refused_side;
-    if (why == 4) ++rep.refused_intersection;
-    if (why != 0) continue;
-    Vec3 place = complex.position(q);
-    if (slide && l > options.max_length) place = slid_place(p, q, place);
-    if (place != complex.position(q)) ++rep.slid;
+    if (!complex.is_collapse_ok(p, q)) {
+      ++rep.refused_topology;
+      continue;
+    }
+    if (!keeps_orientation(p, q, l > options.max_length)) {
+      ++(folded ? rep.refused_fold : turned ? rep.refused_turn : rep.refused_flip);
+      continue;
+    }
+    if (side_guard && l > options.max_length && (options.side_at(p) || options.side_at(q)) &&
+        sinks_to_other_side(p, q, side_flat_cos)) {
+      ++rep.refused_side;
+      continue;
+    }
+    if (near_guard && l > options.max_length && options.near_side_at(p) &&
+        sinks_to_other_side(p, q, near_flat_cos)) {
+      ++rep.refused_side;
+      continue;
+    }
+    if (guard.creates_intersection(complex, p, q)) {
+      ++rep.refused_intersection;
+      continue;
+    }
     for (const PointId r : complex.point_neighbours(p)) {
       if (!state.is_sharp_edge(p, r)) continue;
       state.remove_sharp_edge(p, r);
       if (r != q) state.add_sharp_edge(q, r);
     }
-    complex.collapse(p, q, place);
+    complex.collapse(p, q, complex.position(q));
     guard.after_collapse(complex, q);
     ++rep.collapsed;
     if (l > options.max_length) ++rep.bent;
