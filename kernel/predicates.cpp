@@ -4,6 +4,7 @@
 // component. Products use std::fma for the exact low part (two_product).
 #include "kernel/predicates.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -58,6 +59,12 @@ inline void two_product(double a, double b, double& x, double& y) {
   y = std::fma(a, b, -x);
 }
 
+/// to = from, copying only its n components (a whole Expansion is 2 KB).
+inline void assign(const Expansion& from, Expansion& to) {
+  to.n = from.n;
+  std::copy(from.v, from.v + from.n, to.v);
+}
+
 /// h = a - b exactly.
 void diff(double a, double b, Expansion& h) {
   double x, y;
@@ -70,11 +77,11 @@ void diff(double a, double b, Expansion& h) {
 /// h = e + f (Shewchuk's fast_expansion_sum_zeroelim, linear merge by magnitude).
 void add(const Expansion& e, const Expansion& f, Expansion& h) {
   if (e.n == 0) {
-    h = f;
+    assign(f, h);
     return;
   }
   if (f.n == 0) {
-    h = e;
+    assign(e, h);
     return;
   }
   int ei = 0, fi = 0;
@@ -155,12 +162,11 @@ void scale(const Expansion& e, double b, Expansion& h) {
 void multiply(const Expansion& e, const Expansion& f, Expansion& h) {
   h.n = 0;
   if (f.n == 0) return;
-  scale(e, f.v[0], h);
-  if (f.n == 1) return;
+  if (f.n == 1) return scale(e, f.v[0], h);
   Expansion a, b;
-  scale(e, f.v[1], a);
-  b = h;
-  add(b, a, h);
+  scale(e, f.v[0], a);
+  scale(e, f.v[1], b);
+  add(a, b, h);
 }
 
 /// h = a * b - c * d for differences a, b, c, d.
