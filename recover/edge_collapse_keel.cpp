@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <queue>
 #include <string>
@@ -55,6 +57,9 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   if (!(options.side_flat_deg >= 0.0 && options.side_flat_deg <= 90.0))
     throw InvalidInput("collapse_keel_slivers: side_flat_deg must be in [0, 90] (got " +
                        std::to_string(options.side_flat_deg) + ")");
+  if (!(options.slide_rel >= 0.0 && options.slide_rel <= 1.0) || !(options.slide_deg >= 0.0 && options.slide_deg <= 180.0))
+    throw InvalidInput("collapse_keel_slivers: slide_rel must be in [0, 1] and slide_deg in [0, 180] (got " +
+                       std::to_string(options.slide_rel) + ", " + std::to_string(options.slide_deg) + ")");
   KeelCollapseReport rep;
   // A recovered edge: sharp now and made by the recovery (both ends sharp points; the
   // held parts of the model, e.g. next to an open boundary, keep their input edges).
@@ -216,41 +221,273 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   if (heap.empty()) return rep;
   CollapseIntersectionGuard guard(complex, options.cell);
   guard.set_shared_point_crossings(to_shared_point_mode(options.shared_point_crossings));
+  // Which guard refuses p -> q (0: none; 1 topology, 2 orientation / fold / turn, 3 side,
+  // 4 intersection).
+  auto refusal = [&](PointId p, PointId q, double l) {
+    if (!complex.is_collapse_ok(p, q)) return 1;
+    if (!keeps_orientation(p, q, l > options.max_length)) return 2;
+    if (side_guard && l > options.max_length && (options.side_at(p) || options.side_at(q)) &&
+        sinks_to_other_side(p, q, side_flat_cos))
+      return 3;
+    if (near_guard && l > options.max_length && options.near_side_at(p) && sinks_to_other_side(p, q, near_flat_cos))
+      return 3;
+    if (guard.creates_intersection(complex, p, q)) return 4;
+    return 0;
+  };
+  // The slide of a longer collapse (options.slide_rel): p -> q with q moved to x; every
+  // face around p or q that survives, at its new corners, must pass the longer
+  // collapses' triangle rules; `score` is then the smallest cosine between a surviving
+  // triangle of three sharp corners and its recorded normal (1 when none).
+  auto place_ok = [&](PointId p, PointId q, const Vec3& x, double& score) {
+    bool ok = true;
+    score = 1.0;
+    auto check = [&](PointId c, FaceRef f, const Tri& t) {
+      if (!ok) return;
+      const bool has_p = t[0] == p || t[1] == p || t[2] == p;
+      const bool has_q = t[0] == q || t[1] == q || t[2] == q;
+      if (has_p && has_q) return;  // removed by the collapse
+      if (c == q && has_p) return;  // seen from p
+      Vec3 v[3];
+      for (int i = 0; i < 3; ++i) v[i] = (t[i] == p || t[i] == q) ? x : complex.position(t[i]);
+      const Vec3 before = triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
+      const Vec3 after = triangle_cross(v[0], v[1], v[2]);
+      if (!(0.5 * after.norm() > options.min_area) || !(after.dot(before) > 0.0) ||
+          !state.keeps_orientation(f, after, before) || folds(f, after, before)) {
+        ok = false;
+        return;
+      }
+      bool all_sharp = true;
+      for (const PointId r : t) all_sharp = all_sharp && state.is_sharp_point(r == p ? q : r);
+      if (!all_sharp && largest_cos(v[0], v[1], v[2]) < cap_cos) {
+        ok = false;
+        return;
+      }
+      const Vec3 rec = state.normal(f);
+      if (all_sharp && rec.squaredNorm() > 0.0) score = std::min(score, after.normalized().dot(rec));
+    };
+    for_each_face_around(complex, p, [&](FaceRef f, const Tri& t) { check(p, f, t); });
+    for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) { check(q, f, t); });
+    return ok;
+  };
+  // Where q goes in a longer collapse p -> q that passed every guard at q: when a
+  // surviving triangle of three sharp corners would end more than slide_deg from its
+  // recorded normal, the point of the line through q's two recovered-edge neighbours
+  // (other than p; the edge stays on its line) within slide_rel of q's distance to the
+  // nearer one, in 8 steps, that brings those triangles nearest their recorded normals
+  // and passes the triangle rules and the intersection guard; else q's own position.
+  const bool slide = options.slide_rel > 0.0;
+  const double slide_cos = std::cos(options.slide_deg * deg);
+  // kh23 probe: WHET_KH_DIR 0 = kg22's chord, 1 = the sharpening planes' line (n1 x n2),
+  // 2 = a quadratic through the edge chain (q and up to two neighbours each side);
+  // WHET_KH_DRIFT = B: a point's total drift from its place before its first slide is
+  // at most B times the first slide's reach (0 = no bound).
+  static const int dir_mode = [] {
+    const char* e = std::getenv("WHET_KH_DIR");
+    return e != nullptr ? std::atoi(e) : 0;
+  }();
+  static const double drift_bound = [] {
+    const char* e = std::getenv("WHET_KH_DRIFT");
+    return e != nullptr ? std::atof(e) : 0.0;
+  }();
+  static const int chain_len = [] {
+    const char* e = std::getenv("WHET_KH_CHAIN");
+    return e != nullptr ? std::atoi(e) : 2;
+  }();
+  std::vector<Vec3> origin;     // a point's place before its first slide
+  std::vector<double> first_reach;  // that slide's reach (0: not slid)
+  // The other recovered-edge neighbour of b along the chain coming from a (none: -1).
+  auto next_on_chain = [&](PointId from, PointId at) -> PointId {
+    PointId found = -1;
+    int n = 0;
+    for (const PointId r : complex.point_neighbours(at))
+      if (r != from && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, at, r, options.cos_theta)) {
+        found = r;
+        ++n;
+      }
+    return n == 1 ? found : PointId(-1);
+  };
+  auto slid_place = [&](PointId p, PointId q, const Vec3& x0) {
+    std::vector<PointId> ends;
+    for (const PointId r : complex.point_neighbours(q))
+      if (r != p && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, q, r, options.cos_theta))
+        ends.push_back(r);
+    if (ends.size() != 2) return x0;
+    double best = 0.0;
+    if (!place_ok(p, q, x0, best)) best = -2.0;  // q's own place passes the guards that ran
+    else if (best >= slide_cos) return x0;      // near enough
+    const double best0 = best;
+    const Vec3 a = complex.position(ends[0]), b = complex.position(ends[1]);
+    Vec3 d = (b - a).normalized();
+    Vec3 c2 = Vec3::Zero();  // the curve x0 + s d + s^2 c2 (dir_mode 2)
+    if (dir_mode == 1) {
+      // The faces around q on either side of the edge a-q-b: their recorded normals'
+      // area-weighted means n1, n2; the edge's direction at q is n1 x n2.
+      Vec3 n[2] = {Vec3::Zero(), Vec3::Zero()};
+      // Walk q's fan: sort faces by side using the plane through a, q, b? Use the sign
+      // of the face centroid against the plane spanned by d and the mean normal.
+      Vec3 mean = Vec3::Zero();
+      for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) {
+        if (t[0] == p || t[1] == p || t[2] == p) return;
+        const Vec3 rec = state.normal(f);
+        if (rec.squaredNorm() > 0.0) mean += rec;
+      });
+      const Vec3 side = d.cross(mean);
+      for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) {
+        if (t[0] == p || t[1] == p || t[2] == p) return;
+        const Vec3 rec = state.normal(f);
+        if (rec.squaredNorm() == 0.0) return;
+        const Vec3 c = (complex.position(t[0]) + complex.position(t[1]) + complex.position(t[2])) / 3.0 - x0;
+        const double w = 0.5 * triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2])).norm();
+        n[c.dot(side) > 0.0 ? 0 : 1] += w * rec;
+      });
+      const Vec3 t = n[0].cross(n[1]);
+      if (!(n[0].norm() > 0.0 && n[1].norm() > 0.0 && t.norm() > 0.34 * n[0].norm() * n[1].norm())) return x0;
+      d = t.dot(b - a) > 0.0 ? t.normalized() : Vec3(-t.normalized());
+    } else if (dir_mode == 2) {
+      // Least squares x(s) - x0 = s c1 + s^2 c2 through the chain's points at their
+      // arc lengths s (q at 0).
+      std::vector<std::pair<double, Vec3>> pts;
+      for (int side = 0; side < 2; ++side) {
+        PointId prev = q, at = ends[side];
+        double s = 0.0;
+        for (int k = 0; k < chain_len && at >= 0; ++k) {
+          s += (complex.position(at) - complex.position(prev)).norm();
+          pts.emplace_back(side == 0 ? -s : s, complex.position(at) - x0);
+          const PointId nx = next_on_chain(prev, at);
+          if (nx == p || nx == q) break;
+          prev = at;
+          at = nx;
+        }
+      }
+      static const int min_side = [] {
+        const char* e = std::getenv("WHET_KH_MINSIDE");
+        return e != nullptr ? std::atoi(e) : 0;
+      }();
+      if (min_side > 0) {
+        int n0 = 0, n1 = 0;
+        for (const auto& pr : pts) ++(pr.first < 0.0 ? n0 : n1);
+        if (n0 < min_side || n1 < min_side) return x0;
+      }
+      double m11 = 0, m12 = 0, m22 = 0;
+      Vec3 r1 = Vec3::Zero(), r2 = Vec3::Zero();
+      for (const auto& [s, y] : pts) {
+        m11 += s * s;
+        m12 += s * s * s;
+        m22 += s * s * s * s;
+        r1 += s * y;
+        r2 += s * s * y;
+      }
+      const double det = m11 * m22 - m12 * m12;
+      if (!(det > 1e-30 * m22 * m11)) return x0;
+      const Vec3 c1 = (m22 * r1 - m12 * r2) / det;
+      c2 = (m11 * r2 - m12 * r1) / det;
+      const double l1 = c1.norm();
+      if (!(l1 > 0.0)) return x0;
+      d = c1 / l1;
+      c2 /= l1 * l1;  // in the unit-speed parameter s' = l1 s (to second order)
+    }
+    double reach = options.slide_rel * std::min((x0 - a).norm(), (x0 - b).norm());
+    const std::size_t qi = static_cast<std::size_t>(q);
+    constexpr int kSteps = 4;
+    Vec3 place = x0;
+    static const double tie_deg = [] {
+      const char* e = std::getenv("WHET_KH_TIE");
+      return e != nullptr ? std::atof(e) : 0.0;
+    }();
+    struct Cand {
+      int step;
+      double score;
+      Vec3 x;
+    };
+    std::vector<Cand> cands;
+    for (int i = -kSteps; i <= kSteps; ++i) {
+      if (i == 0) continue;
+      const double s = reach * i / kSteps;
+      const Vec3 x = x0 + s * d + (s * s) * c2;
+      if (drift_bound > 0.0 && qi < first_reach.size() && first_reach[qi] > 0.0 &&
+          (x - origin[qi]).norm() > drift_bound * first_reach[qi])
+        continue;
+      double score = 0.0;
+      if (tie_deg > 0.0) {
+        if (!place_ok(p, q, x, score) || !(score > best0 + 1e-9)) continue;
+        if (guard.creates_intersection(complex, p, q, x)) continue;
+        cands.push_back({std::abs(i), score, x});
+        continue;
+      }
+      if (!place_ok(p, q, x, score) || !(score > best + 1e-9)) continue;
+      if (guard.creates_intersection(complex, p, q, x)) continue;
+      best = score;
+      place = x;
+    }
+    if (tie_deg > 0.0 && !cands.empty()) {
+      double top = -2.0;
+      for (const Cand& c : cands) top = std::max(top, c.score);
+      const double lim = std::acos(std::clamp(top, -1.0, 1.0)) + tie_deg * deg;
+      int at = 99;
+      for (const Cand& c : cands)
+        if (std::acos(std::clamp(c.score, -1.0, 1.0)) <= lim && c.step < at) {
+          at = c.step;
+          best = c.score;
+          place = c.x;
+        }
+    }
+    static const double min_gain = [] {
+      const char* e = std::getenv("WHET_KH_GAIN");
+      return e != nullptr ? std::atof(e) : 0.0;
+    }();
+    if (min_gain > 0.0 && best0 > -1.5 && place != x0 &&
+        std::acos(std::clamp(best0, -1.0, 1.0)) - std::acos(std::clamp(best, -1.0, 1.0)) < min_gain * deg)
+      place = x0;
+    static const bool debug = std::getenv("WHET_KH_DEBUG") != nullptr;
+    if (debug) {
+      const Vec3 dc = (b - a).normalized();
+      std::fprintf(stderr, "kh slide p %d q %d x0 %.5f %.5f %.5f a %.5f %.5f %.5f b %.5f %.5f %.5f chord %.3f %.3f %.3f d %.3f %.3f %.3f c2 %.3g reach %.5f moved %.5f score0 %.3f best %.3f\n",
+                   p, q, x0.x(), x0.y(), x0.z(), a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), dc.x(), dc.y(), dc.z(), d.x(), d.y(), d.z(),
+                   c2.norm(), reach, (place - x0).norm(), std::acos(std::clamp(best0, -1.0, 1.0)) * 180 / std::numbers::pi,
+                   std::acos(std::clamp(best, -1.0, 1.0)) * 180 / std::numbers::pi);
+    }
+    if (place != x0 && drift_bound > 0.0) {
+      if (first_reach.size() <= qi) {
+        first_reach.resize(static_cast<std::size_t>(complex.points_size()), 0.0);
+        origin.resize(static_cast<std::size_t>(complex.points_size()), Vec3::Zero());
+      }
+      if (!(first_reach[qi] > 0.0)) {
+        first_reach[qi] = reach;
+        origin[qi] = x0;
+      }
+    }
+    return place;
+  };
   while (!heap.empty()) {
     const auto [l, p, q] = heap.top();
     heap.pop();
-    // No position changes here, so a queued length stays valid while both points live;
-    // a collapse can change which points are on an edge, so that is checked again.
+    if (slide && complex.kind(p) != PointKind::Unused && complex.kind(q) != PointKind::Unused) {
+      const double now = length(p, q);  // q may have slid since p -> q was queued
+      if (now != l) {
+        if (short_enough(p, q, now)) heap.emplace(now, p, q);
+        continue;
+      }
+    }
+    // Only a slide changes a position (its item is queued again above), so a queued length
+    // is valid while both points live; a collapse can change which points are on an edge,
+    // so that is checked again.
     if (complex.kind(p) == PointKind::Unused || complex.kind(q) == PointKind::Unused) continue;
     if (complex.edge_copies(p, q).empty() || !removable(p) || !on_edge(q)) continue;
-    if (!complex.is_collapse_ok(p, q)) {
-      ++rep.refused_topology;
-      continue;
-    }
-    if (!keeps_orientation(p, q, l > options.max_length)) {
-      ++(folded ? rep.refused_fold : turned ? rep.refused_turn : rep.refused_flip);
-      continue;
-    }
-    if (side_guard && l > options.max_length && (options.side_at(p) || options.side_at(q)) &&
-        sinks_to_other_side(p, q, side_flat_cos)) {
-      ++rep.refused_side;
-      continue;
-    }
-    if (near_guard && l > options.max_length && options.near_side_at(p) &&
-        sinks_to_other_side(p, q, near_flat_cos)) {
-      ++rep.refused_side;
-      continue;
-    }
-    if (guard.creates_intersection(complex, p, q)) {
-      ++rep.refused_intersection;
-      continue;
-    }
+    const int why = refusal(p, q, l);
+    if (why == 1) ++rep.refused_topology;
+    if (why == 2) ++(folded ? rep.refused_fold : turned ? rep.refused_turn : rep.refused_flip);
+    if (why == 3) ++rep.refused_side;
+    if (why == 4) ++rep.refused_intersection;
+    if (why != 0) continue;
+    Vec3 place = complex.position(q);
+    if (slide && l > options.max_length) place = slid_place(p, q, place);
+    if (place != complex.position(q)) ++rep.slid;
     for (const PointId r : complex.point_neighbours(p)) {
       if (!state.is_sharp_edge(p, r)) continue;
       state.remove_sharp_edge(p, r);
       if (r != q) state.add_sharp_edge(q, r);
     }
-    complex.collapse(p, q, complex.position(q));
+    complex.collapse(p, q, place);
     guard.after_collapse(complex, q);
     ++rep.collapsed;
     if (l > options.max_length) ++rep.bent;

@@ -91,6 +91,21 @@ struct KeelCollapseOptions {
   /// judge a triangle only against itself, and a strip triangle already 60 degrees off
   /// both could turn by 75 degrees more and pass.
   bool short_turn_guard = false;
+  // ---- task kg22 (session 22): where a longer collapse puts the kept point ----
+  /// A collapse longer than max_length that passes every guard, but would leave a
+  /// triangle of three sharp corners more than slide_deg from its recorded normal, slides
+  /// q along the line through its two recovered-edge neighbours (the edge stays on its
+  /// line), by up to slide_rel times q's distance to the nearer of them (8 places), to
+  /// the place that brings those triangles nearest their recorded normals and passes the
+  /// longer collapses' triangle rules (area, orientation, flip guard, fold guard, caps)
+  /// for every face around p and q, and the intersection guard; none better: q stays. A
+  /// longer collapse reshapes a strip triangle into one of three sharp corners turned by
+  /// 7-32 degrees (kf22: four of the nine new flipped triangles by default); refusing it
+  /// leaves the strip for the final slicing, which makes as many elsewhere.
+  /// 0 = off. docs/recover-notes.md, "The keel-sliver collapse's longer collapses: where
+  /// the kept point goes (session 22, kg22)".
+  double slide_rel = 0.0;
+  double slide_deg = 20.0;
 };
 
 /// What collapse_keel_slivers() did.
@@ -104,6 +119,7 @@ struct KeelCollapseReport {
   std::size_t refused_fold = 0;          ///< a longer collapse would fold a surviving triangle (fold_turn_deg)
   std::size_t refused_side = 0;          ///< a longer collapse would sink a flat side towards the other (side_flat_deg)
   std::size_t refused_turn = 0;          ///< a short collapse would turn a triangle over against its history (short_turn_guard)
+  std::size_t slid = 0;                  ///< longer collapses whose kept point slid along its edge
 };
 
 /// Collapses, shortest first, every edge {p, q} with q on a recovered sharp edge (an edge
@@ -119,14 +135,16 @@ struct KeelCollapseReport {
 /// options.short_turn_guard none of the short collapses turns a triangle over against both
 /// its recorded and its input normal, and, for the
 /// longer collapses, none folds (options.fold_turn_deg) and none sinks a flat side
-/// towards the other side of the crease (options.side_flat_deg). p's
+/// towards the other side of the crease (options.side_flat_deg); a longer collapse may
+/// then move q along its recovered edge (options.slide_rel), the only position change. p's
 /// sharp-region edges in `state` move to q. It may leave caps (an angle above
 /// cap_min_angle_deg) only among sharp points, e.g. along an edge (a point beside several
 /// edge points collapsed into a middle one): the final MeshSlicing + EdgeCollapse of
 /// recover_sharp_edges() remove those; other caps are refused. Leaves deleted elements:
 /// garbage_collection() and state.compact() afterwards. Throws InvalidInput when
 /// options.cell is not > 0 or max_length / min_area / fold_turn_deg / fold_recorded_deg /
-/// side_flat_deg are negative or not finite, or side_flat_deg is above 90.
+/// side_flat_deg are negative or not finite, side_flat_deg is above 90, slide_rel is not
+/// in [0, 1] or slide_deg not in [0, 180].
 KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringState& state,
                                          const KeelCollapseOptions& options);
 

@@ -86,6 +86,15 @@ const RecoverOptionSpec kTable[] = {
      kInBatch | kInReport,
      "--keel-collapse-fold-recorded",
      "The fold guard's angle (degrees) from the recorded normal (default 60)"},
+    {"keel_collapse_slide_rel", &RecoverOptions::keel_collapse_slide_rel, within(0.0, 1.0), kInBatch | kInReport,
+     "--keel-collapse-slide",
+     "The keel-sliver collapse's slide: a collapse under the longer limit that would leave a triangle of three "
+     "sharp corners more than --keel-collapse-slide-deg from its recorded normal moves the kept point along "
+     "its recovered edge, by up to this times its distance to the nearer edge neighbour, to the place nearest "
+     "those normals that passes the guards (default 0.5; 0 = off)"},
+    {"keel_collapse_slide_deg", &RecoverOptions::keel_collapse_slide_deg, within(0.0, 180.0), kInBatch | kInReport,
+     "--keel-collapse-slide-deg",
+     "The slide's angle (degrees) from the recorded normal (default 20)"},
     {"keel_collapse_turn_guard", &RecoverOptions::keel_collapse_turn_guard, kAny, kInBatch | kInReport,
      "--keel-collapse-turn-guard",
      "The keel-sliver collapse's short collapses are refused when a surviving triangle ends turned over "

@@ -794,6 +794,8 @@ class Recoverer {
     k.fold_turn_deg = options_.keel_collapse_fold_turn_deg;
     k.fold_recorded_deg = options_.keel_collapse_fold_recorded_deg;
     k.short_turn_guard = options_.keel_collapse_turn_guard;
+    k.slide_rel = options_.keel_collapse_slide_rel;
+    k.slide_deg = options_.keel_collapse_slide_deg;
     // fe13: the side guard at the points the region hold kept.
     if (side_everywhere_) {
       k.side_flat_deg = options_.keel_collapse_side_flat_deg;

@@ -106,7 +106,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                         {"bent", r.keel_collapse.bent},
                         {"refused_fold", r.keel_collapse.refused_fold},
                         {"refused_side", r.keel_collapse.refused_side},
-                        {"refused_turn", r.keel_collapse.refused_turn}};
+                        {"refused_turn", r.keel_collapse.refused_turn},
+                        {"slid", r.keel_collapse.slid}};
   j["recognition"] = {{"sharp_points", r.sharp_points},
                       {"sharp_region_edges", r.sharp_region_edges},
                       {"sharp_region_faces", r.sharp_region_faces},
