@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <queue>
 #include <string>
@@ -269,34 +267,24 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) { check(q, f, t); });
     return ok;
   };
-  // Where q goes in a longer collapse p -> q that passed every guard at q: when a
-  // surviving triangle of three sharp corners would end more than slide_deg from its
-  // recorded normal, the point of the line through q's two recovered-edge neighbours
-  // (other than p; the edge stays on its line) within slide_rel of q's distance to the
-  // nearer one, in 8 steps, that brings those triangles nearest their recorded normals
-  // and passes the triangle rules and the intersection guard; else q's own position.
+  // Where q goes in a longer collapse p -> q that passed every guard at q (options.slide_rel,
+  // header): when a surviving triangle of three sharp corners would end more than
+  // slide_deg from its recorded normal, the place on the recovered edge's own curve
+  // through q (a quadratic fitted to the edge chain, kSlideChain points each side), within
+  // slide_rel of q's distance to its nearer edge neighbour, in 8 steps, that brings those
+  // triangles nearest their recorded normals and passes the triangle rules and the
+  // intersection guard; else q's own position. The line through q's two edge neighbours
+  // (kg22) is a chord on a round rim, and a point moved along it leaves the rim (sweep
+  // mc48 cylinder, unseen sn64 shallow_prism: a new flipped triangle each).
   const bool slide = options.slide_rel > 0.0;
   const double slide_cos = std::cos(options.slide_deg * deg);
-  // kh23 probe: WHET_KH_DIR 0 = kg22's chord, 1 = the sharpening planes' line (n1 x n2),
-  // 2 = a quadratic through the edge chain (q and up to two neighbours each side);
-  // WHET_KH_DRIFT = B: a point's total drift from its place before its first slide is
-  // at most B times the first slide's reach (0 = no bound).
-  static const int dir_mode = [] {
-    const char* e = std::getenv("WHET_KH_DIR");
-    return e != nullptr ? std::atoi(e) : 0;
-  }();
-  static const double drift_bound = [] {
-    const char* e = std::getenv("WHET_KH_DRIFT");
-    return e != nullptr ? std::atof(e) : 0.0;
-  }();
-  static const int chain_len = [] {
-    const char* e = std::getenv("WHET_KH_CHAIN");
-    return e != nullptr ? std::atoi(e) : 2;
-  }();
-  std::vector<Vec3> origin;     // a point's place before its first slide
-  std::vector<double> first_reach;  // that slide's reach (0: not slid)
-  // The other recovered-edge neighbour of b along the chain coming from a (none: -1).
-  auto next_on_chain = [&](PointId from, PointId at) -> PointId {
+  constexpr int kSlideChain = 6;      // edge points fitted on each side of q
+  constexpr int kSlideMinSide = 3;    // fewer on a side (a corner, an edge's end): no slide
+  constexpr double kSlideDrift = 2.0;  // a point's total slide: at most this x its first reach
+  std::vector<Vec3> slide_origin;      // a point's place before its first slide
+  std::vector<double> slide_reach;     // that slide's reach (0: not slid)
+  // The one recovered-edge neighbour of `at` other than `from` (-1: none or several).
+  auto chain_next = [&](PointId from, PointId at) {
     PointId found = -1;
     int n = 0;
     for (const PointId r : complex.point_neighbours(at))
@@ -315,146 +303,66 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
     double best = 0.0;
     if (!place_ok(p, q, x0, best)) best = -2.0;  // q's own place passes the guards that ran
     else if (best >= slide_cos) return x0;      // near enough
-    const double best0 = best;
-    const Vec3 a = complex.position(ends[0]), b = complex.position(ends[1]);
-    Vec3 d = (b - a).normalized();
-    Vec3 c2 = Vec3::Zero();  // the curve x0 + s d + s^2 c2 (dir_mode 2)
-    if (dir_mode == 1) {
-      // The faces around q on either side of the edge a-q-b: their recorded normals'
-      // area-weighted means n1, n2; the edge's direction at q is n1 x n2.
-      Vec3 n[2] = {Vec3::Zero(), Vec3::Zero()};
-      // Walk q's fan: sort faces by side using the plane through a, q, b? Use the sign
-      // of the face centroid against the plane spanned by d and the mean normal.
-      Vec3 mean = Vec3::Zero();
-      for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) {
-        if (t[0] == p || t[1] == p || t[2] == p) return;
-        const Vec3 rec = state.normal(f);
-        if (rec.squaredNorm() > 0.0) mean += rec;
-      });
-      const Vec3 side = d.cross(mean);
-      for_each_face_around(complex, q, [&](FaceRef f, const Tri& t) {
-        if (t[0] == p || t[1] == p || t[2] == p) return;
-        const Vec3 rec = state.normal(f);
-        if (rec.squaredNorm() == 0.0) return;
-        const Vec3 c = (complex.position(t[0]) + complex.position(t[1]) + complex.position(t[2])) / 3.0 - x0;
-        const double w = 0.5 * triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2])).norm();
-        n[c.dot(side) > 0.0 ? 0 : 1] += w * rec;
-      });
-      const Vec3 t = n[0].cross(n[1]);
-      if (!(n[0].norm() > 0.0 && n[1].norm() > 0.0 && t.norm() > 0.34 * n[0].norm() * n[1].norm())) return x0;
-      d = t.dot(b - a) > 0.0 ? t.normalized() : Vec3(-t.normalized());
-    } else if (dir_mode == 2) {
-      // Least squares x(s) - x0 = s c1 + s^2 c2 through the chain's points at their
-      // arc lengths s (q at 0).
-      std::vector<std::pair<double, Vec3>> pts;
-      for (int side = 0; side < 2; ++side) {
-        PointId prev = q, at = ends[side];
-        double s = 0.0;
-        for (int k = 0; k < chain_len && at >= 0; ++k) {
-          s += (complex.position(at) - complex.position(prev)).norm();
-          pts.emplace_back(side == 0 ? -s : s, complex.position(at) - x0);
-          const PointId nx = next_on_chain(prev, at);
-          if (nx == p || nx == q) break;
-          prev = at;
-          at = nx;
-        }
+    // The edge chain through q: arc length s (negative towards ends[0]) and offset from q.
+    std::vector<std::pair<double, Vec3>> chain;
+    std::vector<PointId> seen = {q};
+    for (int side = 0; side < 2; ++side) {
+      PointId prev = q, at = ends[static_cast<std::size_t>(side)];
+      double s = 0.0;
+      int n = 0;
+      while (n < kSlideChain && at >= 0 && std::find(seen.begin(), seen.end(), at) == seen.end()) {
+        s += (complex.position(at) - complex.position(prev)).norm();
+        chain.emplace_back(side == 0 ? -s : s, complex.position(at) - x0);
+        seen.push_back(at);
+        ++n;
+        const PointId next = chain_next(prev, at);
+        prev = at;
+        at = next;
       }
-      static const int min_side = [] {
-        const char* e = std::getenv("WHET_KH_MINSIDE");
-        return e != nullptr ? std::atoi(e) : 0;
-      }();
-      if (min_side > 0) {
-        int n0 = 0, n1 = 0;
-        for (const auto& pr : pts) ++(pr.first < 0.0 ? n0 : n1);
-        if (n0 < min_side || n1 < min_side) return x0;
-      }
-      double m11 = 0, m12 = 0, m22 = 0;
-      Vec3 r1 = Vec3::Zero(), r2 = Vec3::Zero();
-      for (const auto& [s, y] : pts) {
-        m11 += s * s;
-        m12 += s * s * s;
-        m22 += s * s * s * s;
-        r1 += s * y;
-        r2 += s * s * y;
-      }
-      const double det = m11 * m22 - m12 * m12;
-      if (!(det > 1e-30 * m22 * m11)) return x0;
-      const Vec3 c1 = (m22 * r1 - m12 * r2) / det;
-      c2 = (m11 * r2 - m12 * r1) / det;
-      const double l1 = c1.norm();
-      if (!(l1 > 0.0)) return x0;
-      d = c1 / l1;
-      c2 /= l1 * l1;  // in the unit-speed parameter s' = l1 s (to second order)
+      if (n < kSlideMinSide) return x0;
     }
-    double reach = options.slide_rel * std::min((x0 - a).norm(), (x0 - b).norm());
+    // Least squares y(s) = s c1 + s^2 c2 (through q); in the arc length u = |c1| s of the
+    // fit, the curve is x0 + u d + u^2 k.
+    double m11 = 0.0, m12 = 0.0, m22 = 0.0;
+    Vec3 r1 = Vec3::Zero(), r2 = Vec3::Zero();
+    for (const auto& [s, y] : chain) {
+      m11 += s * s;
+      m12 += s * s * s;
+      m22 += s * s * s * s;
+      r1 += s * y;
+      r2 += s * s * y;
+    }
+    const double det = m11 * m22 - m12 * m12;
+    if (!(det > 1e-12 * m11 * m22)) return x0;
+    const Vec3 c1 = (m22 * r1 - m12 * r2) / det;
+    const double speed = c1.norm();
+    if (!(speed > 0.0)) return x0;
+    const Vec3 d = c1 / speed;
+    const Vec3 k = (m11 * r2 - m12 * r1) / (det * speed * speed);
+    const Vec3 a = complex.position(ends[0]), b = complex.position(ends[1]);
+    const double reach = options.slide_rel * std::min((x0 - a).norm(), (x0 - b).norm());
     const std::size_t qi = static_cast<std::size_t>(q);
+    const bool slid_before = qi < slide_reach.size() && slide_reach[qi] > 0.0;
     constexpr int kSteps = 4;
     Vec3 place = x0;
-    static const double tie_deg = [] {
-      const char* e = std::getenv("WHET_KH_TIE");
-      return e != nullptr ? std::atof(e) : 0.0;
-    }();
-    struct Cand {
-      int step;
-      double score;
-      Vec3 x;
-    };
-    std::vector<Cand> cands;
     for (int i = -kSteps; i <= kSteps; ++i) {
       if (i == 0) continue;
-      const double s = reach * i / kSteps;
-      const Vec3 x = x0 + s * d + (s * s) * c2;
-      if (drift_bound > 0.0 && qi < first_reach.size() && first_reach[qi] > 0.0 &&
-          (x - origin[qi]).norm() > drift_bound * first_reach[qi])
-        continue;
+      const double u = reach * i / kSteps;
+      const Vec3 x = x0 + u * d + (u * u) * k;
+      if (slid_before && (x - slide_origin[qi]).norm() > kSlideDrift * slide_reach[qi]) continue;
       double score = 0.0;
-      if (tie_deg > 0.0) {
-        if (!place_ok(p, q, x, score) || !(score > best0 + 1e-9)) continue;
-        if (guard.creates_intersection(complex, p, q, x)) continue;
-        cands.push_back({std::abs(i), score, x});
-        continue;
-      }
       if (!place_ok(p, q, x, score) || !(score > best + 1e-9)) continue;
       if (guard.creates_intersection(complex, p, q, x)) continue;
       best = score;
       place = x;
     }
-    if (tie_deg > 0.0 && !cands.empty()) {
-      double top = -2.0;
-      for (const Cand& c : cands) top = std::max(top, c.score);
-      const double lim = std::acos(std::clamp(top, -1.0, 1.0)) + tie_deg * deg;
-      int at = 99;
-      for (const Cand& c : cands)
-        if (std::acos(std::clamp(c.score, -1.0, 1.0)) <= lim && c.step < at) {
-          at = c.step;
-          best = c.score;
-          place = c.x;
-        }
-    }
-    static const double min_gain = [] {
-      const char* e = std::getenv("WHET_KH_GAIN");
-      return e != nullptr ? std::atof(e) : 0.0;
-    }();
-    if (min_gain > 0.0 && best0 > -1.5 && place != x0 &&
-        std::acos(std::clamp(best0, -1.0, 1.0)) - std::acos(std::clamp(best, -1.0, 1.0)) < min_gain * deg)
-      place = x0;
-    static const bool debug = std::getenv("WHET_KH_DEBUG") != nullptr;
-    if (debug) {
-      const Vec3 dc = (b - a).normalized();
-      std::fprintf(stderr, "kh slide p %d q %d x0 %.5f %.5f %.5f a %.5f %.5f %.5f b %.5f %.5f %.5f chord %.3f %.3f %.3f d %.3f %.3f %.3f c2 %.3g reach %.5f moved %.5f score0 %.3f best %.3f\n",
-                   p, q, x0.x(), x0.y(), x0.z(), a.x(), a.y(), a.z(), b.x(), b.y(), b.z(), dc.x(), dc.y(), dc.z(), d.x(), d.y(), d.z(),
-                   c2.norm(), reach, (place - x0).norm(), std::acos(std::clamp(best0, -1.0, 1.0)) * 180 / std::numbers::pi,
-                   std::acos(std::clamp(best, -1.0, 1.0)) * 180 / std::numbers::pi);
-    }
-    if (place != x0 && drift_bound > 0.0) {
-      if (first_reach.size() <= qi) {
-        first_reach.resize(static_cast<std::size_t>(complex.points_size()), 0.0);
-        origin.resize(static_cast<std::size_t>(complex.points_size()), Vec3::Zero());
+    if (place != x0 && !slid_before) {
+      if (slide_reach.size() <= qi) {
+        slide_reach.resize(static_cast<std::size_t>(complex.points_size()), 0.0);
+        slide_origin.resize(static_cast<std::size_t>(complex.points_size()), Vec3::Zero());
       }
-      if (!(first_reach[qi] > 0.0)) {
-        first_reach[qi] = reach;
-        origin[qi] = x0;
-      }
+      slide_reach[qi] = reach;
+      slide_origin[qi] = x0;
     }
     return place;
   };

@@ -91,19 +91,24 @@ struct KeelCollapseOptions {
   /// judge a triangle only against itself, and a strip triangle already 60 degrees off
   /// both could turn by 75 degrees more and pass.
   bool short_turn_guard = false;
-  // ---- task kg22 (session 22): where a longer collapse puts the kept point ----
+  // ---- tasks kg22 / kh23 (sessions 22-23): where a longer collapse puts the kept point ----
   /// A collapse longer than max_length that passes every guard, but would leave a
   /// triangle of three sharp corners more than slide_deg from its recorded normal, slides
-  /// q along the line through its two recovered-edge neighbours (the edge stays on its
-  /// line), by up to slide_rel times q's distance to the nearer of them (8 places), to
-  /// the place that brings those triangles nearest their recorded normals and passes the
-  /// longer collapses' triangle rules (area, orientation, flip guard, fold guard, caps)
-  /// for every face around p and q, and the intersection guard; none better: q stays. A
-  /// longer collapse reshapes a strip triangle into one of three sharp corners turned by
-  /// 7-32 degrees (kf22: four of the nine new flipped triangles by default); refusing it
-  /// leaves the strip for the final slicing, which makes as many elsewhere.
-  /// 0 = off. docs/recover-notes.md, "The keel-sliver collapse's longer collapses: where
-  /// the kept point goes (session 22, kg22)".
+  /// q along its recovered edge's own curve: the quadratic through q fitted (least
+  /// squares, by arc length) to the edge chain's next six points on each side (at least
+  /// three each, else no slide: a corner or an edge's end is near), by up to slide_rel
+  /// times q's distance to the nearer edge neighbour (8 places), to the place that brings
+  /// those triangles nearest their recorded normals and passes the longer collapses'
+  /// triangle rules (area, orientation, flip guard, fold guard, caps) for every face
+  /// around p and q, and the intersection guard; none better: q stays. A point that slid
+  /// before stays within twice its first slide's reach of its place before it. A longer
+  /// collapse reshapes a strip triangle into one of three sharp corners turned by 7-32
+  /// degrees (kf22: four of the nine new flipped triangles by default); refusing it
+  /// leaves the strip for the final slicing, which makes as many elsewhere; the line
+  /// through q's two edge neighbours (kg22) is a chord on a round rim (sweep mc48
+  /// cylinder, unseen sn64 shallow_prism: a new flipped triangle each).
+  /// 0 = off. docs/recover-notes.md, "The keel-sliver collapse's slide along the edge's
+  /// own curve (session 23, kh23)".
   double slide_rel = 0.0;
   double slide_deg = 20.0;
 };

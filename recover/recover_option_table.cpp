@@ -90,8 +90,8 @@ const RecoverOptionSpec kTable[] = {
      "--keel-collapse-slide",
      "The keel-sliver collapse's slide: a collapse under the longer limit that would leave a triangle of three "
      "sharp corners more than --keel-collapse-slide-deg from its recorded normal moves the kept point along "
-     "its recovered edge, by up to this times its distance to the nearer edge neighbour, to the place nearest "
-     "those normals that passes the guards (default 0.5; 0 = off)"},
+     "its recovered edge's own curve (a quadratic fitted to the edge chain), by up to this times its distance to "
+     "the nearer edge neighbour, to the place nearest those normals that passes the guards (default 0.5; 0 = off)"},
     {"keel_collapse_slide_deg", &RecoverOptions::keel_collapse_slide_deg, within(0.0, 180.0), kInBatch | kInReport,
      "--keel-collapse-slide-deg",
      "The slide's angle (degrees) from the recorded normal (default 20)"},

@@ -309,16 +309,17 @@ struct RecoverOptions {
   /// 74 degrees more (to 130 / 124 degrees off its recorded / input normal) in a 0.37 ||e||
   /// collapse and stayed flipped. docs/recover-notes.md, session 21 (ke21).
   bool keel_collapse_turn_guard = true;
-  // ---- task kg22 (session 22): where the keel-sliver collapse's longer collapses go ----
+  // ---- tasks kg22 / kh23 (sessions 22-23): where the keel-sliver collapse's longer collapses go ----
   /// The slide of the keel-sliver collapse's longer collapses (KeelCollapseOptions::
   /// slide_rel, slide_deg): a collapse longer than keel_collapse_rel that would leave a
   /// triangle of three sharp corners more than keel_collapse_slide_deg from its recorded
-  /// normal moves the kept point along its recovered edge (the line through its two edge
-  /// neighbours), by up to keel_collapse_slide_rel times its distance to the nearer one,
-  /// to the place that brings those triangles nearest their recorded normals and passes
-  /// every triangle guard. 0 = off. On kf22's 21 probe rows new flipped 9 -> 6 (sweep rd64r
-  /// cylinder 3 -> 1, random seed 2 rounded64 rand_poly_0 3 -> 2); docs/recover-notes.md
-  /// "The keel-sliver collapse's longer collapses: where the kept point goes (session 22, kg22)".
+  /// normal moves the kept point along its recovered edge's own curve (a quadratic fitted
+  /// to the edge chain, six points each side), by up to keel_collapse_slide_rel times its
+  /// distance to the nearer edge neighbour, to the place that brings those triangles
+  /// nearest their recorded normals and passes every triangle guard. 0 = off. On kg22's 22
+  /// probe rows new flipped 9 -> 6 (sweep rd64r cylinder 3 -> 1, random seed 2 rounded64
+  /// rand_poly_0 3 -> 2); docs/recover-notes.md "The keel-sliver collapse's slide along the
+  /// edge's own curve (session 23, kh23)".
   double keel_collapse_slide_rel = 0.5;
   double keel_collapse_slide_deg = 20.0;  ///< degrees; see keel_collapse_slide_rel
   // ---- task geo13 (session 13): cut corners, the straddle slide's wide range ----

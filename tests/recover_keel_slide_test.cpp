@@ -1,11 +1,14 @@
-// The keel-sliver collapse's slide (RecoverOptions::keel_collapse_slide_rel, session 22,
-// kg22): a collapse under the bent rule's longer limit that would leave a triangle of
-// three sharp corners more than 20 degrees from its recorded normal moves the kept point
-// along its recovered edge to the place that brings those triangles nearest their
-// recorded normals. On the sweep's rd64r cylinder, three such collapses (2.1-2.9 x the
-// short limit) turned cap and wall strip triangles by 7-32 degrees into triangles of
-// three sharp corners that ended 95-120 degrees from the truth: the row's three new
-// flipped triangles; with the slide one is left (docs/recover-notes.md, session 22, kg22).
+// The keel-sliver collapse's slide (RecoverOptions::keel_collapse_slide_rel; sessions 22-23,
+// kg22 / kh23): a collapse under the bent rule's longer limit that would leave a triangle
+// of three sharp corners more than 20 degrees from its recorded normal moves the kept
+// point along its recovered edge's own curve (a quadratic fitted to the edge chain through
+// it) to the place that brings those triangles nearest their recorded normals. On the
+// sweep's rd64r cylinder, three such collapses (2.1-2.9 x the short limit) turned cap and
+// wall strip triangles by 7-32 degrees into triangles of three sharp corners that ended
+// 95-120 degrees from the truth: the row's three new flipped triangles; with the slide one
+// is left. kg22's slide along the line through the two edge neighbours (a chord on a round
+// rim) made one new flipped triangle on the sweep's mc48 cylinder, which the curve does
+// not (docs/recover-notes.md, sessions 22 and 23).
 #include <doctest/doctest.h>
 
 #include "recover/recover_sharp_edges.h"
@@ -13,21 +16,26 @@
 
 using namespace whet;
 
+namespace {
+
+test::Recovered run(const test::SweepInput& sweep, double slide_rel) {
+  RecoverOptions o;
+  o.keel_collapse_slide_rel = slide_rel;
+  return test::recover_and_compare(sweep.input, sweep.truth, o);
+}
+
+}  // namespace
+
 TEST_CASE("recover: the keel collapse's slide removes two new flipped triangles on cylinder at rounded 64^3 rotated 17 degrees") {
   // The input of bench/other_samplers.sh's rd64r variant (bench/sampler_variants --res 64
   // --rotate 1,2,3,17 --rounded).
   ResamplingOptions rounded;
   rounded.rounded = true;
   const test::SweepInput sweep = test::sweep_input("cylinder", 64, rounded, Vec3(1, 2, 3), 17.0);
-  auto run = [&](double slide_rel) {
-    RecoverOptions o;
-    o.keel_collapse_slide_rel = slide_rel;
-    return test::recover_and_compare(sweep.input, sweep.truth, o);
-  };
   CHECK(RecoverOptions{}.keel_collapse_slide_rel == 0.5);
   CHECK(RecoverOptions{}.keel_collapse_slide_deg == 20.0);
-  const test::Recovered before = run(0.0);
-  const test::Recovered now = run(0.5);
+  const test::Recovered before = run(sweep, 0.0);
+  const test::Recovered now = run(sweep, 0.5);
   REQUIRE(before.quality.input.has_value());
   REQUIRE(now.quality.input.has_value());
   CHECK(before.quality.input->new_flipped == 3);
@@ -36,5 +44,19 @@ TEST_CASE("recover: the keel collapse's slide removes two new flipped triangles 
   CHECK(now.report.keel_collapse.slid > 0);
   CHECK(now.quality.input->new_self_intersections == 0);
   CHECK(now.quality.input->new_edge_folds == 0);
+  CHECK(now.report.topology_unchanged);
+}
+
+TEST_CASE("recover: the keel collapse's slide keeps cylinder at marching cubes 48^3 free of new flipped triangles") {
+  // bench/other_samplers.sh's mc48 variant: kg22's slide along the chord through the two
+  // edge neighbours moved a top-rim point away from the rim point it shared a short edge
+  // with, so the final EdgeCollapse no longer merged them and a cap triangle past the rim
+  // stayed (1 new flipped); along the edge's own curve none.
+  const test::SweepInput sweep = test::sweep_input("cylinder", 48, ResamplingOptions{});
+  const test::Recovered now = run(sweep, 0.5);
+  REQUIRE(now.quality.input.has_value());
+  CHECK(now.report.keel_collapse.slid > 0);
+  CHECK(now.quality.input->new_flipped == 0);
+  CHECK(now.quality.input->new_self_intersections == 0);
   CHECK(now.report.topology_unchanged);
 }
