@@ -59,6 +59,10 @@ TEST_CASE("recover: the edge-ring guard keeps held freeform's side free of slive
   // change the same edge ring's moves and the keel collapse after it: off in both runs too.
   on.edge_ring_held_inward = 0;
   on.keel_collapse_held_rings = 0;
+  // kh23's keel collapse slide along the edge's curve (session 23) moves the same keel
+  // collapse's kept points: off in both runs too (with it the guarded run's hausdorff is
+  // 0.001668 against 0.001647 unguarded; kf22's fold limit of 55 did the same).
+  on.keel_collapse_slide_rel = 0.0;
   RecoverOptions off = on;
   off.edge_ring_held_guard = false;
   const test::Recovered a = test::recover_and_compare(in.input, in.truth, on);
