@@ -122,6 +122,11 @@ HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const
     }
   const double clear2 = o.far_rel * s * o.far_rel * s;
   std::vector<Vec3> nsum(units.size(), Vec3::Zero());
+  // The offsets (CornerUnitRefitOptions::offset_rel): the sum and count of each unit's moves
+  // onto a flat far ring's plane (the mean when several corners move one unit).
+  std::vector<Vec3> csum(units.size(), Vec3::Zero());
+  std::vector<int> ccount(units.size(), 0);
+  const double flat_cos = cos_deg(o.offset_flat_deg), cap = o.offset_rel * s;
   std::vector<std::int32_t> near, far;
   std::vector<double> w;
   for (PointId p = 0; p < complex.points_size(); ++p) {
@@ -152,13 +157,20 @@ HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const
     field.gather_indices(v, o.far_rel * s, sup, far);
     for (const Face& f : faces) {
       const double d = f.n.dot(f.c);
-      Vec3 sn = Vec3::Zero();
+      // the far ring of face f: units 2 .. far_rel sigma_c out, near f's normal and plane
+      const auto in_far_ring = [&](const HermiteUnit& u) {
+        if (u.normal.isZero(0.0) || (u.center - v).squaredNorm() < 4.0 * s * s) return false;
+        return !(u.normal.dot(f.n) < far_cos || std::abs(f.n.dot(u.center) - d) > o.far_band_rel * s);
+      };
+      Vec3 sn = Vec3::Zero(), sc = Vec3::Zero();
+      double sa = 0.0;
       int count = 0;
       for (const std::int32_t i : far) {
         const HermiteUnit& u = all[static_cast<std::size_t>(i)];
-        if (u.normal.isZero(0.0) || (u.center - v).squaredNorm() < 4.0 * s * s) continue;
-        if (u.normal.dot(f.n) < far_cos || std::abs(f.n.dot(u.center) - d) > o.far_band_rel * s) continue;
+        if (!in_far_ring(u)) continue;
         sn += u.area * u.normal;
+        sc += u.area * u.center;
+        sa += u.area;
         ++count;
       }
       if (count < o.far_min_units || !(sn.norm() > 0)) continue;
@@ -166,9 +178,38 @@ HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const
       if (!(nf.dot(f.n) < tilt_cos)) continue;  // near and far agree: leave the face alone
       ++rep.faces;
       for (const std::int32_t i : f.members) nsum[static_cast<std::size_t>(i)] += nf;
+      if (!(cap > 0.0) || !(sa > 0.0)) continue;
+      if (count < o.offset_min_far_units) continue;  // a narrow face: its ring is a strip
+      // A wide, flat far ring (at least offset_min_far_units units, every normal within
+      // offset_flat_deg of the far fit; not a curved face, whose ring is no plane, nor a
+      // narrow one such as a thin rib's end, whose ring is a strip beside the corner) also
+      // gives the face's place: the near units, sagging with the rounded blend, move along
+      // the far normal onto the ring's plane (through its area-weighted centroid), each by
+      // at most offset_rel sigma_c.
+      bool flat = true;
+      for (const std::int32_t i : far) {
+        const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+        if (in_far_ring(u) && u.normal.dot(nf) < flat_cos) {
+          flat = false;
+          break;
+        }
+      }
+      if (!flat) continue;
+      ++rep.offset_faces;
+      const Vec3 pf = sc / sa;
+      for (const std::int32_t i : f.members) {
+        const double off = std::clamp(nf.dot(all[static_cast<std::size_t>(i)].center - pf), -cap, cap);
+        if (off == 0.0) continue;
+        csum[static_cast<std::size_t>(i)] -= off * nf;
+        ++ccount[static_cast<std::size_t>(i)];
+      }
     }
   }
   for (std::size_t i = 0; i < units.size(); ++i) {
+    if (ccount[i] > 0) {
+      units[i].center += csum[i] / ccount[i];
+      ++rep.offset_units;
+    }
     if (!(nsum[i].norm() > 0)) continue;
     units[i].normal = nsum[i].normalized();
     ++rep.units;

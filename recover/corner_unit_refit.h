@@ -32,6 +32,16 @@ struct CornerUnitRefitOptions {
   double far_deg = 12.0;      ///< far units within this of the near fit's normal ...
   double far_band_rel = 1.0;  ///< ... and this far (x sigma_c) of its plane
   int far_min_units = 5;      ///< fewer far units: no far fit, the face is left alone
+  /// A refitted face whose far ring is flat (every far unit's normal within offset_flat_deg
+  /// of the far fit) also has its near units' centres moved along the far normal onto the
+  /// far ring's plane, each by at most offset_rel (x sigma_c; 0 = normals only). Rounded
+  /// sampling leaves a face's last units before a corner sunk 0.2-0.45 ||e|| inside its
+  /// plane, and Eq. 4 put the face's points there (kf22's place flips, session 23).
+  /// Not on a face whose far ring holds fewer than offset_min_far_units units: a narrow face
+  /// (unseen thin_rib's end, 6 units: its hausdorff at sn64 went over the input's).
+  double offset_rel = 0.3;
+  double offset_flat_deg = 4.5;
+  int offset_min_far_units = 20;
   /// No corner within far_rel sigma_c of a corner of an isolated face (kernel/faces_around.h
   /// is_isolated_face: an inverted triangle the builder cut off, held by
   /// recover/isolated_face_hold.h) is refitted: the hostile duplicated + inverted box took
@@ -44,6 +54,8 @@ struct CornerUnitRefitReport {
   int corners = 0;  ///< sharp points at a corner of three faces
   int faces = 0;    ///< (corner, face) pairs whose near units were refitted
   int units = 0;    ///< units re-encoded (each counted once)
+  int offset_faces = 0;  ///< of `faces`, those whose far ring was flat (offsets applied)
+  int offset_units = 0;  ///< units whose centre moved (each counted once)
 };
 
 /// The Hermite field with, at each corner of three faces, the near units (centre within

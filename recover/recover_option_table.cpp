@@ -276,6 +276,14 @@ const RecoverOptionSpec kTable[] = {
      "After geometry recovering, at corners of three faces: a face whose units within 2 sigma_c fit a plane "
      "turned more than this (degrees) from the same face's units 2-4 sigma_c out takes the far fit's normal "
      "on those units (default 6; 0 = off; not on noisy input)"},
+    {"corner_refit_offset_rel", &RecoverOptions::corner_refit_offset_rel, within(0.0, 2.0),
+     kInBatch | kInReport | kValidated, "--corner-refit-offset",
+     "With the corner refit: a refitted face whose far ring is flat also moves its near units' centres "
+     "along the far normal onto the far ring's plane, each by at most this x sigma_c (default 0.3; 0 = off)"},
+    {"corner_refit_flat_deg", &RecoverOptions::corner_refit_flat_deg, within(0.0, 90.0),
+     kInBatch | kInReport | kValidated, "--corner-refit-flat",
+     "A far ring is flat for the corner refit's offsets when every far unit's normal lies within this "
+     "(degrees) of the far fit (default 4.5)"},
     {"geometry_slide_cone_deg", &RecoverOptions::geometry_slide_cone_deg, range(0.0, 180.0, false, true),
      kInBatch | kInReport,
      "--geometry-slide",

@@ -553,6 +553,8 @@ class Recoverer {
       CornerUnitRefitOptions ro;
       ro.sigma_c = report_.params.sigma_c;
       ro.tilt_deg = options_.corner_refit_deg;
+      ro.offset_rel = options_.corner_refit_offset_rel;
+      ro.offset_flat_deg = options_.corner_refit_flat_deg;
       field = corner_unit_refit(complex_, state_.sharp_point, field, ro, &report_.corner_refit);
     }
     report_.seconds.geometry = seconds_since(t0);

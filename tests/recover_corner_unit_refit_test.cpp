@@ -171,6 +171,83 @@ TEST_CASE("corner_unit_refit: a face's near units tilted against its far ring ta
   CHECK(rep.units == refitted);
 }
 
+TEST_CASE("corner_unit_refit: a refitted face's sunk near units move onto a flat far ring's plane, by at most offset_rel sigma_c") {
+  // Rounded sampling leaves a face's last units before a corner sunk inside its plane (kf22:
+  // 0.2-0.45 ||e||); here the z = 0 face's tilted near units sit 0.3 (0.2 sigma_c) inside the
+  // solid (z > 0), the far ring on z = 0.
+  Corner c = tilted_corner(8.0);
+  std::vector<std::size_t> sunk;
+  for (std::size_t i = 0; i < c.units.size(); ++i)
+    if (c.units[i].normal.z() < -0.9 && c.units[i].normal.z() > -0.999 && c.units[i].center.norm() < 3.0) {
+      c.units[i].center.z() = 0.3;
+      sunk.push_back(i);
+    }
+  REQUIRE(!sunk.empty());
+  CornerUnitRefitOptions o;
+  o.sigma_c = 1.5;
+  CHECK(o.offset_rel == 0.3);
+  CHECK(o.offset_flat_deg == 4.5);
+  auto run = [&](const CornerUnitRefitOptions& opt, const std::vector<HermiteUnit>& units, CornerUnitRefitReport& rep) {
+    return corner_unit_refit(c.complex, c.sharp, HermiteCollection(units, 3.0), opt, &rep);
+  };
+  SUBCASE("on the far plane (the cap, 0.45, is not reached)") {
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = run(o, c.units, rep);
+    CHECK(rep.faces == 1);
+    CHECK(rep.offset_faces == 1);
+    CHECK(rep.offset_units == static_cast<int>(sunk.size()));
+    for (const std::size_t i : sunk) {
+      CHECK(std::abs(out.units()[i].center.z()) < 1e-12);
+      CHECK(out.units()[i].center.x() == c.units[i].center.x());  // only along the far normal
+      CHECK((out.units()[i].normal - Vec3(0, 0, -1)).norm() < 1e-9);
+    }
+    for (std::size_t i = 0; i < c.units.size(); ++i)
+      if (!std::binary_search(sunk.begin(), sunk.end(), i)) CHECK(out.units()[i].center == c.units[i].center);
+  }
+  SUBCASE("a cap of 0.1 sigma_c moves each by 0.15") {
+    CornerUnitRefitOptions capped = o;
+    capped.offset_rel = 0.1;
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = run(capped, c.units, rep);
+    for (const std::size_t i : sunk) CHECK(std::abs(out.units()[i].center.z() - 0.15) < 1e-12);
+  }
+  SUBCASE("offset_rel 0: normals only") {
+    CornerUnitRefitOptions off = o;
+    off.offset_rel = 0.0;
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = run(off, c.units, rep);
+    CHECK(rep.faces == 1);
+    CHECK(rep.offset_units == 0);
+    for (const std::size_t i : sunk) CHECK(out.units()[i].center == c.units[i].center);
+  }
+  SUBCASE("a far ring of fewer than offset_min_far_units units (a narrow face): normals only") {
+    CornerUnitRefitOptions narrow = o;
+    CHECK(narrow.offset_min_far_units == 20);
+    narrow.offset_min_far_units = 1000;
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = run(narrow, c.units, rep);
+    CHECK(rep.faces == 1);
+    CHECK(rep.offset_faces == 0);
+    for (const std::size_t i : sunk) CHECK(out.units()[i].center == c.units[i].center);
+  }
+  SUBCASE("a far ring that is not flat (one far unit 6 degrees off): normals only") {
+    std::vector<HermiteUnit> units = c.units;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(6.0 * std::numbers::pi / 180.0, Vec3::UnitY()).toRotationMatrix();
+    bool turned = false;
+    for (HermiteUnit& u : units)
+      if (!turned && u.normal.z() < -0.999 && u.center.norm() > 3.5 && u.center.norm() < 5.5) {
+        u.normal = R * u.normal;
+        turned = true;
+      }
+    REQUIRE(turned);
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = run(o, units, rep);
+    CHECK(rep.faces == 1);
+    CHECK(rep.offset_faces == 0);
+    for (const std::size_t i : sunk) CHECK(out.units()[i].center == c.units[i].center);
+  }
+}
+
 TEST_CASE("corner_unit_refit: near and far fits within the tilt, a point off the sharp region, or the option off: the field as it was") {
   CornerUnitRefitOptions o;
   o.sigma_c = 1.5;
@@ -257,6 +334,27 @@ TEST_CASE("recover: the corner units refitted from the far ring halve kc19's cor
   CHECK(b.report.topology_unchanged);
   CHECK(b.quality.f1 >= a.quality.f1);                            // 0.9342 -> 0.94
   CHECK(b.quality.normal_err_deg <= a.quality.normal_err_deg);   // 1.266 -> 1.22
+}
+
+TEST_CASE("recover: the corner refit's offsets take the corner flips left on random seed 2 rand_poly_0 (rounded64)") {
+  ResamplingOptions rounded;
+  rounded.rounded = true;
+  const MeshSoup input = resample_scene(seed2_poly0().scene, 64, rounded);
+  RecoverOptions off;
+  off.corner_refit_offset_rel = 0.0;
+  const test::Recovered a = test::recover_and_compare(input, seed2_poly0().ground_truth, off);
+  const test::Recovered b = test::recover_and_compare(input, seed2_poly0().ground_truth, RecoverOptions{});
+  MESSAGE("new flipped without / with the offsets: " << a.quality.input->new_flipped << " / "
+          << b.quality.input->new_flipped << ", f1 " << a.quality.f1 << " / " << b.quality.f1
+          << ", normal error " << a.quality.normal_err_deg << " / " << b.quality.normal_err_deg
+          << ", units moved " << b.report.corner_refit.offset_units);
+  CHECK(a.report.corner_refit.offset_units == 0);
+  CHECK(b.report.corner_refit.offset_units > 0);
+  CHECK(a.quality.input->new_flipped == 2);  // with kh23's keel slide (3 in session 22)
+  CHECK(b.quality.input->new_flipped == 0);
+  CHECK(b.quality.input->new_self_intersections == 0);
+  CHECK(b.report.topology_unchanged);
+  CHECK(b.quality.normal_err_deg < a.quality.normal_err_deg);  // 1.201 -> 1.18
 }
 
 TEST_CASE("recover option table: corner_refit_deg is range-checked (0 = off .. 90)") {

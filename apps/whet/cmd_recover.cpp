@@ -159,7 +159,9 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                                             {"held", c.held}});
   j["corner_refit"] = {{"corners", r.corner_refit.corners},  // kd20
                        {"faces", r.corner_refit.faces},
-                       {"units", r.corner_refit.units}};
+                       {"units", r.corner_refit.units},
+                       {"offset_faces", r.corner_refit.offset_faces},  // session 23
+                       {"offset_units", r.corner_refit.offset_units}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
   nlohmann::json rounds = nlohmann::json::array();
