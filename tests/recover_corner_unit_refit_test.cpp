@@ -12,6 +12,7 @@
 #include <map>
 #include <numbers>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -35,6 +36,15 @@ const BundledModel& seed2_poly0() {
   const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "rand_poly_0"; });
   REQUIRE(it != models.end());
   return *it;
+}
+
+// Random seed 2 rand_poly_0 at rounded 64^3 recovered with `off` and with the defaults.
+std::pair<test::Recovered, test::Recovered> seed2_poly0_off_and_default(const RecoverOptions& off) {
+  ResamplingOptions rounded;
+  rounded.rounded = true;
+  const MeshSoup input = resample_scene(seed2_poly0().scene, 64, rounded);
+  return {test::recover_and_compare(input, seed2_poly0().ground_truth, off),
+          test::recover_and_compare(input, seed2_poly0().ground_truth, RecoverOptions{})};
 }
 
 // Three faces of the octant x, y, z >= 0 seen from outside (normals -x, -y, -z), n x n unit
@@ -211,24 +221,25 @@ TEST_CASE("corner_unit_refit: a refitted face's sunk near units move onto a flat
     const HermiteCollection out = run(capped, c.units, rep);
     for (const std::size_t i : sunk) CHECK(std::abs(out.units()[i].center.z() - 0.15) < 1e-12);
   }
+  // The face refitted (its normal) but no centre moved.
+  auto normals_only = [&](const CornerUnitRefitOptions& opt, const std::vector<HermiteUnit>& units) {
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = run(opt, units, rep);
+    CHECK(rep.faces == 1);
+    CHECK(rep.offset_faces == 0);
+    CHECK(rep.offset_units == 0);
+    for (const std::size_t i : sunk) CHECK(out.units()[i].center == c.units[i].center);
+  };
   SUBCASE("offset_rel 0: normals only") {
     CornerUnitRefitOptions off = o;
     off.offset_rel = 0.0;
-    CornerUnitRefitReport rep;
-    const HermiteCollection out = run(off, c.units, rep);
-    CHECK(rep.faces == 1);
-    CHECK(rep.offset_units == 0);
-    for (const std::size_t i : sunk) CHECK(out.units()[i].center == c.units[i].center);
+    normals_only(off, c.units);
   }
   SUBCASE("a far ring of fewer than offset_min_far_units units (a narrow face): normals only") {
     CornerUnitRefitOptions narrow = o;
     CHECK(narrow.offset_min_far_units == 20);
     narrow.offset_min_far_units = 1000;
-    CornerUnitRefitReport rep;
-    const HermiteCollection out = run(narrow, c.units, rep);
-    CHECK(rep.faces == 1);
-    CHECK(rep.offset_faces == 0);
-    for (const std::size_t i : sunk) CHECK(out.units()[i].center == c.units[i].center);
+    normals_only(narrow, c.units);
   }
   SUBCASE("a far ring that is not flat (one far unit 6 degrees off): normals only") {
     std::vector<HermiteUnit> units = c.units;
@@ -240,11 +251,7 @@ TEST_CASE("corner_unit_refit: a refitted face's sunk near units move onto a flat
         turned = true;
       }
     REQUIRE(turned);
-    CornerUnitRefitReport rep;
-    const HermiteCollection out = run(o, units, rep);
-    CHECK(rep.faces == 1);
-    CHECK(rep.offset_faces == 0);
-    for (const std::size_t i : sunk) CHECK(out.units()[i].center == c.units[i].center);
+    normals_only(o, units);
   }
 }
 
@@ -314,13 +321,9 @@ TEST_CASE("corner_unit_refit: a shallow corner (three faces whose normals lie 8.
 }
 
 TEST_CASE("recover: the corner units refitted from the far ring halve kc19's corner flips (random seed 2 rand_poly_0, rounded64)") {
-  ResamplingOptions rounded;
-  rounded.rounded = true;
-  const MeshSoup input = resample_scene(seed2_poly0().scene, 64, rounded);
   RecoverOptions off;
   off.corner_refit_deg = 0.0;
-  const test::Recovered a = test::recover_and_compare(input, seed2_poly0().ground_truth, off);
-  const test::Recovered b = test::recover_and_compare(input, seed2_poly0().ground_truth, RecoverOptions{});
+  const auto [a, b] = seed2_poly0_off_and_default(off);
   MESSAGE("new flipped off / on: " << a.quality.input->new_flipped << " / " << b.quality.input->new_flipped
           << ", f1 " << a.quality.f1 << " / " << b.quality.f1 << ", normal error " << a.quality.normal_err_deg
           << " / " << b.quality.normal_err_deg << ", refitted units " << b.report.corner_refit.units);
@@ -337,13 +340,9 @@ TEST_CASE("recover: the corner units refitted from the far ring halve kc19's cor
 }
 
 TEST_CASE("recover: the corner refit's offsets take the corner flips left on random seed 2 rand_poly_0 (rounded64)") {
-  ResamplingOptions rounded;
-  rounded.rounded = true;
-  const MeshSoup input = resample_scene(seed2_poly0().scene, 64, rounded);
   RecoverOptions off;
   off.corner_refit_offset_rel = 0.0;
-  const test::Recovered a = test::recover_and_compare(input, seed2_poly0().ground_truth, off);
-  const test::Recovered b = test::recover_and_compare(input, seed2_poly0().ground_truth, RecoverOptions{});
+  const auto [a, b] = seed2_poly0_off_and_default(off);
   MESSAGE("new flipped without / with the offsets: " << a.quality.input->new_flipped << " / "
           << b.quality.input->new_flipped << ", f1 " << a.quality.f1 << " / " << b.quality.f1
           << ", normal error " << a.quality.normal_err_deg << " / " << b.quality.normal_err_deg
