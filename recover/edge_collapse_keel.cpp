@@ -283,22 +283,21 @@ KeelCollapseReport collapse_keel_slivers(PatchComplex& complex, MeshRecoveringSt
   constexpr double kSlideDrift = 2.0;  // a point's total slide: at most this x its first reach
   std::vector<Vec3> slide_origin;      // a point's place before its first slide
   std::vector<double> slide_reach;     // that slide's reach (0: not slid)
+  // The sharp points joined to `at` by a recovered sharp edge, other than `from`.
+  auto edge_neighbours = [&](PointId from, PointId at) {
+    std::vector<PointId> out;
+    for (const PointId r : complex.point_neighbours(at))
+      if (r != from && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, at, r, options.cos_theta))
+        out.push_back(r);
+    return out;
+  };
   // The one recovered-edge neighbour of `at` other than `from` (-1: none or several).
   auto chain_next = [&](PointId from, PointId at) {
-    PointId found = -1;
-    int n = 0;
-    for (const PointId r : complex.point_neighbours(at))
-      if (r != from && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, at, r, options.cos_theta)) {
-        found = r;
-        ++n;
-      }
-    return n == 1 ? found : PointId(-1);
+    const std::vector<PointId> next = edge_neighbours(from, at);
+    return next.size() == 1 ? next[0] : PointId(-1);
   };
   auto slid_place = [&](PointId p, PointId q, const Vec3& x0) {
-    std::vector<PointId> ends;
-    for (const PointId r : complex.point_neighbours(q))
-      if (r != p && state.is_sharp_point(r) && is_recovered_sharp_edge(complex, q, r, options.cos_theta))
-        ends.push_back(r);
+    const std::vector<PointId> ends = edge_neighbours(p, q);
     if (ends.size() != 2) return x0;
     double best = 0.0;
     if (!place_ok(p, q, x0, best)) best = -2.0;  // q's own place passes the guards that ran

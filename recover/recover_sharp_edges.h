@@ -504,8 +504,8 @@ struct RecoverOptions {
   /// (session 20, kd20)" and its session 21 sequel (ke21).
   double corner_refit_deg = 6.0;
   /// CornerUnitRefitOptions::offset_rel and offset_flat_deg (session 23): a refitted face
-  /// whose far ring is flat (every far unit's normal within corner_refit_flat_deg degrees of
-  /// the far fit) also has its near units' centres moved along the far normal onto the far
+  /// whose far ring is wide (CornerUnitRefitOptions::offset_min_far_units, 20) and flat
+  /// (every far unit's normal within corner_refit_flat_deg degrees of the far fit) also has its near units' centres moved along the far normal onto the far
   /// ring's plane, by at most corner_refit_offset_rel sigma_c each (0 = normals only). Rounded
   /// sampling leaves a face's last units before a corner sunk 0.2-0.45 ||e|| inside its
   /// plane (kf22's place flips). docs/recover-notes.md "..., class C, fourth part".
