@@ -93,6 +93,43 @@ bool cannot_span_corner(std::span<const HermiteUnit> all, std::span<const std::i
   return 3.0 * delta / cone_cos < det * (1.0 - 1e-9);  // margin for the rounding of both sides
 }
 
+// The flat part of a far ring (CornerUnitRefitOptions::offset_flat_share): the ring's units
+// within the cone of the part's own area-weighted mean normal, found by three passes seeded
+// at the whole ring's fit `seed` (another face's blend at the ring's edge pulls the whole
+// fit off the face; a pass with the part's own normal leaves it out). A ring flat within
+// the cone of `seed` is its own flat part: the first pass takes every unit, and the later
+// ones the same.
+struct FlatPart {
+  Vec3 n = Vec3::Zero();  // unit normal (the last pass's mean)
+  Vec3 c = Vec3::Zero();  // area-weighted centroid
+  double area = 0.0;
+  int count = 0;
+};
+
+template <class InRing>
+FlatPart flat_part(std::span<const HermiteUnit> all, std::span<const std::int32_t> far, const InRing& in_ring,
+                   const Vec3& seed, double cone_cos) {
+  FlatPart part;
+  Vec3 axis = seed;
+  for (int pass = 0; pass < 3; ++pass) {
+    Vec3 sn = Vec3::Zero(), sc = Vec3::Zero();
+    double sa = 0.0;
+    int count = 0;
+    for (const std::int32_t i : far) {
+      const HermiteUnit& u = all[static_cast<std::size_t>(i)];
+      if (!in_ring(u) || u.normal.dot(axis) < cone_cos) continue;
+      sn += u.area * u.normal;
+      sc += u.area * u.center;
+      sa += u.area;
+      ++count;
+    }
+    if (!(sn.norm() > 0) || !(sa > 0)) break;
+    axis = sn.normalized();
+    part = {axis, sc / sa, sa, count};
+  }
+  return part;
+}
+
 }  // namespace
 
 HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const char> sharp_point,
@@ -180,27 +217,26 @@ HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const
       for (const std::int32_t i : f.members) nsum[static_cast<std::size_t>(i)] += nf;
       if (!(cap > 0.0) || !(sa > 0.0)) continue;
       if (count < o.offset_min_far_units) continue;  // a narrow face: its ring is a strip
-      // A wide, flat far ring (at least offset_min_far_units units, every normal within
-      // offset_flat_deg of the far fit; not a curved face, whose ring is no plane, nor a
-      // narrow one such as a thin rib's end, whose ring is a strip beside the corner) also
-      // gives the face's place: the near units, sagging with the rounded blend, move along
-      // the far normal onto the ring's plane (through its area-weighted centroid), each by
-      // at most offset_rel sigma_c.
-      bool flat = true;
-      for (const std::int32_t i : far) {
-        const HermiteUnit& u = all[static_cast<std::size_t>(i)];
-        if (in_far_ring(u) && u.normal.dot(nf) < flat_cos) {
-          flat = false;
-          break;
-        }
-      }
-      if (!flat) continue;
+      // A wide far ring whose flat part (units within offset_flat_deg of that part's own
+      // fit) carries at least offset_flat_share of its area also gives the face's place:
+      // the near units, sagging with the rounded blend, move along the flat part's normal
+      // onto its plane (through its area-weighted centroid), each by at most offset_rel
+      // sigma_c. Not a curved face, whose ring is no plane, nor a narrow one such as a thin
+      // rib's end, whose ring is a strip beside the corner.
+      const FlatPart flat = flat_part(all, far, in_far_ring, nf, flat_cos);
+      if (!(flat.area >= o.offset_flat_share * sa) || flat.count < o.offset_min_far_units) continue;
+      // A flat part short of the whole ring whose centroid lies near the ring's inner edge
+      // is a band beside the corner: its plane's tilt along the radius is ill-determined, and
+      // the near units put onto it inherit the tilt (sweep rd48 concave_corner: a band at
+      // 2.1-2.3 sigma_c, 6 degrees off the truth, and two triangles turned over).
+      if (flat.area < sa && (flat.c - v).squaredNorm() < o.offset_flat_min_dist_rel * o.offset_flat_min_dist_rel * s * s)
+        continue;
       ++rep.offset_faces;
-      const Vec3 pf = sc / sa;
+      if (flat.area < sa) ++rep.offset_partial;
       for (const std::int32_t i : f.members) {
-        const double off = std::clamp(nf.dot(all[static_cast<std::size_t>(i)].center - pf), -cap, cap);
+        const double off = std::clamp(flat.n.dot(all[static_cast<std::size_t>(i)].center - flat.c), -cap, cap);
         if (off == 0.0) continue;
-        csum[static_cast<std::size_t>(i)] -= off * nf;
+        csum[static_cast<std::size_t>(i)] -= off * flat.n;
         ++ccount[static_cast<std::size_t>(i)];
       }
     }

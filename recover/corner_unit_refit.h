@@ -32,15 +32,26 @@ struct CornerUnitRefitOptions {
   double far_deg = 12.0;      ///< far units within this of the near fit's normal ...
   double far_band_rel = 1.0;  ///< ... and this far (x sigma_c) of its plane
   int far_min_units = 5;      ///< fewer far units: no far fit, the face is left alone
-  /// A refitted face whose far ring is flat (every far unit's normal within offset_flat_deg
-  /// of the far fit) also has its near units' centres moved along the far normal onto the
-  /// far ring's plane, each by at most offset_rel (x sigma_c; 0 = normals only). Rounded
-  /// sampling leaves a face's last units before a corner sunk 0.2-0.45 ||e|| inside its
-  /// plane, and Eq. 4 put the face's points there (kf22's place flips, session 23).
-  /// Not on a face whose far ring holds fewer than offset_min_far_units units: a narrow face
-  /// (unseen thin_rib's end, 6 units: its hausdorff at sn64 went over the input's).
+  /// A refitted face whose far ring is flat also has its near units' centres moved along the
+  /// flat part's normal onto its plane, each by at most offset_rel (x sigma_c; 0 = normals
+  /// only). Rounded sampling leaves a face's last units before a corner sunk 0.2-0.45 ||e||
+  /// inside its plane, and Eq. 4 put the face's points there (kf22's place flips, session
+  /// 23). The ring's flat part: its units within offset_flat_deg of the part's own mean
+  /// normal (three passes from the far fit); the ring counts as flat when that part holds at
+  /// least offset_flat_share of the ring's area (1 = the whole ring, session 23's rule;
+  /// 0.75 since session 24: another face's blend at the ring's edge, 3-6 ||e|| out, made
+  /// random seed 1 rand_poly_0's rings fail the whole-ring rule, and a place flip stayed).
+  /// Not on a face whose flat part holds fewer than offset_min_far_units units: a narrow
+  /// face (unseen thin_rib's end, 6 units: its hausdorff at sn64 went over the input's).
   double offset_rel = 0.3;
   double offset_flat_deg = 4.5;
+  double offset_flat_share = 0.75;
+  /// A flat part short of the whole ring counts only when its centroid lies at least this
+  /// far from the corner point (x sigma_c; the ring spans 2 .. far_rel): a band at the
+  /// ring's inner edge does not fix its plane's tilt along the radius (sweep rd48
+  /// concave_corner, session 24: bands at 2.1-2.3 sigma_c, 6 degrees off the truth; any
+  /// bound in 2.35-2.6 gave the same flips on the probe rows).
+  double offset_flat_min_dist_rel = 2.5;
   int offset_min_far_units = 20;
   /// No corner within far_rel sigma_c of a corner of an isolated face (kernel/faces_around.h
   /// is_isolated_face: an inverted triangle the builder cut off, held by
@@ -55,6 +66,7 @@ struct CornerUnitRefitReport {
   int faces = 0;    ///< (corner, face) pairs whose near units were refitted
   int units = 0;    ///< units re-encoded (each counted once)
   int offset_faces = 0;  ///< of `faces`, those whose far ring was flat (offsets applied)
+  int offset_partial = 0;  ///< of `offset_faces`, those whose flat part was not the whole ring
   int offset_units = 0;  ///< units whose centre moved (each counted once)
 };
 

@@ -282,8 +282,17 @@ const RecoverOptionSpec kTable[] = {
      "along the far normal onto the far ring's plane, each by at most this x sigma_c (default 0.3; 0 = off)"},
     {"corner_refit_flat_deg", &RecoverOptions::corner_refit_flat_deg, within(0.0, 90.0),
      kInBatch | kInReport | kValidated, "--corner-refit-flat",
-     "A far ring is flat for the corner refit's offsets when every far unit's normal lies within this "
-     "(degrees) of the far fit (default 4.5)"},
+     "A far ring is flat for the corner refit's offsets when its units within this (degrees) of their "
+     "own mean normal hold --corner-refit-flat-share of its area (default 4.5)"},
+    {"corner_refit_flat_share", &RecoverOptions::corner_refit_flat_share, within(0.0, 1.0),
+     kInBatch | kInReport | kValidated, "--corner-refit-flat-share",
+     "The share of a far ring's area its flat part must hold for the corner refit's offsets, which then "
+     "use that part's plane (default 0.75; 1 = the whole ring flat)"},
+    {"final_slivers_edge_rel", &RecoverOptions::final_slivers_edge_rel, at_least(0.0),
+     kInBatch | kInReport | kValidated, "--final-slivers-edge",
+     "The sliver clean-ups after the mesh-recovering loop sweep once more after their sweep at the first "
+     "clean-up's limit (0.05), collapsing edges shorter than this x mean edge and splitting flat caps whose "
+     "apex is as near the opposite edge (default 0.08; at or under 0.05 = no second sweep; not on noisy input)"},
     {"geometry_slide_cone_deg", &RecoverOptions::geometry_slide_cone_deg, range(0.0, 180.0, false, true),
      kInBatch | kInReport,
      "--geometry-slide",

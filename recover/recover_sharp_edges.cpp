@@ -362,8 +362,7 @@ class Recoverer {
     // The points of the recovered sharp edges stay: a sliver next to an edge collapses
     // into the edge, never the edge into the sliver's other end.
     const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
-    report_.final_slivers = collapse_slivers(complex_, report_.mean_edge, final_sliver_options(), on_edge, &state_);
-    carry_references(report_.final_slivers.splits);  // its cap splits, as MeshSlicing's
+    report_.final_slivers = final_sliver_sweeps(on_edge);
     compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("final sliver clean-up");
@@ -390,11 +389,31 @@ class Recoverer {
     if (report_.needle_collapse.collapsed == 0) return;
     t0 = Clock::now();
     const std::vector<char> on_edge = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
-    report_.needle_slivers = collapse_slivers(complex_, report_.mean_edge, final_sliver_options(), on_edge, &state_);
-    carry_references(report_.needle_slivers.splits);
+    report_.needle_slivers = final_sliver_sweeps(on_edge);
     compact();
     report_.seconds.slivers += seconds_since(t0);
     checkpoint("sliver clean-up after EdgeCollapse");
+  }
+
+  // A clean-up after the loop: at the first clean-up's limit, then (session 24,
+  // RecoverOptions::final_slivers_edge_rel) once more at the higher limit for the flat caps
+  // MeshSlicing and EdgeCollapse leave, from the mesh the first limit cleaned (one sweep at
+  // the higher limit alone takes other collapses first, and on unseen thin_rib mc64 left a
+  // tangle of coincident points with two triangles turned over). The cap splits of both go
+  // to the references, as MeshSlicing's.
+  SliverCleanupReport final_sliver_sweeps(const std::vector<char>& on_edge) {
+    const SliverCleanupOptions first = final_sliver_options();
+    SliverCleanupReport rep = collapse_slivers(complex_, report_.mean_edge, first, on_edge, &state_);
+    carry_references(rep.splits);
+    if (report_.noisy || !(options_.final_slivers_edge_rel > first.max_edge_rel)) return rep;
+    compact();  // renumbers the points: the edges' points are found again
+    SliverCleanupOptions higher = first;
+    higher.max_edge_rel = options_.final_slivers_edge_rel;
+    const std::vector<char> on_edge_now = points_on_sharp_edges(complex_, options_.recognition.cos_theta);
+    SliverCleanupReport more = collapse_slivers(complex_, report_.mean_edge, higher, on_edge_now, &state_);
+    carry_references(more.splits);
+    add_sliver_counts(rep, more);
+    return rep;
   }
 
   // The clean-ups after the loop: the first one's options with the guard's shared-point
@@ -555,6 +574,7 @@ class Recoverer {
       ro.tilt_deg = options_.corner_refit_deg;
       ro.offset_rel = options_.corner_refit_offset_rel;
       ro.offset_flat_deg = options_.corner_refit_flat_deg;
+      ro.offset_flat_share = options_.corner_refit_flat_share;
       field = corner_unit_refit(complex_, state_.sharp_point, field, ro, &report_.corner_refit);
     }
     report_.seconds.geometry = seconds_since(t0);

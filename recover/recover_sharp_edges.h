@@ -503,14 +503,29 @@ struct RecoverOptions {
   /// docs/recover-notes.md "..., class C: the corner units refitted from the far ring
   /// (session 20, kd20)" and its session 21 sequel (ke21).
   double corner_refit_deg = 6.0;
-  /// CornerUnitRefitOptions::offset_rel and offset_flat_deg (session 23): a refitted face
-  /// whose far ring is wide (CornerUnitRefitOptions::offset_min_far_units, 20) and flat
-  /// (every far unit's normal within corner_refit_flat_deg degrees of the far fit) also has its near units' centres moved along the far normal onto the far
-  /// ring's plane, by at most corner_refit_offset_rel sigma_c each (0 = normals only). Rounded
-  /// sampling leaves a face's last units before a corner sunk 0.2-0.45 ||e|| inside its
-  /// plane (kf22's place flips). docs/recover-notes.md "..., class C, fourth part".
+  /// CornerUnitRefitOptions::offset_rel, offset_flat_deg and offset_flat_share (sessions 23
+  /// and 24): a refitted face whose far ring is flat (the units within corner_refit_flat_deg
+  /// degrees of their own mean normal hold at least corner_refit_flat_share of the ring's
+  /// area, and at least CornerUnitRefitOptions::offset_min_far_units, 20) also has its near
+  /// units' centres moved along that flat part's normal onto its plane, by at most
+  /// corner_refit_offset_rel sigma_c each (0 = normals only). Rounded sampling leaves a
+  /// face's last units before a corner sunk 0.2-0.45 ||e|| inside its plane (kf22's place
+  /// flips). docs/recover-notes.md "..., class C, fourth part" and "..., fifth part".
   double corner_refit_offset_rel = 0.3;
   double corner_refit_flat_deg = 4.5;
+  double corner_refit_flat_share = 0.75;
+  // ---- session 24: the final sliver clean-ups' second sweep ----
+  /// Each sliver clean-up after the mesh-recovering loop, on input that is not noisy, sweeps
+  /// once more with SliverCleanupOptions::max_edge_rel set to this (x ||e||) after its sweep
+  /// at slivers.max_edge_rel (the first clean-up's limit, 0.05); at or under that limit,
+  /// no second sweep. The 0.05 is measured on samplers' slivers; after the loop,
+  /// MeshSlicing and EdgeCollapse leave flat caps whose apex stands a little higher over
+  /// the opposite edge (random seed 3 rand_poly_1 rounded64: one at 0.054 ||e||, turned over
+  /// against the truth when it stayed). The second sweep starts from the mesh the first
+  /// cleaned: one sweep at 0.08 alone takes other collapses first and left a tangle of
+  /// coincident points on unseen thin_rib mc64 (2 new flipped). Noisy input keeps its one
+  /// sweep at noisy_sliver_edge_rel. docs/recover-notes.md "..., class C, fifth part".
+  double final_slivers_edge_rel = 0.08;
 };
 
 /// Counts of one round of the mesh-recovering loop.

@@ -247,6 +247,17 @@ void collapse_sweep(PatchComplex& complex, double limit, double min_area, double
 
 }  // namespace
 
+void add_sliver_counts(SliverCleanupReport& into, const SliverCleanupReport& more) {
+  into.caps_split += more.caps_split;
+  into.candidates += more.candidates;
+  into.collapsed += more.collapsed;
+  into.refused_topology += more.refused_topology;
+  into.refused_flip += more.refused_flip;
+  into.refused_intersection += more.refused_intersection;
+  into.apexes_collapsed += more.apexes_collapsed;
+  into.splits.insert(into.splits.end(), more.splits.begin(), more.splits.end());
+}
+
 SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
                                      const SliverCleanupOptions& options,
                                      std::span<const char> protected_points,

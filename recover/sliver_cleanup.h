@@ -63,6 +63,9 @@ struct SliverCleanupReport {
   std::vector<MeshSlicingSplit> splits;
 };
 
+/// Adds `more`'s counts to `into` and appends its splits (a second clean-up after a first).
+void add_sliver_counts(SliverCleanupReport& into, const SliverCleanupReport& more);
+
 /// Splits the flat caps (see SliverCleanupOptions::cap_min_angle_deg; not isolated
 /// triangles, which could not lose the split half), then collapses every edge shorter
 /// than options.max_edge_rel x the mean edge, shortest first, each into the end that is

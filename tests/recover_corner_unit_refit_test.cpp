@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -31,20 +32,20 @@ using namespace whet;
 
 namespace {
 
-const BundledModel& seed2_poly0() {
-  static const std::vector<BundledModel> models = random_models(RandomModelOptions{12, 2});
-  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "rand_poly_0"; });
-  REQUIRE(it != models.end());
-  return *it;
-}
-
-// Random seed 2 rand_poly_0 at rounded 64^3 recovered with `off` and with the defaults.
-std::pair<test::Recovered, test::Recovered> seed2_poly0_off_and_default(const RecoverOptions& off) {
+// Random model `name` of seed `seed` (`whet make-models --set random --count 12 --seed S`)
+// at rounded 64^3, recovered with `off` and with the defaults.
+std::pair<test::Recovered, test::Recovered> rounded64_off_and_default(unsigned seed, const std::string& name,
+                                                                      const RecoverOptions& off) {
+  const BundledModel m = test::random_model(seed, name);
   ResamplingOptions rounded;
   rounded.rounded = true;
-  const MeshSoup input = resample_scene(seed2_poly0().scene, 64, rounded);
-  return {test::recover_and_compare(input, seed2_poly0().ground_truth, off),
-          test::recover_and_compare(input, seed2_poly0().ground_truth, RecoverOptions{})};
+  const MeshSoup input = resample_scene(m.scene, 64, rounded);
+  return {test::recover_and_compare(input, m.ground_truth, off),
+          test::recover_and_compare(input, m.ground_truth, RecoverOptions{})};
+}
+
+std::pair<test::Recovered, test::Recovered> seed2_poly0_off_and_default(const RecoverOptions& off) {
+  return rounded64_off_and_default(2, "rand_poly_0", off);
 }
 
 // Three faces of the octant x, y, z >= 0 seen from outside (normals -x, -y, -z), n x n unit
@@ -241,7 +242,7 @@ TEST_CASE("corner_unit_refit: a refitted face's sunk near units move onto a flat
     narrow.offset_min_far_units = 1000;
     normals_only(narrow, c.units);
   }
-  SUBCASE("a far ring that is not flat (one far unit 6 degrees off): normals only") {
+  SUBCASE("a far ring that is not flat (one far unit 6 degrees off), with the whole-ring rule (share 1): normals only") {
     std::vector<HermiteUnit> units = c.units;
     const Eigen::Matrix3d R = Eigen::AngleAxisd(6.0 * std::numbers::pi / 180.0, Vec3::UnitY()).toRotationMatrix();
     bool turned = false;
@@ -251,7 +252,44 @@ TEST_CASE("corner_unit_refit: a refitted face's sunk near units move onto a flat
         turned = true;
       }
     REQUIRE(turned);
-    normals_only(o, units);
+    CornerUnitRefitOptions whole = o;
+    whole.offset_flat_share = 1.0;
+    normals_only(whole, units);
+  }
+  // Session 24: another face's blend at the ring's outer edge (here the far units beyond 5
+  // with x > y, turned 7 degrees about y) pulls the whole ring's fit off the face; the flat
+  // part (the rest) still holds the face's plane.
+  std::vector<HermiteUnit> blended = c.units;
+  const Eigen::Matrix3d R7 = Eigen::AngleAxisd(7.0 * std::numbers::pi / 180.0, Vec3::UnitY()).toRotationMatrix();
+  double ring_area = 0.0, blend_area = 0.0;
+  for (HermiteUnit& u : blended) {
+    if (!(u.normal.z() < -0.999) || u.center.norm() < 3.0 || u.center.norm() > 6.0) continue;
+    ring_area += u.area;
+    if (u.center.norm() > 5.0 && u.center.x() > u.center.y()) {
+      u.normal = R7 * u.normal;
+      blend_area += u.area;
+    }
+  }
+  REQUIRE(blend_area > 0.1 * ring_area);
+  REQUIRE(blend_area < 0.25 * ring_area);
+  SUBCASE("a far ring whose flat part holds 75 % or more of its area: onto the flat part's plane") {
+    CHECK(o.offset_flat_share == 0.75);
+    CornerUnitRefitReport rep;
+    const HermiteCollection out = run(o, blended, rep);
+    CHECK(rep.offset_faces == 1);
+    CHECK(rep.offset_partial == 1);
+    CHECK(rep.offset_units == static_cast<int>(sunk.size()));
+    for (const std::size_t i : sunk) {
+      CHECK(std::abs(out.units()[i].center.z()) < 1e-12);  // the flat part's plane, z = 0
+      CHECK(out.units()[i].center.x() == c.units[i].center.x());
+    }
+  }
+  SUBCASE("the same ring with the whole-ring rule (share 1), or a larger share asked than it holds: normals only") {
+    CornerUnitRefitOptions whole = o;
+    whole.offset_flat_share = 1.0;
+    normals_only(whole, blended);
+    whole.offset_flat_share = 0.95;
+    normals_only(whole, blended);
   }
 }
 
@@ -354,6 +392,26 @@ TEST_CASE("recover: the corner refit's offsets take the corner flips left on ran
   CHECK(b.quality.input->new_self_intersections == 0);
   CHECK(b.report.topology_unchanged);
   CHECK(b.quality.normal_err_deg < a.quality.normal_err_deg);  // 1.201 -> 1.18
+}
+
+TEST_CASE("recover: the offsets from a far ring's flat part take the corner flip left on random seed 1 rand_poly_0 (rounded64)") {
+  // Session 24: its far rings at the corner of f32909 hold 64-89 % flat units; another
+  // face's blend lies at their edge, so session 23's whole-ring rule gave no offsets there.
+  RecoverOptions whole;
+  whole.corner_refit_flat_share = 1.0;
+  const auto [a, b] = rounded64_off_and_default(1, "rand_poly_0", whole);
+  MESSAGE("new flipped with the whole-ring rule / the flat part: " << a.quality.input->new_flipped << " / "
+          << b.quality.input->new_flipped << ", f1 " << a.quality.f1 << " / " << b.quality.f1 << ", offset faces "
+          << a.report.corner_refit.offset_faces << " / " << b.report.corner_refit.offset_faces << " (partial "
+          << b.report.corner_refit.offset_partial << ")");
+  CHECK(a.report.corner_refit.offset_partial == 0);
+  CHECK(b.report.corner_refit.offset_partial > 0);
+  CHECK(b.report.corner_refit.offset_faces > a.report.corner_refit.offset_faces);
+  CHECK(a.quality.input->new_flipped == 1);
+  CHECK(b.quality.input->new_flipped == 0);
+  CHECK(b.quality.input->new_self_intersections == 0);
+  CHECK(b.report.topology_unchanged);
+  CHECK(b.quality.f1 > a.quality.f1);  // 0.916 -> 0.924
 }
 
 TEST_CASE("recover option table: corner_refit_deg is range-checked (0 = off .. 90)") {

@@ -63,14 +63,20 @@ TEST_CASE("recover: the final EdgeCollapse and sliver clean-ups leave no crossin
 }
 
 TEST_CASE("recover: final_slivers_shared_point 2 removes the crossing beyond a shared point on one patch (unseen knife_wedge rounded64)") {
+  CHECK(RecoverOptions{}.final_slivers_edge_rel > 0.0);
   // Not the default: on the sweep's sn48 forming_plate (one patch) it made 5 new flipped
   // triangles (docs/recover-notes.md, sp16).
   ResamplingOptions rounded;
   rounded.rounded = true;
   const MeshSoup input = test::harness_input("knife_wedge", rounded, 64, true);
   const MeshSoup truth = test::unseen_truth("knife_wedge");
-  const test::Recovered off = test::recover_and_compare(input, truth, with_modes(1, 1));  // the default modes
-  const test::Recovered on = test::recover_and_compare(input, truth, with_modes(2, 1));
+  // Session 24's second sweep of the final clean-ups (RecoverOptions::final_slivers_edge_rel)
+  // takes this tangle apart before the pair can cross (0 crossings with the default modes);
+  // without it the mesh is session 16's, where the mode is measured.
+  RecoverOptions default_modes = with_modes(1, 1), every_pair = with_modes(2, 1);
+  default_modes.final_slivers_edge_rel = every_pair.final_slivers_edge_rel = 0.0;
+  const test::Recovered off = test::recover_and_compare(input, truth, default_modes);
+  const test::Recovered on = test::recover_and_compare(input, truth, every_pair);
   CHECK(off.quality.shared_point_crossings >= 1);  // 2 measured (the harness's row)
   CHECK(on.quality.shared_point_crossings == 0);
   CHECK(on.quality.self_intersections == 0);

@@ -63,6 +63,10 @@ TEST_CASE("recover: the edge-ring guard keeps held freeform's side free of slive
   // collapse's kept points: off in both runs too (with it the guarded run's hausdorff is
   // 0.001668 against 0.001647 unguarded; kf22's fold limit of 55 did the same).
   on.keel_collapse_slide_rel = 0.0;
+  // Session 24's second sweep of the final sliver clean-ups, at 0.08 ||e||, changes the
+  // same places after the keel collapse (guarded hausdorff 0.001668 against 0.001647
+  // unguarded): off in both runs too.
+  on.final_slivers_edge_rel = 0.0;
   RecoverOptions off = on;
   off.edge_ring_held_guard = false;
   const test::Recovered a = test::recover_and_compare(in.input, in.truth, on);

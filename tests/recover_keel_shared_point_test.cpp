@@ -37,6 +37,9 @@ test::Recovered random_mc64(unsigned seed, const std::string& name, int mode) {
   // corner unit refit changes the field: both off, so that this checks the shared-point test.
   o.keel_collapse_turn_guard = false;
   o.corner_refit_deg = 0.0;
+  // Session 24's second sweep of the final sliver clean-ups takes the crossing pair apart
+  // later on by itself (0 without the test): off too.
+  o.final_slivers_edge_rel = 0.0;
   return test::recover_and_compare(resample_scene(it->scene, 64, ResamplingOptions{}), it->ground_truth, o);
 }
 

@@ -26,9 +26,13 @@ using namespace whet;
 
 namespace {
 
+// Session 24's second sweep of the final clean-ups (RecoverOptions::final_slivers_edge_rel)
+// takes knife_wedge's tangle apart before a pair can cross (0 crossings without the retry):
+// off here, so that the retry is measured on the mesh where it is needed.
 RecoverOptions with_retry(bool retry) {
   RecoverOptions o;
   o.final_slivers_retry = retry;
+  o.final_slivers_edge_rel = 0.0;
   return o;
 }
 
@@ -41,8 +45,8 @@ TEST_CASE("recover: the final steps run again where they left a crossing beyond 
   const MeshSoup input = test::harness_input("knife_wedge", rounded, 64, true);
   const MeshSoup truth = test::unseen_truth("knife_wedge");
   const test::Recovered off = test::recover_and_compare(input, truth, with_retry(false));
-  const test::Recovered on = test::recover_and_compare(input, truth, RecoverOptions{});
-  CHECK(off.quality.shared_point_crossings >= 1);  // 2 measured (the harness's row)
+  const test::Recovered on = test::recover_and_compare(input, truth, with_retry(true));
+  CHECK(off.quality.shared_point_crossings >= 1);  // 2 measured (the harness's row until session 23)
   CHECK_FALSE(off.report.shared_point_retry.retried);
   CHECK(on.quality.shared_point_crossings == 0);
   const SharedPointRetryReport& r = on.report.shared_point_retry;
@@ -62,7 +66,7 @@ TEST_CASE("recover: final_slivers_retry leaves a model without such a crossing a
   const MeshSoup input = test::harness_input("rotated_cube");
   PatchComplex a = PatchComplex::from_soup(input), b = PatchComplex::from_soup(input);
   const RecoverReport ra = recover_sharp_edges(a, with_retry(false));
-  const RecoverReport rb = recover_sharp_edges(b, RecoverOptions{});
+  const RecoverReport rb = recover_sharp_edges(b, with_retry(true));
   CHECK_FALSE(rb.shared_point_retry.retried);
   CHECK(rb.shared_point_retry.crossings_first == 0);
   REQUIRE(a.points_size() == b.points_size());

@@ -23,6 +23,7 @@
 #include "kernel/quality_metrics.h"
 #include "kernel/resampling.h"
 #include "kernel/shape_generators.h"
+#include "kernel/shape_generators_random.h"
 #include "kernel/shape_generators_unseen.h"
 #include "recover/recover_sharp_edges.h"
 
@@ -44,6 +45,15 @@ inline ImplicitScene model_scene(const std::string& name, bool unseen = false) {
   const auto it = std::find_if(models.begin(), models.end(), [&](const BundledModel& m) { return m.name == name; });
   REQUIRE_MESSAGE(it != models.end(), "no " << (unseen ? "unseen" : "bundled") << " model " << name);
   return it->scene;
+}
+
+/// Random model `name` of `whet make-models --set random --count 12 --seed SEED` (the
+/// quality harness's random sets).
+inline BundledModel random_model(unsigned seed, const std::string& name) {
+  const std::vector<BundledModel> models = random_models(RandomModelOptions{12, seed});
+  const auto it = std::find_if(models.begin(), models.end(), [&](const BundledModel& m) { return m.name == name; });
+  REQUIRE_MESSAGE(it != models.end(), "no random model " << name << " of seed " << seed);
+  return *it;
 }
 
 /// The quality harness's input of a model: `cells` 64 with marching cubes is its mc64,

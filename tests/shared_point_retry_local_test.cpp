@@ -94,7 +94,10 @@ TEST_CASE("the retry's local counts differ as the whole-mesh counts (unseen knif
   const MeshSoup input = test::harness_input("knife_wedge", rounded, 64, true);
   // The first pass (retry off) and the retry's result (the tail with the guard on every
   // shared-point pair: the option changes nothing before the tail).
-  RecoverOptions o1, o2;
+  // Session 24's second sweep of the final clean-ups leaves no crossing here: off in all
+  // three runs (tests/recover_shared_point_retry_test.cpp).
+  RecoverOptions o1, o2, o3;
+  o1.final_slivers_edge_rel = o2.final_slivers_edge_rel = o3.final_slivers_edge_rel = 0.0;
   o1.final_slivers_retry = false;
   o2.final_slivers_retry = false;
   o2.final_slivers_shared_point = 2;
@@ -112,9 +115,9 @@ TEST_CASE("the retry's local counts differ as the whole-mesh counts (unseen knif
   const CrossingCounts la = count_crossings_near(sa, oa, true), lb = count_crossings_near(sb, ob, true);
   CHECK(diff(la.shared_point, lb.shared_point) == diff(wa.shared_point, wb.shared_point));
   CHECK(diff(la.self_intersections, lb.self_intersections) == diff(wa.self_intersections, wb.self_intersections));
-  // The default run keeps that retry, with the same local figures in its report.
+  // The retry (on by default) keeps that result, with the same local figures in its report.
   PatchComplex c = PatchComplex::from_soup(input);
-  const RecoverReport rc = recover_sharp_edges(c, RecoverOptions{});
+  const RecoverReport rc = recover_sharp_edges(c, o3);
   CHECK(rc.shared_point_retry.retried);
   CHECK(rc.shared_point_retry.kept);
   CHECK(rc.shared_point_retry.crossings_first == la.shared_point);

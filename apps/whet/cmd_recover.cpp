@@ -161,6 +161,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                        {"faces", r.corner_refit.faces},
                        {"units", r.corner_refit.units},
                        {"offset_faces", r.corner_refit.offset_faces},  // session 23
+                       {"offset_partial", r.corner_refit.offset_partial},  // session 24
                        {"offset_units", r.corner_refit.offset_units}};
   j["relaxation"] = {{"passes", r.relaxation.passes}, {"moves", r.relaxation.moves},
                      {"clamped", r.relaxation.clamped}};
