@@ -93,12 +93,11 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
   if (cap_min_angle_deg >= 180.0) return;
   const double min_angle = cap_min_angle_deg * std::numbers::pi / 180.0;
   std::vector<FaceRef> caps;
+  // The height test first: it fails on nearly every face and costs no acos (the angles
+  // were 0.18 G instructions of a 7 G run when computed for every face; session 24).
   auto is_flat_cap = [&](FaceRef f) {
     const Tri t = complex.face_points(f);
     const Vec3 &a = complex.position(t[0]), &b = complex.position(t[1]), &c = complex.position(t[2]);
-    const auto ang = triangle_angles(a, b, c);
-    const double hi = std::max({ang[0], ang[1], ang[2]});
-    if (!(hi > min_angle)) return false;
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
     const double height = longest > 0.0 ? 2.0 * triangle_area(a, b, c) / longest : 0.0;
     // (a point made by an earlier split is past the end of `scale`: its cap's other
@@ -109,15 +108,16 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
         k = scale[static_cast<std::size_t>(q)];
         break;
       }
-    return height < limit * k;
+    if (!(height < limit * k)) return false;
+    const auto ang = triangle_angles(a, b, c);
+    return std::max({ang[0], ang[1], ang[2]}) > min_angle;
   };
   for (PatchId i = 0; i < complex.num_patches(); ++i) {
     const PatchMesh& m = complex.patch(i);
     // An isolated sliver (glued onto a non-manifold edge) cannot lose its split half
     // without vanishing, so splitting it would only double the slivers.
     for (FaceId f = 0; f < m.faces_size(); ++f)
-      if (!m.is_deleted_face(f) && !split_cuts_isolated_face(complex, FaceRef{i, f}) &&
-          is_flat_cap(FaceRef{i, f}))
+      if (!m.is_deleted_face(f) && is_flat_cap(FaceRef{i, f}) && !split_cuts_isolated_face(complex, FaceRef{i, f}))
         caps.push_back(FaceRef{i, f});
   }
   // A split changes the neighbour across the long edge, so each cap is checked again.
