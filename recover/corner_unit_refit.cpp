@@ -229,10 +229,11 @@ HermiteCollection corner_unit_refit(const PatchComplex& complex, std::span<const
       // is a band beside the corner: its plane's tilt along the radius is ill-determined, and
       // the near units put onto it inherit the tilt (sweep rd48 concave_corner: a band at
       // 2.1-2.3 sigma_c, 6 degrees off the truth, and two triangles turned over).
-      if (flat.area < sa && (flat.c - v).squaredNorm() < o.offset_flat_min_dist_rel * o.offset_flat_min_dist_rel * s * s)
-        continue;
+      const bool partial = flat.count < count;
+      const double min_dist = o.offset_flat_min_dist_rel * s;
+      if (partial && (flat.c - v).squaredNorm() < min_dist * min_dist) continue;
       ++rep.offset_faces;
-      if (flat.area < sa) ++rep.offset_partial;
+      if (partial) ++rep.offset_partial;
       for (const std::int32_t i : f.members) {
         const double off = std::clamp(flat.n.dot(all[static_cast<std::size_t>(i)].center - flat.c), -cap, cap);
         if (off == 0.0) continue;

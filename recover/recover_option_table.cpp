@@ -278,8 +278,9 @@ const RecoverOptionSpec kTable[] = {
      "on those units (default 6; 0 = off; not on noisy input)"},
     {"corner_refit_offset_rel", &RecoverOptions::corner_refit_offset_rel, within(0.0, 2.0),
      kInBatch | kInReport | kValidated, "--corner-refit-offset",
-     "With the corner refit: a refitted face whose far ring is wide (20 units or more) and flat also moves its near units' centres "
-     "along the far normal onto the far ring's plane, each by at most this x sigma_c (default 0.3; 0 = off)"},
+     "With the corner refit: a refitted face whose far ring is flat (its flat part holds 20 units or more and "
+     "--corner-refit-flat-share of its area) also moves its near units' centres along that part's normal onto "
+     "its plane, each by at most this x sigma_c (default 0.3; 0 = off)"},
     {"corner_refit_flat_deg", &RecoverOptions::corner_refit_flat_deg, within(0.0, 90.0),
      kInBatch | kInReport | kValidated, "--corner-refit-flat",
      "A far ring is flat for the corner refit's offsets when its units within this (degrees) of their "
