@@ -6,7 +6,6 @@
 // edge, turned over against the truth (docs/recover-notes.md "..., class C, fifth part").
 #include <doctest/doctest.h>
 
-
 #include "kernel/resampling.h"
 #include "recover/recover_sharp_edges.h"
 #include "tests/recovery_case.h"
@@ -40,7 +39,7 @@ TEST_CASE("recover: one sweep at 0.08 alone left two triangles turned over on un
   // a tangle of coincident points at the rib's end with two triangles turned over.
   const MeshSoup input = test::harness_input("thin_rib", {}, 64, /*unseen=*/true);
   const test::Recovered b = test::recover_and_compare(input, test::unseen_truth("thin_rib"), RecoverOptions{});
-  MESSAGE("new flipped " << b.quality.input->new_flipped << ", second sweep collapsed "
+  MESSAGE("new flipped " << b.quality.input->new_flipped << ", final slivers collapsed (both sweeps) "
           << b.report.final_slivers.collapsed << ", hausdorff " << b.quality.hausdorff << " (input "
           << test::input_quality(input, test::unseen_truth("thin_rib")).hausdorff << ")");
   CHECK(b.quality.input->new_flipped == 0);

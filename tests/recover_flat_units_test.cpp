@@ -29,12 +29,10 @@ PatchComplex bracket() { return PatchComplex::from_soup(test::harness_input("mm_
 // Random seed 2 rand_poly_4 at surface nets 48^3: cut corners, where the cap acts
 // (tests/recover_sharpen_flat_cap_test.cpp has it at 64^3).
 PatchComplex cut_corners() {
-  static const std::vector<BundledModel> models = random_models(RandomModelOptions{12, 2});
-  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "rand_poly_4"; });
-  REQUIRE(it != models.end());
+  static const BundledModel model = test::random_model(2, "rand_poly_4");
   ResamplingOptions r;
   r.extractor = GridExtractor::SurfaceNets;
-  return PatchComplex::from_soup(resample_scene(it->scene, 48, r));
+  return PatchComplex::from_soup(resample_scene(model.scene, 48, r));
 }
 
 // Moves every third point by a fixed pseudo-random offset of up to `size` (model units), as

@@ -28,15 +28,13 @@ namespace {
 /// Random seed 3's rand_poly_1 sampled as the harness's rounded64, recovered with the fold
 /// guard at `fold_turn_deg` (0 = off) and compared with its exact ground truth.
 test::Recovered seed3_rand_poly_1(double fold_turn_deg) {
-  const std::vector<BundledModel> models = random_models(RandomModelOptions{12, 3});
-  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "rand_poly_1"; });
-  REQUIRE(it != models.end());
+  const BundledModel model = test::random_model(3, "rand_poly_1");
   ResamplingOptions rounded;
   rounded.rounded = true;
   RecoverOptions o;
   o.keel_collapse_fold_turn_deg = fold_turn_deg;
   o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the fold by itself
-  return test::recover_and_compare(resample_scene(it->scene, 64, rounded), it->ground_truth, o);
+  return test::recover_and_compare(resample_scene(model.scene, 64, rounded), model.ground_truth, o);
 }
 
 }  // namespace

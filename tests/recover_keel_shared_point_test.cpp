@@ -27,9 +27,7 @@ namespace {
 /// Random model `name` of seed `seed` sampled as the harness's mc64, recovered with the
 /// shared-point test `mode` and compared with its exact ground truth.
 test::Recovered random_mc64(unsigned seed, const std::string& name, int mode) {
-  const std::vector<BundledModel> models = random_models(RandomModelOptions{12, seed});
-  const auto it = std::find_if(models.begin(), models.end(), [&](const BundledModel& m) { return m.name == name; });
-  REQUIRE(it != models.end());
+  const BundledModel model = test::random_model(seed, name);
   RecoverOptions o;
   o.keel_collapse_shared_point = mode;
   // The keel turn guard (session 21) refuses these crossing collapses by itself (the
@@ -40,7 +38,7 @@ test::Recovered random_mc64(unsigned seed, const std::string& name, int mode) {
   // Session 24's second sweep of the final sliver clean-ups takes the crossing pair apart
   // later on by itself (0 without the test): off too.
   o.final_slivers_edge_rel = 0.0;
-  return test::recover_and_compare(resample_scene(it->scene, 64, ResamplingOptions{}), it->ground_truth, o);
+  return test::recover_and_compare(resample_scene(model.scene, 64, ResamplingOptions{}), model.ground_truth, o);
 }
 
 }  // namespace

@@ -30,10 +30,8 @@ using namespace whet;
 namespace {
 
 const BundledModel& seed3_poly0() {
-  static const std::vector<BundledModel> models = random_models(RandomModelOptions{12, 3});
-  const auto it = std::find_if(models.begin(), models.end(), [](const BundledModel& m) { return m.name == "rand_poly_0"; });
-  REQUIRE(it != models.end());
-  return *it;
+  static const BundledModel model = test::random_model(3, "rand_poly_0");
+  return model;
 }
 
 MeshSoup seed3_input() { return resample_scene(seed3_poly0().scene, 64, ResamplingOptions{}); }
