@@ -91,7 +91,7 @@ const RecoverOptionSpec kTable[] = {
      "The keel-sliver collapse's slide: a collapse under the longer limit that would leave a triangle of three "
      "sharp corners more than --keel-collapse-slide-deg from its recorded normal moves the kept point along "
      "its recovered edge's own curve (a quadratic fitted to the edge chain), by up to this times its distance to "
-     "the nearer edge neighbour, to the place nearest those normals that passes the guards (default 0.5; 0 = off)"},
+     "the nearer edge neighbour, to the place nearest those normals that passes the guards (default 0.7; 0 = off)"},
     {"keel_collapse_slide_deg", &RecoverOptions::keel_collapse_slide_deg, within(0.0, 180.0), kInBatch | kInReport,
      "--keel-collapse-slide-deg",
      "The slide's angle (degrees) from the recorded normal (default 20)"},
@@ -150,6 +150,16 @@ const RecoverOptionSpec kTable[] = {
      "--rim-far-planes also moves a rim point with one side's far plane when the other side is narrower "
      "than 6 mean edges (but holds keel): the point slides along that side's face onto the far plane "
      "(default true; false = both planes needed)"},
+    {"rim_far_planes_fill_gaps", &RecoverOptions::rim_far_planes_fill_gaps, kAny, kInBatch | kInReport,
+     "--rim-far-planes-fill-gaps",
+     "--rim-far-planes also moves a rim point whose own far planes were not accepted when both its "
+     "neighbours along the edge have targets: by the mean of their moves (default true; false = it stays)"},
+    {"rim_far_planes_fill_turn_deg", &RecoverOptions::rim_far_planes_fill_turn_deg, range(0.0, 180.0, true, false),
+     kInBatch | kInReport | kValidated,
+     "--rim-far-planes-fill-turn",
+     "--rim-far-planes-fill-gaps moves such a point only as far as no triangle around it turns by more than "
+     "this (degrees; default 20)",
+     CliCheck::range(0.001, 180.0)},
     {"collapse_keeps_corners", &RecoverOptions::collapse_keeps_corners, kAny, kInBatch | kInReport,
      "--collapse-keeps-corners",
      "EdgeCollapse in the rounds keeps an end in place when it lies on the planes around both ends (a "

@@ -781,6 +781,8 @@ class Recoverer {
     r.bisection_steps = options_.bisection_steps;
     r.min_area = min_area_;
     r.one_side = options_.rim_far_planes_one_side;
+    r.fill_gaps = options_.rim_far_planes_fill_gaps;
+    r.fill_max_turn_deg = options_.rim_far_planes_fill_turn_deg;
     report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("far-keel rim planes");

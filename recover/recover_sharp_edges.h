@@ -319,8 +319,10 @@ struct RecoverOptions {
   /// nearest their recorded normals and passes every triangle guard. 0 = off. On kg22's 22
   /// probe rows new flipped 9 -> 6 (sweep rd64r cylinder 3 -> 1, random seed 2 rounded64
   /// rand_poly_0 3 -> 2); docs/recover-notes.md "The keel-sliver collapse's slide along the
-  /// edge's own curve (session 23, kh23)".
-  double keel_collapse_slide_rel = 0.5;
+  /// edge's own curve (session 23, kh23)". 0.5 until session 25; 0.7 since, with the rim
+  /// gaps filled (rim_far_planes_fill_gaps): every value in 0.6-0.8 removes the rd64r
+  /// cylinder's last flipped triangle and moves no other probe row's count.
+  double keel_collapse_slide_rel = 0.7;
   double keel_collapse_slide_deg = 20.0;  ///< degrees; see keel_collapse_slide_rel
   // ---- task geo13 (session 13): cut corners, the straddle slide's wide range ----
   /// Geometry recovering's wide straddle (GeometryRecoveringOptions::straddle_wide_max_deg,
@@ -341,6 +343,18 @@ struct RecoverOptions {
   /// of the truth's, normal error 3.021 -> 2.800 deg;
   /// docs/recover-notes.md "One-sided far-keel rim planes (session 13, task vol13)".
   bool rim_far_planes_one_side = true;
+  // ---- session 25: single gaps in the far-keel rim moves ----
+  /// The far-keel rim planes also move a chain point whose own planes were not accepted
+  /// when both its chain neighbours have targets: by the mean of their displacements
+  /// (RimFarPlaneOptions::fill_gaps). Measured: random seed 2 rounded64 rand_poly_5 new
+  /// flipped 1 -> 0 (3 points filled); docs/recover-notes.md "Gaps in the far-keel rim
+  /// moves (session 25)".
+  bool rim_far_planes_fill_gaps = true;
+  /// A gap's point moves only as far as no triangle around it turns by more than this
+  /// (degrees, in (0, 180]; RimFarPlaneOptions::fill_max_turn_deg): no fit of its own
+  /// supports its move. 45 (the other rim moves' bound) left a strip sliver turned over on
+  /// the sweep's rd48 cylinder.
+  double rim_far_planes_fill_turn_deg = 20.0;
   // ---- task hold13 (session 13): the edge-ring sharpening beside held regions ----
   /// Within edge_ring_rings + 1 edge rings of a point the region hold kept (the outcome
   /// check's or the forced hold's), an edge-ring move that makes an edge of the moved

@@ -1,5 +1,6 @@
 #include "recover/rim_far_planes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -27,6 +28,7 @@ void check_options(const RimFarPlaneOptions& o) {
   if (!(o.min_area_rel >= 0.0) || !std::isfinite(o.min_area_rel)) fail("min_area_rel must be >= 0");
   if (!(o.corner_rel >= 0.0) || !std::isfinite(o.corner_rel)) fail("corner_rel must be >= 0");
   if (!(o.max_turn_deg > 0.0 && o.max_turn_deg <= 180.0)) fail("max_turn_deg must be in (0, 180]");
+  if (!(o.fill_max_turn_deg > 0.0 && o.fill_max_turn_deg <= 180.0)) fail("fill_max_turn_deg must be in (0, 180]");
   if (o.passes < 0 || o.bisection_steps < 0) fail("passes and bisection_steps must be >= 0");
   if (!(o.min_area >= 0.0) || !std::isfinite(o.min_area)) fail("min_area must be >= 0");
 }
@@ -144,6 +146,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   const PointGrid end_grid(ends, corner_r > 0.0 ? corner_r : e);
   std::vector<std::int32_t> found_end;
   std::vector<Rim> rims;
+  std::vector<PointId> unfitted;  // chain points whose own far planes were not accepted
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (!edge_point[static_cast<std::size_t>(p)]) continue;
     const std::vector<PointId>& along = along_of[static_cast<std::size_t>(p)];
@@ -183,8 +186,10 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
       // than the strip), nor a bent one (a fillet, a curved side).
       ok = fit[k] == Fit::Ok || (o.one_side && fit[k] == Fit::Narrow);
     }
-    if (!ok) continue;
-    if (fit[0] != Fit::Ok && fit[1] != Fit::Ok) continue;
+    if (!ok || (fit[0] != Fit::Ok && fit[1] != Fit::Ok)) {
+      unfitted.push_back(p);
+      continue;
+    }
     // One side only (session 13): the other side's plane is its face at the edge through
     // the point, so the point slides along that face onto the accepted far plane.
     bool one_sided = false;
@@ -223,6 +228,29 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     planned[static_cast<std::size_t>(r.point)] = 1;
     sum_move += (x - v).norm() / e;
   }
+  // A single chain point whose own fit failed between two neighbours with targets follows
+  // them (fill_gaps): its fit reads the strip through its own edge's two faces, and where
+  // one of them is a twisted strip triangle the cone and the halves' flatness reject a
+  // side whose keel its neighbours fit. Left in place, it is the kink the smoothing below
+  // exists to avoid (s2 rand_poly_5 rounded64: a strip triangle turned over at it).
+  std::vector<char> gap_point(n_points, 0);  // the points whose move is their neighbours'
+  if (o.fill_gaps && !unfitted.empty()) {
+    std::vector<Vec3> planned_move(n_points, Vec3::Zero());
+    for (const Move& mv : moves) planned_move[static_cast<std::size_t>(mv.point)] = mv.target - complex.position(mv.point);
+    std::vector<Move> filled;
+    for (const PointId p : unfitted) {
+      const std::vector<PointId>& along = along_of[static_cast<std::size_t>(p)];
+      const std::size_t a = static_cast<std::size_t>(along[0]), b = static_cast<std::size_t>(along[1]);
+      if (!planned[a] || !planned[b]) continue;
+      filled.push_back(Move{p, Vec3(complex.position(p) + (0.5 * planned_move[a] + 0.5 * planned_move[b]))});
+    }
+    for (const Move& mv : filled) {
+      moves.push_back(mv);
+      planned[static_cast<std::size_t>(mv.point)] = 1;
+      gap_point[static_cast<std::size_t>(mv.point)] = 1;
+    }
+    rep.gap_filled = filled.size();
+  }
   // Along a chain the moves are smoothed 1-2-1 (a neighbour without a target counts as
   // not moving), and a point none of whose chain neighbours has a target stays: an
   // isolated move makes a kink, whose triangles along the edge become caps or fins, and
@@ -245,11 +273,14 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
   // The flip guard of VertexSharpen, and no triangle around the point turning by more
   // than max_turn_deg from its normal before the move (a short move that turns a
-  // triangle that much is folding a small one, not straightening it).
+  // triangle that much is folding a small one, not straightening it); fill_max_turn_deg
+  // for a gap's point, whose move no fit of its own supports.
   const double turn_cos = std::cos(o.max_turn_deg * std::numbers::pi / 180.0);
+  const double gap_turn_cos = std::cos(std::min(o.max_turn_deg, o.fill_max_turn_deg) * std::numbers::pi / 180.0);
   auto safe = [&](PointId p, const Vec3& x) {
     if (!move_keeps_orientation(complex, state, p, x, o.min_area)) return false;
     if (!(o.max_turn_deg < 180.0)) return true;
+    const double least_cos = gap_point[static_cast<std::size_t>(p)] ? gap_turn_cos : turn_cos;
     bool ok = true;
     for_each_face_around(complex, p, [&](FaceRef, const Tri& t) {
       if (!ok) return;
@@ -258,7 +289,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
       (t[0] == p ? a : t[1] == p ? b : c) = x;
       const Vec3 after = triangle_cross(a, b, c);
       if (!(before.norm() > 0.0 && after.norm() > 0.0)) return;
-      ok = before.normalized().dot(after.normalized()) >= turn_cos;
+      ok = before.normalized().dot(after.normalized()) >= least_cos;
     });
     return ok;
   };

@@ -29,7 +29,9 @@
 // most max_move_rel ||e|| away. Along a chain the moves are smoothed 1-2-1 (a neighbour
 // without a target counts as not moving) and a point none of whose neighbours has a
 // target does not move (an isolated move makes a kink whose triangles along the edge
-// become caps or fins; two neighbours fitted to slightly different planes a zig-zag). Every move is
+// become caps or fins; two neighbours fitted to slightly different planes a zig-zag); with
+// fill_gaps, a single unfitted point between two with targets takes their mean move
+// before the smoothing (its staying put is such a kink, the other way). Every move is
 // shortened by a binary search until no triangle around the point turns against its
 // recorded or input normal (VertexSharpen's guard, move_keeps_orientation), keeps
 // min_area, and no triangle around it turns by more than max_turn_deg.
@@ -71,6 +73,21 @@ struct RimFarPlaneOptions {
   /// rounded64 shallow_prism, replacing those with too little keel one on forming_plate).
   /// docs/recover-notes.md "One-sided far-keel rim planes (session 13, task vol13)".
   bool one_side = false;
+  /// A chain point whose own far planes are not accepted, between two chain neighbours
+  /// whose targets are, moves by the mean of their displacements (then smoothed and guarded
+  /// like every move). Only single gaps: a longer run of unfitted points is a place the
+  /// planes do not describe (a fillet, a feature ending), not one bad fit. Measured (session
+  /// 25): s2 rand_poly_5 rounded64's flipped strip triangle at such a kink is gone, and
+  /// normal error falls slightly on most rounded rows; docs/recover-notes.md "Gaps in the
+  /// far-keel rim moves (session 25)".
+  bool fill_gaps = false;
+  /// A gap's point moves only as far as no triangle around it turns by more than this
+  /// (degrees; the binary search of every move), tighter than max_turn_deg because no fit of
+  /// its own supports the move. Measured on 23 probe rows: 20 and 25 leave no new flipped
+  /// triangle; 45 (max_turn_deg) and 30 leave one on the sweep's rd48 cylinder (a strip
+  /// sliver whose side point stands 0.29 ||e|| from the gap's point), 10 and 15 one on rd64r
+  /// cylinder.
+  double fill_max_turn_deg = 20.0;
 };
 
 /// What move_rims_to_far_planes() did.
@@ -80,6 +97,7 @@ struct RimFarPlaneReport {
   std::size_t moves = 0, clamped = 0, blocked = 0;  ///< summed over passes
   double mean_move = 0.0;       ///< mean length of the planned edge-point moves (x ||e||)
   std::size_t one_sided = 0;    ///< of `fitted`, with one far plane (RimFarPlaneOptions::one_side)
+  std::size_t gap_filled = 0;   ///< unfitted points given their neighbours' mean move (fill_gaps)
 };
 
 /// Moves the points described in the file comment (and RimFarPlaneOptions::one_side).

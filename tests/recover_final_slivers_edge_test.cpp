@@ -17,10 +17,14 @@ TEST_CASE("recover: the final sliver clean-ups' second sweep at 0.08 mean edges 
   ResamplingOptions rounded;
   rounded.rounded = true;
   const MeshSoup input = resample_scene(m.scene, 64, rounded);
-  RecoverOptions first;
+  // Since session 25 the far-keel rim gaps are filled, and the cap is no longer made: both
+  // runs leave them unfilled so that the second sweep has its cap to take.
+  RecoverOptions second;
+  second.rim_far_planes_fill_gaps = false;
+  RecoverOptions first = second;
   first.final_slivers_edge_rel = 0.0;  // no second sweep: the first clean-up's limit, 0.05, alone
   const test::Recovered a = test::recover_and_compare(input, m.ground_truth, first);
-  const test::Recovered b = test::recover_and_compare(input, m.ground_truth, RecoverOptions{});
+  const test::Recovered b = test::recover_and_compare(input, m.ground_truth, second);
   MESSAGE("new flipped with 0.05 / 0.08: " << a.quality.input->new_flipped << " / " << b.quality.input->new_flipped
           << ", final slivers collapsed " << a.report.final_slivers.collapsed << " / "
           << b.report.final_slivers.collapsed << ", caps split " << a.report.final_slivers.caps_split << " / "

@@ -8,7 +8,8 @@
 // 95-120 degrees from the truth: the row's three new flipped triangles; with the slide one
 // is left. kg22's slide along the line through the two edge neighbours (a chord on a round
 // rim) made one new flipped triangle on the sweep's mc48 cylinder, which the curve does
-// not (docs/recover-notes.md, sessions 22 and 23).
+// not (docs/recover-notes.md, sessions 22 and 23). Since session 25 the bound is 0.7 (with
+// the far-keel rim gaps filled): the last of the three goes too.
 #include <doctest/doctest.h>
 
 #include "recover/recover_sharp_edges.h"
@@ -26,20 +27,26 @@ test::Recovered run(const test::SweepInput& sweep, double slide_rel) {
 
 }  // namespace
 
-TEST_CASE("recover: the keel collapse's slide removes two new flipped triangles on cylinder at rounded 64^3 rotated 17 degrees") {
+TEST_CASE("recover: the keel collapse's slide removes the new flipped triangles on cylinder at rounded 64^3 rotated 17 degrees") {
   // The input of bench/other_samplers.sh's rd64r variant (bench/sampler_variants --res 64
   // --rotate 1,2,3,17 --rounded).
   ResamplingOptions rounded;
   rounded.rounded = true;
   const test::SweepInput sweep = test::sweep_input("cylinder", 64, rounded, Vec3(1, 2, 3), 17.0);
-  CHECK(RecoverOptions{}.keel_collapse_slide_rel == 0.5);
+  CHECK(RecoverOptions{}.keel_collapse_slide_rel == 0.7);
   CHECK(RecoverOptions{}.keel_collapse_slide_deg == 20.0);
   const test::Recovered before = run(sweep, 0.0);
-  const test::Recovered now = run(sweep, 0.5);
+  const test::Recovered half = run(sweep, 0.5);  // sessions 23-24's bound
+  const test::Recovered now = run(sweep, 0.7);
   REQUIRE(before.quality.input.has_value());
+  REQUIRE(half.quality.input.has_value());
   REQUIRE(now.quality.input.has_value());
+  MESSAGE("new flipped with bound 0 / 0.5 / 0.7: " << before.quality.input->new_flipped << " / "
+          << half.quality.input->new_flipped << " / " << now.quality.input->new_flipped << ", slides "
+          << half.report.keel_collapse.slid << " / " << now.report.keel_collapse.slid);
   CHECK(before.quality.input->new_flipped == 3);
-  CHECK(now.quality.input->new_flipped == 1);
+  CHECK(half.quality.input->new_flipped == 1);
+  CHECK(now.quality.input->new_flipped == 0);
   CHECK(before.report.keel_collapse.slid == 0);
   CHECK(now.report.keel_collapse.slid > 0);
   CHECK(now.quality.input->new_self_intersections == 0);
@@ -53,7 +60,7 @@ TEST_CASE("recover: the keel collapse's slide keeps cylinder at marching cubes 4
   // with, so the final EdgeCollapse no longer merged them and a cap triangle past the rim
   // stayed (1 new flipped); along the edge's own curve none.
   const test::SweepInput sweep = test::sweep_input("cylinder", 48, ResamplingOptions{});
-  const test::Recovered now = run(sweep, 0.5);
+  const test::Recovered now = run(sweep, RecoverOptions{}.keel_collapse_slide_rel);
   REQUIRE(now.quality.input.has_value());
   CHECK(now.report.keel_collapse.slid > 0);
   CHECK(now.quality.input->new_flipped == 0);

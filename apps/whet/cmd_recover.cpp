@@ -97,7 +97,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["rim_far_planes"] = {{"edge_points", r.rim_far_planes.edge_points}, {"fitted", r.rim_far_planes.fitted},
                          {"moves", r.rim_far_planes.moves}, {"clamped", r.rim_far_planes.clamped},
                          {"blocked", r.rim_far_planes.blocked}, {"mean_move_rel", r.rim_far_planes.mean_move},
-                         {"one_sided", r.rim_far_planes.one_sided}};
+                         {"one_sided", r.rim_far_planes.one_sided},
+                         {"gap_filled", r.rim_far_planes.gap_filled}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
