@@ -20,7 +20,6 @@
 
 #include "kernel/mesh_soup.h"
 #include "kernel/patch_complex.h"
-#include "kernel/resampling.h"
 #include "kernel/shape_generators_random.h"
 #include "recover/corner_unit_refit.h"
 #include "recover/hermite.h"
@@ -37,9 +36,7 @@ namespace {
 std::pair<test::Recovered, test::Recovered> rounded64_off_and_default(unsigned seed, const std::string& name,
                                                                       const RecoverOptions& off) {
   const BundledModel m = test::random_model(seed, name);
-  ResamplingOptions rounded;
-  rounded.rounded = true;
-  const MeshSoup input = resample_scene(m.scene, 64, rounded);
+  const MeshSoup input = test::rounded_input(m);
   return {test::recover_and_compare(input, m.ground_truth, off),
           test::recover_and_compare(input, m.ground_truth, RecoverOptions{})};
 }

@@ -6,7 +6,6 @@
 // edge, turned over against the truth (docs/recover-notes.md "..., class C, fifth part").
 #include <doctest/doctest.h>
 
-#include "kernel/resampling.h"
 #include "recover/recover_sharp_edges.h"
 #include "tests/recovery_case.h"
 
@@ -14,9 +13,7 @@ using namespace whet;
 
 TEST_CASE("recover: the final sliver clean-ups' second sweep at 0.08 mean edges takes a flat cap turned over on random seed 3 rand_poly_1 (rounded64)") {
   const BundledModel m = test::random_model(3, "rand_poly_1");
-  ResamplingOptions rounded;
-  rounded.rounded = true;
-  const MeshSoup input = resample_scene(m.scene, 64, rounded);
+  const MeshSoup input = test::rounded_input(m);
   // Since session 25 the far-keel rim gaps are filled, and the cap is no longer made: both
   // runs leave them unfilled so that the second sweep has its cap to take.
   RecoverOptions second;

@@ -19,9 +19,7 @@ using namespace whet;
 
 TEST_CASE("recover: filling single gaps in the far-keel rim moves removes the strip triangle turned over on random seed 2 rand_poly_5 (rounded64)") {
   const BundledModel m = test::random_model(2, "rand_poly_5");
-  ResamplingOptions rounded;
-  rounded.rounded = true;
-  const MeshSoup input = resample_scene(m.scene, 64, rounded);
+  const MeshSoup input = test::rounded_input(m);
   RecoverOptions unfilled;
   unfilled.rim_far_planes_fill_gaps = false;
   const test::Recovered a = test::recover_and_compare(input, m.ground_truth, unfilled);

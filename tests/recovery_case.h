@@ -56,6 +56,14 @@ inline BundledModel random_model(unsigned seed, const std::string& name) {
   return *it;
 }
 
+/// A random model as the quality harness's rounded64 variant samples it (rounded marching
+/// cubes at `cells`).
+inline MeshSoup rounded_input(const BundledModel& m, int cells = 64) {
+  ResamplingOptions rounded;
+  rounded.rounded = true;
+  return resample_scene(m.scene, cells, rounded);
+}
+
 /// The quality harness's input of a model: `cells` 64 with marching cubes is its mc64,
 /// `rounded` its rounded64, SurfaceNets its sn64 (noise64 adds add_gaussian_noise, seed 1).
 inline MeshSoup harness_input(const std::string& name, const ResamplingOptions& sampling = {}, int cells = 64,
