@@ -9,7 +9,9 @@
 // is left. kg22's slide along the line through the two edge neighbours (a chord on a round
 // rim) made one new flipped triangle on the sweep's mc48 cylinder, which the curve does
 // not (docs/recover-notes.md, sessions 22 and 23). Since session 25 the bound is 0.7 (with
-// the far-keel rim gaps filled): the last of the three goes too.
+// the far-keel rim gaps filled) and the count is 0: the wall sliver at the rim goes. The
+// count is the harness's, a difference when the mesh changed: one cap triangle turned by a
+// longer collapse stays flipped, and the input's one flipped triangle, elsewhere, is gone.
 #include <doctest/doctest.h>
 
 #include "recover/recover_sharp_edges.h"
@@ -27,7 +29,7 @@ test::Recovered run(const test::SweepInput& sweep, double slide_rel) {
 
 }  // namespace
 
-TEST_CASE("recover: the keel collapse's slide removes the new flipped triangles on cylinder at rounded 64^3 rotated 17 degrees") {
+TEST_CASE("recover: the keel collapse's slide takes the new flipped count on cylinder at rounded 64^3 rotated 17 degrees from 3 to 0") {
   // The input of bench/other_samplers.sh's rd64r variant (bench/sampler_variants --res 64
   // --rotate 1,2,3,17 --rounded).
   ResamplingOptions rounded;
