@@ -228,6 +228,8 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     planned[static_cast<std::size_t>(r.point)] = 1;
     sum_move += (x - v).norm() / e;
   }
+  rep.planned = moves.size();
+  rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
   // A single chain point whose own fit failed between two neighbours with targets follows
   // them (fill_gaps): its fit reads the strip through its own edge's two faces, and where
   // one of them is a twisted strip triangle the cone and the halves' flatness reject a
@@ -270,7 +272,6 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     }
     moves.swap(kept);
   }
-  rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
   // The flip guard of VertexSharpen, and no triangle around the point turning by more
   // than max_turn_deg from its normal before the move (a short move that turns a
   // triangle that much is folding a small one, not straightening it); fill_max_turn_deg

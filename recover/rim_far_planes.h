@@ -95,7 +95,10 @@ struct RimFarPlaneReport {
   std::size_t edge_points = 0;  ///< chain points of recovered edges (two edge neighbours)
   std::size_t fitted = 0;       ///< of those, with both far planes accepted (or one, one_side)
   std::size_t moves = 0, clamped = 0, blocked = 0;  ///< summed over passes
-  double mean_move = 0.0;       ///< mean length of the planned edge-point moves (x ||e||)
+  std::size_t planned = 0;      ///< of `fitted`, given a target (the planes' line within max_move_rel)
+  /// Mean length of the planned targets' moves (x ||e||), over `planned`: before the chain
+  /// smoothing, the guard and the gap fill, so it reads the fits alone.
+  double mean_move = 0.0;
   std::size_t one_sided = 0;    ///< of `fitted`, with one far plane (RimFarPlaneOptions::one_side)
   std::size_t gap_filled = 0;   ///< unfitted points given their neighbours' mean move (fill_gaps)
 };

@@ -41,6 +41,14 @@ TEST_CASE("recover: filling single gaps in the far-keel rim moves removes the st
   CHECK(b.quality.input->new_edge_folds == 0);
   CHECK(b.report.topology_unchanged);
   CHECK(b.quality.normal_err_deg <= a.quality.normal_err_deg * 1.01);
+  // The report's mean move reads the fits alone: the same planned targets with or without
+  // the fill (everything before the step is the same). Until session 26 it divided their
+  // summed length by the moves kept after the smoothing, filled gaps included.
+  CHECK(a.report.rim_far_planes.planned > 0);
+  CHECK(a.report.rim_far_planes.planned == b.report.rim_far_planes.planned);
+  CHECK(a.report.rim_far_planes.planned <= a.report.rim_far_planes.fitted);
+  CHECK(a.report.rim_far_planes.mean_move > 0.0);
+  CHECK(a.report.rim_far_planes.mean_move == doctest::Approx(b.report.rim_far_planes.mean_move).epsilon(1e-12));
 }
 
 TEST_CASE("recover: a rim gap's point keeps its triangles within 20 degrees of their turn: cylinder at rounded 48^3") {

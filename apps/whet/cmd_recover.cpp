@@ -96,7 +96,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
   j["needle_collapse"]["slivers_collapsed"] = r.needle_slivers.collapsed;
   j["rim_far_planes"] = {{"edge_points", r.rim_far_planes.edge_points}, {"fitted", r.rim_far_planes.fitted},
                          {"moves", r.rim_far_planes.moves}, {"clamped", r.rim_far_planes.clamped},
-                         {"blocked", r.rim_far_planes.blocked}, {"mean_move_rel", r.rim_far_planes.mean_move},
+                         {"blocked", r.rim_far_planes.blocked}, {"planned", r.rim_far_planes.planned},
+                         {"mean_move_rel", r.rim_far_planes.mean_move},
                          {"one_sided", r.rim_far_planes.one_sided},
                          {"gap_filled", r.rim_far_planes.gap_filled}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
