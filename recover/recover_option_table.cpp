@@ -154,6 +154,11 @@ const RecoverOptionSpec kTable[] = {
      "--rim-far-planes-fill-gaps",
      "--rim-far-planes also moves a rim point whose own far planes were not accepted when both its "
      "neighbours along the edge have targets: by the mean of their moves (default true; false = it stays)"},
+    {"rim_far_planes_prune_spurs", &RecoverOptions::rim_far_planes_prune_spurs, kAny, kInBatch | kInReport,
+     "--rim-far-planes-prune-spurs",
+     "--rim-far-planes leaves out of the edge chains a point with one recovered edge to a point with three or "
+     "more (a spur through a sliver), so that it holds no rim point near it (default true; false = such a "
+     "spur ends the chain)"},
     {"rim_far_planes_fill_turn_deg", &RecoverOptions::rim_far_planes_fill_turn_deg, range(0.0, 180.0, true, false),
      kInBatch | kInReport | kValidated,
      "--rim-far-planes-fill-turn",

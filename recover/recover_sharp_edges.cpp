@@ -783,6 +783,7 @@ class Recoverer {
     r.one_side = options_.rim_far_planes_one_side;
     r.fill_gaps = options_.rim_far_planes_fill_gaps;
     r.fill_max_turn_deg = options_.rim_far_planes_fill_turn_deg;
+    r.prune_spurs = options_.rim_far_planes_prune_spurs;
     report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("far-keel rim planes");

@@ -355,6 +355,14 @@ struct RecoverOptions {
   /// supports its move. 45 (the other rim moves' bound) left a strip sliver turned over on
   /// the sweep's rd48 cylinder.
   double rim_far_planes_fill_turn_deg = 20.0;
+  // ---- session 26: single-edge spurs in the rim chains ----
+  /// The far-keel rim planes leave single-edge spurs out of the edge chains
+  /// (RimFarPlaneOptions::prune_spurs): a chain point with one recovered edge, to a point
+  /// with three or more, is no chain end, so the rim beside it moves. Measured: the
+  /// sweep's rd64r cylinder's last flipped triangle is gone (a cap triangle over a rim
+  /// point the spur had held 0.19 ||e|| up the wall), and f1 and normal error improve on
+  /// every probe row that changes; docs/recover-notes.md "Spurs in the rim chains (session 26)".
+  bool rim_far_planes_prune_spurs = true;
   // ---- task hold13 (session 13): the edge-ring sharpening beside held regions ----
   /// Within edge_ring_rings + 1 edge rings of a point the region hold kept (the outcome
   /// check's or the forced hold's), an edge-ring move that makes an edge of the moved

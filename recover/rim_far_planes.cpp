@@ -130,17 +130,42 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   };
 
   // Points of recovered edges with their neighbours along recovered edges; the ends of
-  // chains (corners, junction meetings, spurs: not two such neighbours) keep everything
-  // within corner_rel ||e|| where it is.
+  // chains (corners, junction meetings, spurs longer than one edge: not two such
+  // neighbours) keep everything within corner_rel ||e|| where it is.
   std::vector<std::vector<PointId>> along_of(n_points);
-  std::vector<Vec3> ends;
+  std::vector<char> in_chain(n_points, 0);
   for (PointId p = 0; p < complex.points_size(); ++p) {
     if (complex.kind(p) == PointKind::Unused || !state.is_sharp_point(p)) continue;
     if (!edge_point[static_cast<std::size_t>(p)] && !on_recovered_sharp_edge(complex, state, p, o.cos_theta)) continue;
+    in_chain[static_cast<std::size_t>(p)] = 1;
     std::vector<PointId>& along = along_of[static_cast<std::size_t>(p)];
     for (const PointId q : complex.point_neighbours(p))
       if (state.is_sharp_point(q) && is_recovered_sharp_edge(complex, p, q, o.cos_theta)) along.push_back(q);
-    if (along.size() != 2 || !edge_point[static_cast<std::size_t>(p)]) ends.push_back(complex.position(p));
+  }
+  // A single-edge spur (prune_spurs): an inner chain point (one patch: a junction curve
+  // never ends in one) whose one recovered edge leads to a point with three or more. Such
+  // an edge is sharp through a sliver beside the rim, not a feature; left in, its ends
+  // would be chain ends and hold the rim within corner_rel.
+  std::vector<char> spur(n_points, 0);
+  if (o.prune_spurs) {
+    for (PointId p = 0; p < complex.points_size(); ++p) {
+      const std::vector<PointId>& along = along_of[static_cast<std::size_t>(p)];
+      if (in_chain[static_cast<std::size_t>(p)] && complex.kind(p) == PointKind::Inner && along.size() == 1 &&
+          along_of[static_cast<std::size_t>(along[0])].size() >= 3)
+        spur[static_cast<std::size_t>(p)] = 1;
+    }
+    for (PointId p = 0; p < complex.points_size(); ++p) {
+      if (!spur[static_cast<std::size_t>(p)]) continue;
+      std::vector<PointId>& at = along_of[static_cast<std::size_t>(along_of[static_cast<std::size_t>(p)][0])];
+      at.erase(std::remove(at.begin(), at.end(), p), at.end());
+      ++rep.spurs_pruned;
+    }
+  }
+  std::vector<Vec3> ends;
+  for (PointId p = 0; p < complex.points_size(); ++p) {
+    if (!in_chain[static_cast<std::size_t>(p)] || spur[static_cast<std::size_t>(p)]) continue;
+    if (along_of[static_cast<std::size_t>(p)].size() != 2 || !edge_point[static_cast<std::size_t>(p)])
+      ends.push_back(complex.position(p));
   }
   const double corner_r = o.corner_rel * e;
   const PointGrid end_grid(ends, corner_r > 0.0 ? corner_r : e);
@@ -148,7 +173,7 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   std::vector<Rim> rims;
   std::vector<PointId> unfitted;  // chain points whose own far planes were not accepted
   for (PointId p = 0; p < complex.points_size(); ++p) {
-    if (!edge_point[static_cast<std::size_t>(p)]) continue;
+    if (!edge_point[static_cast<std::size_t>(p)] || spur[static_cast<std::size_t>(p)]) continue;
     const std::vector<PointId>& along = along_of[static_cast<std::size_t>(p)];
     if (along.size() != 2) continue;
     if (corner_r > 0.0) {

@@ -13,8 +13,8 @@
 // planes, and the move is the small correction the units leave.
 //
 // Per point p of a recovered edge (an inner sharp point with exactly two neighbours along
-// recovered sharp edges, none of the chain ends -- corners, junction meetings, spurs --
-// within corner_rel ||e||, 3): t the edge's direction, the two sides' current normals n_a,
+// recovered sharp edges, none of the chain ends -- corners, junction meetings, spurs
+// longer than one edge -- within corner_rel ||e||, 3): t the edge's direction, the two sides' current normals n_a,
 // n_b from the two faces of one of its edges, u_s the direction in side s away from the
 // edge. The keel units (faces with no sharp corner, of p's patch, at their current
 // positions) whose centre lies in the strip |(c - p).t| <= strip_rel ||e||, (c - p).u_s in
@@ -88,6 +88,15 @@ struct RimFarPlaneOptions {
   /// sliver whose side point stands 0.29 ||e|| from the gap's point), 10 and 15 one on rd64r
   /// cylinder.
   double fill_max_turn_deg = 20.0;
+  /// An inner chain point with one recovered edge, to a point with three or more, is a spur and
+  /// leaves the chains: it is no chain end, and the point it hangs from counts its other
+  /// two. Such an edge is sharp through a sliver beside the rim (a triangle nearly on edge
+  /// between the rim and a side point), not a feature, and as a chain end it held every
+  /// rim point within corner_rel ||e||. Measured (session 26): the sweep's rd64r cylinder
+  /// keeps a rim point 0.19 ||e|| up the wall that way, and a later keel collapse tilts a
+  /// cap triangle over it that ends 96 degrees from the truth; docs/recover-notes.md
+  /// "Spurs in the rim chains (session 26)".
+  bool prune_spurs = false;
 };
 
 /// What move_rims_to_far_planes() did.
@@ -101,6 +110,7 @@ struct RimFarPlaneReport {
   double mean_move = 0.0;
   std::size_t one_sided = 0;    ///< of `fitted`, with one far plane (RimFarPlaneOptions::one_side)
   std::size_t gap_filled = 0;   ///< unfitted points given their neighbours' mean move (fill_gaps)
+  std::size_t spurs_pruned = 0; ///< single-edge spurs left out of the chains (prune_spurs)
 };
 
 /// Moves the points described in the file comment (and RimFarPlaneOptions::one_side).

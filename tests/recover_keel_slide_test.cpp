@@ -12,6 +12,9 @@
 // the far-keel rim gaps filled) and the count is 0: the wall sliver at the rim goes. The
 // count is the harness's, a difference when the mesh changed: one cap triangle turned by a
 // longer collapse stays flipped, and the input's one flipped triangle, elsewhere, is gone.
+// The rd64r case runs with the rim chains' spurs kept (rim_far_planes_prune_spurs false):
+// since session 26 pruning them removes that cap triangle and leaves no flipped triangle at
+// any of these bounds (tests/recover_rim_spur_test.cpp), which would hide what the slide does.
 #include <doctest/doctest.h>
 
 #include "recover/recover_sharp_edges.h"
@@ -24,6 +27,7 @@ namespace {
 test::Recovered run(const test::SweepInput& sweep, double slide_rel) {
   RecoverOptions o;
   o.keel_collapse_slide_rel = slide_rel;
+  o.rim_far_planes_prune_spurs = false;
   return test::recover_and_compare(sweep.input, sweep.truth, o);
 }
 
@@ -62,7 +66,7 @@ TEST_CASE("recover: the keel collapse's slide keeps cylinder at marching cubes 4
   // with, so the final EdgeCollapse no longer merged them and a cap triangle past the rim
   // stayed (1 new flipped); along the edge's own curve none.
   const test::SweepInput sweep = test::sweep_input("cylinder", 48, ResamplingOptions{});
-  const test::Recovered now = run(sweep, RecoverOptions{}.keel_collapse_slide_rel);
+  const test::Recovered now = test::recover_and_compare(sweep.input, sweep.truth, RecoverOptions{});
   REQUIRE(now.quality.input.has_value());
   CHECK(now.report.keel_collapse.slid > 0);
   CHECK(now.quality.input->new_flipped == 0);

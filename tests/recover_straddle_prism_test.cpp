@@ -42,10 +42,13 @@ MeshSoup shallow_prism_sn64() {
 
 // cap: RecoverOptions::sharpen_convex_cap (ca19), which also keeps that cap corner inside
 // the side face; off here so that the slide is measured alone.
-QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverReport& rep, bool cap = false) {
+// prune: RecoverOptions::rim_far_planes_prune_spurs (session 26), see the cap case below.
+QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverReport& rep, bool cap = false,
+                        bool prune = true) {
   RecoverOptions o;
   o.geometry_straddle_slide_deg = straddle_deg;
   o.sharpen_convex_cap = cap;
+  o.rim_far_planes_prune_spurs = prune;
   o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the flip by itself
   const test::Recovered r = test::recover_and_compare(input, test::unseen_truth("shallow_prism"), o);
   rep = r.report;
@@ -74,11 +77,20 @@ TEST_CASE("recover: unseen shallow_prism sn64 gets no new flipped triangle (stra
   CHECK(with.f1 >= without.f1 - 0.001);
   CHECK(with.normal_err_deg <= without.normal_err_deg);
   CHECK(with.hausdorff <= without.hausdorff);
-  // ca19: the convex-corner cap alone (no slide) keeps the cap corner inside too
+  // ca19: the convex-corner cap alone (no slide, no corner refit) keeps the cap corner
+  // inside too, in the pipeline it was measured in. Since session 26 a spur pruned from the
+  // rim chain near that corner lets rim points 3-5 ||e|| from it move onto the far planes,
+  // and the cap alone no longer keeps the corner in (the same triangle turns over); the
+  // defaults' straddle slide and corner refit each do, which the last check holds.
   RecoverReport cap_rep;
-  const QualityReport cap_only = recovered(input, 0.0, cap_rep, true);
+  const QualityReport cap_only = recovered(input, 0.0, cap_rep, true, false);
   REQUIRE(cap_only.input.has_value());
   CHECK(cap_only.input->new_flipped == 0);
+  const test::Recovered defaults = test::recover_and_compare(input, test::unseen_truth("shallow_prism"), RecoverOptions{});
+  REQUIRE(defaults.quality.input.has_value());
+  CHECK(defaults.report.rim_far_planes.spurs_pruned > 0);
+  CHECK(defaults.quality.input->new_flipped == 0);
+  CHECK(defaults.quality.flipped == 0);
 }
 
 TEST_CASE("recover: the straddle slide's options are checked") {

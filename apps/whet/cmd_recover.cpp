@@ -99,7 +99,8 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                          {"blocked", r.rim_far_planes.blocked}, {"planned", r.rim_far_planes.planned},
                          {"mean_move_rel", r.rim_far_planes.mean_move},
                          {"one_sided", r.rim_far_planes.one_sided},
-                         {"gap_filled", r.rim_far_planes.gap_filled}};
+                         {"gap_filled", r.rim_far_planes.gap_filled},
+                         {"spurs_pruned", r.rim_far_planes.spurs_pruned}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
