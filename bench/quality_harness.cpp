@@ -142,7 +142,8 @@ std::string markdown(const std::vector<Row>& rows, const std::string& header) {
     if (q.input) topo = q.input->topology_kept ? "kept" : "CHANGED";
     std::string flipped = std::to_string(q.flipped), si = std::to_string(q.self_intersections);
     if (q.input && r.method != "input") {
-      flipped += " (+" + std::to_string(q.input->new_flipped) + ")";
+      flipped += " (+" + std::to_string(q.input->new_flipped) + ", " + std::to_string(q.input->flipped_away_from_input) +
+                 " away)";
       si += " (+" + std::to_string(q.input->new_self_intersections) + ")";
     }
     o << "| " << r.model << " | " << r.variant << " | " << r.method << " | " << q.result_triangles << " | "

@@ -94,6 +94,24 @@ std::vector<char> flags_from_angles(const std::vector<double>& angles) {
   return flags;
 }
 
+/// RESULT's flipped triangles whose centroid has no ORIGINAL flipped triangle's centroid
+/// within `radius` (model units). Flipped triangles are few (at most hundreds), so the
+/// pairs are compared directly.
+std::size_t flipped_away(const MeshSoup& result, const std::vector<char>& result_flips, const MeshSoup& original,
+                         const std::vector<char>& original_flips, double radius) {
+  std::vector<Vec3> near;
+  for (std::size_t f = 0; f < original_flips.size(); ++f)
+    if (original_flips[f]) near.push_back(face_centroid(original, f));
+  std::size_t count = 0;
+  for (std::size_t f = 0; f < result_flips.size(); ++f) {
+    if (!result_flips[f]) continue;
+    const Vec3 c = face_centroid(result, f);
+    const bool matched = std::any_of(near.begin(), near.end(), [&](const Vec3& p) { return (p - c).norm() <= radius; });
+    count += matched ? 0 : 1;
+  }
+  return count;
+}
+
 void check_options(const QualityOptions& o) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   if (o.samples == 0) throw InvalidInput("quality options: samples must be > 0");
@@ -104,6 +122,7 @@ void check_options(const QualityOptions& o) {
   if (!positive(o.edge_sample_spacing_rel) || !positive(o.recall_radius_rel) ||
       !positive(o.precision_radius_rel) || !positive(o.recall_turn_fraction))
     throw InvalidInput("quality options: spacing, radii and turn fraction must be > 0");
+  if (!positive(o.flip_match_edges)) throw InvalidInput("quality options: flip_match_edges must be > 0");
 }
 
 AabbTree segment_tree(const MeshSoup& s, const std::vector<FeatureEdge>& edges) {
@@ -472,6 +491,9 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
     } else {
       in.new_flipped = r.flipped > in.flipped_input ? r.flipped - in.flipped_input : 0;
     }
+    in.flip_match_edges = options.flip_match_edges;
+    in.flipped_away_from_input = flipped_away(result, result_flips, original, input_flips,
+                                              options.flip_match_edges * mean_edge_length(original));
     if (options.count_self_intersections) {
       std::vector<std::pair<FaceId, FaceId>> input_pairs;
       in.self_intersections_input = count_self_intersections(original, threads, &input_pairs);
@@ -565,6 +587,7 @@ std::string quality_report_json(const QualityReport& r) {
     o << ",\"input\":{\"topology_kept\":" << (in.topology_kept ? "true" : "false")
       << ",\"flipped_input\":" << in.flipped_input << ",\"new_flipped\":" << in.new_flipped
       << ",\"flipped_by_correspondence\":" << (in.flipped_by_correspondence ? "true" : "false")
+      << ",\"flipped_away_from_input\":" << in.flipped_away_from_input
       << ",\"self_intersections_input\":" << in.self_intersections_input
       << ",\"new_self_intersections\":" << in.new_self_intersections
       << ",\"shared_point_crossings_input\":" << in.shared_point_crossings_input
@@ -621,6 +644,9 @@ std::string quality_report_table(const QualityReport& r) {
     row("new_flipped", std::to_string(in.new_flipped),
         "input had " + std::to_string(in.flipped_input) +
             (in.flipped_by_correspondence ? " (by triangle order)" : " (by count difference)"));
+    char near[96];
+    std::snprintf(near, sizeof near, "flipped, no input flip within %g mean input edges", in.flip_match_edges);
+    row("flipped_away", std::to_string(in.flipped_away_from_input), near);
     row("new_self_intersect", std::to_string(in.new_self_intersections),
         "input had " + std::to_string(in.self_intersections_input));
     row("new_shared_pt_cross", std::to_string(in.new_shared_point_crossings),

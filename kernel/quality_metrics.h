@@ -36,6 +36,11 @@ struct QualityOptions {
   /// half-planes make a wedge under this (degrees, [0, 180)). Counted with the
   /// self-intersections (count_self_intersections).
   double fold_wedge_deg = 10.0;
+  // ---- session 26: flipped triangles located against the input's ----
+  /// InputComparison::flipped_away_from_input: a RESULT flipped triangle counts when no
+  /// ORIGINAL flipped triangle has its centroid within this many mean ORIGINAL edges of its
+  /// own (> 0).
+  double flip_match_edges = 3.0;
 };
 inline constexpr std::uint64_t kBackSeedXor = 0x9E3779B97F4A7C15ull;
 
@@ -61,6 +66,12 @@ struct InputComparison {
   /// order); otherwise max(0, flipped(RESULT) - flipped(ORIGINAL)).
   std::size_t new_flipped = 0;
   bool flipped_by_correspondence = false;
+  /// RESULT flipped triangles with no ORIGINAL flipped triangle within
+  /// QualityOptions::flip_match_edges mean ORIGINAL edges (centroid to centroid): the new
+  /// ones by place. When the triangle counts differ, new_flipped is a count difference, so
+  /// an input flip removed in one place hides a new one elsewhere; this does not (session 26).
+  std::size_t flipped_away_from_input = 0;
+  double flip_match_edges = 0.0;  ///< the radius used, in mean ORIGINAL edges
   std::size_t self_intersections_input = 0;
   /// Pairs intersecting in RESULT and not in ORIGINAL (by triangle index pairs when the
   /// counts match, else max(0, RESULT - ORIGINAL)).

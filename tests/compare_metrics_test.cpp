@@ -380,6 +380,74 @@ TEST_CASE("compare: a flipped triangle is counted, and against the input it is n
   CHECK(same.input->topology_kept);
 }
 
+namespace {
+
+/// `soup` with triangle f split into three at its centroid: one point and two triangles more.
+MeshSoup split_at_centroid(MeshSoup soup, std::size_t f) {
+  const whet::Tri t = soup.triangles[f];
+  const Vec3 c = (soup.positions[static_cast<std::size_t>(t[0])] + soup.positions[static_cast<std::size_t>(t[1])] +
+                  soup.positions[static_cast<std::size_t>(t[2])]) / 3.0;
+  const whet::PointId m = static_cast<whet::PointId>(soup.positions.size());
+  soup.positions.push_back(c);
+  soup.triangles[f] = whet::Tri{t[0], t[1], m};
+  soup.triangles.push_back(whet::Tri{t[1], t[2], m});
+  soup.triangles.push_back(whet::Tri{t[2], t[0], m});
+  if (soup.labelled()) {
+    soup.triangle_patch.push_back(soup.triangle_patch[f]);
+    soup.triangle_patch.push_back(soup.triangle_patch[f]);
+  }
+  return soup;
+}
+
+Vec3 centroid_of(const MeshSoup& s, std::size_t f) {
+  const whet::Tri t = s.triangles[f];
+  return (s.positions[static_cast<std::size_t>(t[0])] + s.positions[static_cast<std::size_t>(t[1])] +
+          s.positions[static_cast<std::size_t>(t[2])]) / 3.0;
+}
+
+}  // namespace
+
+TEST_CASE("compare: a flip that moved elsewhere is new by place though the count difference hides it") {
+  // Session 26: the sweep's rd64r cylinder had one flipped triangle where the input had none
+  // and lost the input's one elsewhere; with the triangle counts changed, new_flipped is a
+  // count difference and read 0. flipped_away_from_input counts it.
+  const MeshSoup cube = lattice_cube(4);
+  const std::size_t here = 7;
+  std::size_t far = 0;
+  for (std::size_t f = 0; f < cube.triangles.size(); ++f)
+    if ((centroid_of(cube, f) - centroid_of(cube, here)).norm() > (centroid_of(cube, far) - centroid_of(cube, here)).norm())
+      far = f;
+  const double e = whet::mean_edge_length(cube);
+  REQUIRE((centroid_of(cube, far) - centroid_of(cube, here)).norm() > 3.0 * e);
+  MeshSoup input = cube;
+  std::swap(input.triangles[here][1], input.triangles[here][2]);
+  // The result: the flip moved to `far`, and a third triangle is split so the counts differ.
+  MeshSoup moved = cube;
+  std::swap(moved.triangles[far][1], moved.triangles[far][2]);
+  const std::size_t other = here + 1 == far ? here + 2 : here + 1;
+  moved = split_at_centroid(moved, other);
+  const whet::QualityReport r = whet::compare_quality(moved, cube, fast_options(), &input);
+  REQUIRE(r.input.has_value());
+  CHECK(r.flipped == 1);
+  CHECK_FALSE(r.input->flipped_by_correspondence);
+  CHECK(r.input->new_flipped == 0);
+  CHECK(r.input->flipped_away_from_input == 1);
+  // The flip kept in place (and the same split): nothing new by place either.
+  MeshSoup kept = input;
+  kept = split_at_centroid(kept, other);
+  const whet::QualityReport k = whet::compare_quality(kept, cube, fast_options(), &input);
+  REQUIRE(k.input.has_value());
+  CHECK(k.flipped == 1);
+  CHECK(k.input->flipped_away_from_input == 0);
+  // The JSON and the table carry it.
+  CHECK(whet::quality_report_json(r).find("\"flipped_away_from_input\":1") != std::string::npos);
+  CHECK(whet::quality_report_table(r).find("flipped_away") != std::string::npos);
+  // Its radius is checked.
+  whet::QualityOptions bad = fast_options();
+  bad.flip_match_edges = 0.0;
+  CHECK_THROWS_AS(whet::compare_quality(moved, cube, bad, &input), whet::InvalidInput);
+}
+
 TEST_CASE("compare: a hole changes the topology, a piercing triangle is a new self-intersection") {
   const MeshSoup cube = lattice_cube(4);
   MeshSoup holed = cube;
