@@ -14,27 +14,28 @@
 //
 // Per point p of a recovered edge (an inner sharp point with exactly two neighbours along
 // recovered sharp edges, none of the chain ends -- corners, junction meetings, spurs
-// longer than one edge -- within corner_rel ||e||, 3): t the edge's direction, the two sides' current normals n_a,
-// n_b from the two faces of one of its edges, u_s the direction in side s away from the
-// edge. The keel units (faces with no sharp corner, of p's patch, at their current
-// positions) whose centre lies in the strip |(c - p).t| <= strip_rel ||e||, (c - p).u_s in
-// [near_rel, far_rel] ||e||, within cone_deg of n_s and within far_rel ||e|| of p along
-// n_s, give side s's plane (area-weighted mean normal and offset; a least-squares
-// plane of the units' centres with their normals as its orientation). A side is used only
-// with at least min_area_rel ||e||^2 of such units and when it is flat across the strip
-// (the mean normals of its near and far halves within flat_deg: a curved profile, a
-// fillet or a bulge, is not extrapolated; a side curved only along the edge, a cylinder's
-// side at a rim, is). The target, the point of the two planes' line nearest p, is used
-// when the planes turn by more than acos(cos_theta) (still a sharp edge) and it is at
-// most max_move_rel ||e|| away. Along a chain the moves are smoothed 1-2-1 (a neighbour
-// without a target counts as not moving) and a point none of whose neighbours has a
-// target does not move (an isolated move makes a kink whose triangles along the edge
-// become caps or fins; two neighbours fitted to slightly different planes a zig-zag); with
-// fill_gaps, a single unfitted point between two with targets takes their mean move
-// before the smoothing (its staying put is such a kink, the other way). Every move is
-// shortened by a binary search until no triangle around the point turns against its
-// recorded or input normal (VertexSharpen's guard, move_keeps_orientation), keeps
-// min_area, and no triangle around it turns by more than max_turn_deg.
+// longer than one edge -- within corner_rel ||e||, 3): t the edge's direction, the two
+// sides' current normals n_a, n_b from the two faces of one of its edges, u_s the
+// direction in side s away from the edge. The keel units (faces with no sharp corner, of
+// p's patch, at their current positions) whose centre lies in the strip |(c - p).t| <=
+// strip_rel ||e||, (c - p).u_s in [near_rel, far_rel] ||e||, within cone_deg of n_s and
+// within far_rel ||e|| of p along n_s, give side s's plane (area-weighted mean normal and
+// offset; a least-squares plane of the units' centres with their normals as its
+// orientation). A side is used only with at least min_area_rel ||e||^2 of such units and
+// when it is flat across the strip (the mean normals of its near and far halves within
+// flat_deg: a curved profile, a fillet or a bulge, is not extrapolated; a side curved only
+// along the edge, a cylinder's side at a rim, is). The target, the point of the two
+// planes' line nearest p, is used when the planes turn by more than acos(cos_theta) (still
+// a sharp edge) and it is at most max_move_rel ||e|| away. Along a chain the moves are
+// smoothed 1-2-1 (a neighbour without a target counts as not moving) and a point none of
+// whose neighbours has a target does not move (an isolated move makes a kink whose
+// triangles along the edge become caps or fins; two neighbours fitted to slightly
+// different planes a zig-zag); with fill_gaps, a single unfitted point between two with
+// targets takes their mean move before the smoothing (its staying put is such a kink, the
+// other way). Every move is shortened by a binary search until no triangle around the
+// point turns against its recorded or input normal (VertexSharpen's guard,
+// move_keeps_orientation), keeps min_area, and no triangle around it turns by more than
+// max_turn_deg.
 #include <cstddef>
 #include <vector>
 
@@ -88,9 +89,9 @@ struct RimFarPlaneOptions {
   /// sliver whose side point stands 0.29 ||e|| from the gap's point), 10 and 15 one on rd64r
   /// cylinder.
   double fill_max_turn_deg = 20.0;
-  /// An inner chain point with one recovered edge, to a point with three or more, is a spur and
-  /// leaves the chains: it is no chain end, and the point it hangs from counts its other
-  /// two. Such an edge is sharp through a sliver beside the rim (a triangle nearly on edge
+  /// An inner chain point with one recovered edge, to a point with three or more, is a
+  /// spur and leaves the chains: it is no chain end, and the point it hangs from counts its
+  /// other two. Such an edge is sharp through a sliver beside the rim (a triangle nearly on edge
   /// between the rim and a side point), not a feature, and as a chain end it held every
   /// rim point within corner_rel ||e||. Measured (session 26): the sweep's rd64r cylinder
   /// keeps a rim point 0.19 ||e|| up the wall that way, and a later keel collapse tilts a

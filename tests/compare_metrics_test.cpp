@@ -382,11 +382,15 @@ TEST_CASE("compare: a flipped triangle is counted, and against the input it is n
 
 namespace {
 
+Vec3 centroid_of(const MeshSoup& s, std::size_t f) {
+  const whet::Tri t = s.triangles[f];
+  return whet::triangle_centroid(P(s, t[0]), P(s, t[1]), P(s, t[2]));
+}
+
 /// `soup` with triangle f split into three at its centroid: one point and two triangles more.
 MeshSoup split_at_centroid(MeshSoup soup, std::size_t f) {
   const whet::Tri t = soup.triangles[f];
-  const Vec3 c = (soup.positions[static_cast<std::size_t>(t[0])] + soup.positions[static_cast<std::size_t>(t[1])] +
-                  soup.positions[static_cast<std::size_t>(t[2])]) / 3.0;
+  const Vec3 c = centroid_of(soup, f);
   const whet::PointId m = static_cast<whet::PointId>(soup.positions.size());
   soup.positions.push_back(c);
   soup.triangles[f] = whet::Tri{t[0], t[1], m};
@@ -399,12 +403,6 @@ MeshSoup split_at_centroid(MeshSoup soup, std::size_t f) {
   return soup;
 }
 
-Vec3 centroid_of(const MeshSoup& s, std::size_t f) {
-  const whet::Tri t = s.triangles[f];
-  return (s.positions[static_cast<std::size_t>(t[0])] + s.positions[static_cast<std::size_t>(t[1])] +
-          s.positions[static_cast<std::size_t>(t[2])]) / 3.0;
-}
-
 }  // namespace
 
 TEST_CASE("compare: a flip that moved elsewhere is new by place though the count difference hides it") {
@@ -413,12 +411,12 @@ TEST_CASE("compare: a flip that moved elsewhere is new by place though the count
   // count difference and read 0. flipped_away_from_input counts it.
   const MeshSoup cube = lattice_cube(4);
   const std::size_t here = 7;
+  auto from_here = [&](std::size_t f) { return (centroid_of(cube, f) - centroid_of(cube, here)).norm(); };
   std::size_t far = 0;
   for (std::size_t f = 0; f < cube.triangles.size(); ++f)
-    if ((centroid_of(cube, f) - centroid_of(cube, here)).norm() > (centroid_of(cube, far) - centroid_of(cube, here)).norm())
-      far = f;
+    if (from_here(f) > from_here(far)) far = f;
   const double e = whet::mean_edge_length(cube);
-  REQUIRE((centroid_of(cube, far) - centroid_of(cube, here)).norm() > 3.0 * e);
+  REQUIRE(from_here(far) > 3.0 * e);
   MeshSoup input = cube;
   std::swap(input.triangles[here][1], input.triangles[here][2]);
   // The result: the flip moved to `far`, and a third triangle is split so the counts differ.
