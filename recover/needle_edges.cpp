@@ -17,7 +17,11 @@ std::size_t mark_needle_edges(const PatchComplex& complex, MeshRecoveringState& 
         if (!state.is_sharp_point(a) || !state.is_sharp_point(b) || state.is_sharp_edge(a, b)) break;
         const double l = (complex.position(a) - complex.position(b)).norm();
         if (l > options.max_length) break;
+        if (options.keel_needles_only &&
+            (complex.kind(a) != PointKind::Inner || complex.kind(b) != PointKind::Inner))
+          break;
         const PointId c = m.point(m.to_vertex(m.next(h)));
+        if (options.keel_needles_only && state.is_sharp_point(c)) continue;  // the other side may be one
         const double lmin = options.min_ratio * l;
         if ((complex.position(c) - complex.position(a)).norm() >= lmin &&
             (complex.position(c) - complex.position(b)).norm() >= lmin) {

@@ -6,7 +6,8 @@
 // is one face's while its centroid lies nearer the other, so it counts as flipped. The
 // pseudo-sharp limit of the clean-up (RecoverOptions::collapse_pseudo_sharp_rel, 0.1
 // ||e||) is a plain length; this takes the short edge of a needle by its shape instead,
-// up to a longer length.
+// up to a longer length. In the rounds it takes the keel needles only
+// (NeedleEdgeOptions::keel_needles_only).
 #include <cstddef>
 
 #include "kernel/patch_complex.h"
@@ -21,6 +22,15 @@ struct NeedleEdgeOptions {
   /// times as long as it (a needle: its angle opposite the edge is below about
   /// 1 / min_ratio radians). > 1.
   double min_ratio = 10.0;
+  /// Only a keel needle inside one patch: its apex (the corner opposite the short edge) is
+  /// not a sharp point, and both ends of the short edge are inner points of one patch
+  /// (PointKind::Inner). MeshSlicing never splits a keel triangle (its caps are the
+  /// sharp-region triangles only), so nothing else in the rounds takes that edge. A short
+  /// edge of a junction curve or an open boundary is left to the operators that keep
+  /// those curves (on random seed 1 rand_mm_4 at rounded 64^3 marking one between two
+  /// points of a three-patch junction left two triangles of two patches folded onto each
+  /// other). Used in the rounds (RecoverOptions::round_keel_needle_ratio, session 27).
+  bool keel_needles_only = false;
 };
 
 /// Adds to `state`'s sharp-region edges every edge (of any patch) between two sharp

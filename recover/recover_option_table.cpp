@@ -187,6 +187,12 @@ const RecoverOptionSpec kTable[] = {
      "The final clean-up's EdgeCollapse also takes the short edge of a needle between two sharp points (a "
      "triangle on it with both other edges at least 10 times as long), up to this many mean edges (default "
      "0.2; 0 = off)"},
+    {"round_keel_needle_ratio", &RecoverOptions::round_keel_needle_ratio, at_least(0.0),
+     kInBatch | kInReport | kValidated,
+     "--round-keel-needle-ratio",
+     "Each round's EdgeCollapse also takes the short edge (up to --collapse-needle mean edges) between two "
+     "sharp inner points of a needle whose third corner is not sharp, when its other two edges are at least "
+     "this many times as long; not on noisy input (default 5; 0 = off)"},
     {"sharpen_undo_junction_crossings", &RecoverOptions::sharpen_undo_junction_crossings, kAny,
      kInBatch | kInReport,
      "--sharpen-undo-junction-crossings",

@@ -699,6 +699,7 @@ class Recoverer {
       EdgeCollapseOptions c = edge_collapse_options();
       c.quadric_placement = options_.collapse_keeps_corners;
       c.corner_min_share = options_.collapse_corner_share;  // only a corner (flpa11)
+      rr.keel_needles = mark_keel_needles();
       rr.collapse = collapse_short_edges(complex_, state_, c);
     }
     report_.seconds.collapse += seconds_since(t0);
@@ -897,6 +898,19 @@ class Recoverer {
     NeedleEdgeOptions n;
     n.max_length = options_.collapse_needle_rel * report_.mean_edge;
     mark_needle_edges(complex_, state_, n);
+  }
+
+  // The short edges of keel needles join the sharp-region edges before a round's
+  // EdgeCollapse (RecoverOptions::round_keel_needle_ratio); returns how many. Not on noisy
+  // input, like the other steps of ours around the rounds: there the needles are the
+  // noise's, and the sweep's nz64r normal error rose (3.326 -> 3.345 degrees) with them.
+  std::size_t mark_keel_needles() {
+    if (!(options_.round_keel_needle_ratio > 0.0) || report_.noisy) return 0;
+    NeedleEdgeOptions n;
+    n.max_length = options_.collapse_needle_rel * report_.mean_edge;
+    n.min_ratio = options_.round_keel_needle_ratio;
+    n.keel_needles_only = true;
+    return mark_needle_edges(complex_, state_, n);
   }
 
   void post_filter() {

@@ -242,6 +242,21 @@ struct RecoverOptions {
   /// centroid nearer the other face (concave_corner at rounded 48^3: 0.11 / 1.90 / 1.86
   /// ||e||, counted as flipped).
   double collapse_needle_rel = 0.2;
+  // ---- session 27 (issue 7: a flipped triangle away from the input's, random s1
+  // rounded64 rand_mm_3) ----
+  /// Each round's EdgeCollapse also takes the short edge of a keel needle: an edge
+  /// between two sharp inner points of one patch that recognition did not mark, no longer than
+  /// collapse_needle_rel mean edges, on a triangle whose third corner is not sharp and
+  /// whose other two edges are both at least this many times as long (dimensionless; 0 =
+  /// off, the paper's sharp-region edges only; 1 or less: every such edge up to the length). VertexSharpen can bring the two sharp
+  /// ends of such an edge together (0.86 -> 0.13 ||e|| in round 1); MeshSlicing splits
+  /// sharp-region caps only, so the keel needle stays, turns 101 degrees from the truth in
+  /// round 2 and is never taken (its short edge had grown to 0.35 ||e|| by the final
+  /// clean-up). 5: measured (docs/recover-notes.md, session 27); 10 missed that needle
+  /// (1.22 / 0.13), taking needles of any apex gave new flipped triangles, and taking
+  /// edges of junction curves too gave new folds (NeedleEdgeOptions::keel_needles_only).
+  /// Not on noisy input.
+  double round_keel_needle_ratio = 5.0;
   /// After each round's VertexSharpen, the moves that made two triangles of different
   /// patches intersect go back (half way, up to 4 times, then all the way;
   /// undo_crossing_moves with between_patches_only): at a junction where one patch's
@@ -557,6 +572,9 @@ struct RecoverRoundReport {
   /// sharpen_undo_junction_crossings)
   std::size_t sharpen_crossings_undone = 0;
   MeshSlicingReport slicing;
+  /// keel-needle edges marked for this round's EdgeCollapse (RecoverOptions::
+  /// round_keel_needle_ratio)
+  std::size_t keel_needles = 0;
   EdgeCollapseReport collapse;
 };
 

@@ -15,6 +15,8 @@
 // The rd64r case runs with the rim chains' spurs kept (rim_far_planes_prune_spurs false):
 // since session 26 pruning them removes that cap triangle and leaves no flipped triangle at
 // any of these bounds (tests/recover_rim_spur_test.cpp), which would hide what the slide does.
+// For the same reason it runs without the rounds' keel needles (round_keel_needle_ratio 0,
+// session 27), which take 3 / 1 to 2 / 0 at bounds 0 / 0.5.
 #include <doctest/doctest.h>
 
 #include "recover/recover_sharp_edges.h"
@@ -28,6 +30,7 @@ test::Recovered run(const test::SweepInput& sweep, double slide_rel) {
   RecoverOptions o;
   o.keel_collapse_slide_rel = slide_rel;
   o.rim_far_planes_prune_spurs = false;
+  o.round_keel_needle_ratio = 0.0;
   return test::recover_and_compare(sweep.input, sweep.truth, o);
 }
 

@@ -104,6 +104,10 @@ TEST_CASE("recover: no new flipped needle on concave_corner at rounded marching 
     RecoverOptions o;
     o.collapse_needle_rel = needle_rel;
     o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the needle by itself
+    // The rounds' keel needles (session 27) change that pipeline's outcome: with them and
+    // without the corner refit a 90.7-degree triangle beside the corner remains (the edge
+    // effect). The defaults' figure on this input is checked below.
+    o.round_keel_needle_ratio = 0.0;
     const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
     CHECK(r.report.topology_unchanged);
     if (rep_out) *rep_out = r.report;
@@ -117,4 +121,9 @@ TEST_CASE("recover: no new flipped needle on concave_corner at rounded marching 
   RecoverReport rep;
   CHECK(new_flipped(RecoverOptions{}.collapse_needle_rel, &rep) == 0);
   CHECK(rep.cleanup.collapse.collapsed > 0);
+  // The defaults on the same input (corner refit and keel needles on): nothing new flipped.
+  const test::Recovered defaults = test::recover_and_compare(sweep.input, sweep.truth, RecoverOptions{});
+  CHECK(defaults.quality.input->new_flipped == 0);
+  CHECK(defaults.quality.input->new_self_intersections == 0);
+  CHECK(defaults.report.topology_unchanged);
 }

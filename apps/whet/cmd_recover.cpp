@@ -177,6 +177,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                                    {"last_max_step", rr.sharpen.last_max_step},
                                    {"junction_crossings_undone", rr.sharpen_crossings_undone}}},
                       {"slicing", {{"caps", rr.slicing.caps}, {"sliced", rr.slicing.sliced}}},
+                      {"keel_needles", rr.keel_needles},
                       {"collapse", collapse_json(rr.collapse)}});
   j["rounds"] = rounds;
   // The MeshSlicing and EdgeCollapse after the final VertexSharpen.
