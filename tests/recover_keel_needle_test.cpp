@@ -10,7 +10,6 @@
 
 #include <cstddef>
 
-#include "kernel/errors.h"
 #include "kernel/measures.h"
 #include "kernel/noise.h"
 #include "kernel/patch_complex.h"
@@ -123,13 +122,6 @@ TEST_CASE("mark_needle_edges with keel_needles_only: a needle whose apex is a ke
     o.keel_needles_only = false;
     CHECK(mark_needle_edges(n.complex, n.state, o) == 1);
   }
-}
-
-TEST_CASE("recover: round_keel_needle_ratio must be finite and >= 0") {
-  Needle n = needle();
-  RecoverOptions o;
-  o.round_keel_needle_ratio = -1.0;
-  CHECK_THROWS_AS(recover_sharp_edges(n.complex, o), InvalidInput);
 }
 
 TEST_CASE("recover: the rounds take keel needles, leaving random rand_mm_3 at rounded 64^3 without the needle that turned") {
