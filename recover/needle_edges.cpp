@@ -21,7 +21,7 @@ std::size_t mark_needle_edges(const PatchComplex& complex, MeshRecoveringState& 
             (complex.kind(a) != PointKind::Inner || complex.kind(b) != PointKind::Inner))
           break;
         const PointId c = m.point(m.to_vertex(m.next(h)));
-        if (options.keel_needles_only && state.is_sharp_point(c)) continue;  // the other side may be one
+        if (options.keel_needles_only && state.is_sharp_point(c)) continue;  // the other side's triangle may be one
         const double lmin = options.min_ratio * l;
         if ((complex.position(c) - complex.position(a)).norm() >= lmin &&
             (complex.position(c) - complex.position(b)).norm() >= lmin) {

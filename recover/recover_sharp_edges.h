@@ -244,12 +244,13 @@ struct RecoverOptions {
   double collapse_needle_rel = 0.2;
   // ---- session 27 (issue 7: a flipped triangle away from the input's, random s1
   // rounded64 rand_mm_3) ----
-  /// Each round's EdgeCollapse also takes the short edge of a keel needle: an edge
-  /// between two sharp inner points of one patch that recognition did not mark, no longer than
+  /// Each round's EdgeCollapse also takes the short edge of a keel needle: an edge between
+  /// two sharp inner points of one patch that recognition did not mark, no longer than
   /// collapse_needle_rel mean edges, on a triangle whose third corner is not sharp and
   /// whose other two edges are both at least this many times as long (dimensionless; 0 =
-  /// off, the paper's sharp-region edges only; 1 or less: every such edge up to the length). VertexSharpen can bring the two sharp
-  /// ends of such an edge together (0.86 -> 0.13 ||e|| in round 1); MeshSlicing splits
+  /// off, the paper's sharp-region edges only; 1 or less: every such edge up to the
+  /// length). VertexSharpen can bring the two sharp ends of such an edge together
+  /// (0.86 -> 0.13 ||e|| in round 1); MeshSlicing splits
   /// sharp-region caps only, so the keel needle stays, turns 101 degrees from the truth in
   /// round 2 and is never taken (its short edge had grown to 0.35 ||e|| by the final
   /// clean-up). 5: measured (docs/recover-notes.md, session 27); 10 missed that needle
