@@ -159,6 +159,11 @@ const RecoverOptionSpec kTable[] = {
      "--rim-far-planes leaves out of the edge chains a point with one recovered edge to a point with three or "
      "more (a spur through a sliver), so that it holds no rim point near it (default true; false = such a "
      "spur ends the chain)"},
+    {"rim_far_planes_corners", &RecoverOptions::rim_far_planes_corners, kAny, kInBatch | kInReport,
+     "--rim-far-planes-corners",
+     "--rim-far-planes also moves a corner where three or more recovered edges meet to the point nearest the "
+     "far planes of the first moved rim point along each of its edges, and the edge points between onto those "
+     "rim points' lines (default false)"},
     {"rim_far_planes_fill_turn_deg", &RecoverOptions::rim_far_planes_fill_turn_deg, range(0.0, 180.0, true, false),
      kInBatch | kInReport | kValidated,
      "--rim-far-planes-fill-turn",

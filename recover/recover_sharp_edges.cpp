@@ -182,7 +182,7 @@ class Recoverer {
     report_.input_faces = static_cast<std::size_t>(complex_.num_faces());
     report_.input_topology = topology_of(complex_);
     report_.input_sharp_edges = count_sharp_edges(complex_, options_.recognition.cos_theta);
-    total_steps_ = 15.0 + options_.rounds * 3.0;  // sf16: + the edge-fold collapse
+    total_steps_ = 16.0 + options_.rounds * 3.0;  // sf16: + the edge-fold collapse; s28: + corners
     remove_slivers();
     report_.params = absolute_parameters(report_.mean_edge,
                                          RelativeParameters{options_.sigma_c_rel, options_.sigma_s_rel});
@@ -264,6 +264,7 @@ class Recoverer {
   void tail_steps() {
     final_slivers();
     if (options_.final_cleanup) needles_after_slivers();
+    corner_far_planes();
     untangle();
     fold_collapse();
   }
@@ -769,12 +770,7 @@ class Recoverer {
     checkpoint("edge-ring sharpening");
   }
 
-  // Recovered rims onto the far keel's planes (recover/rim_far_planes.h). Not on noisy
-  // input: the keel's planes there carry the noise, and the post-filter (Sec. 4.3) moves
-  // the whole region anyway.
-  void rim_far_planes() {
-    if (!(options_.rim_far_planes_move_rel > 0.0) || report_.noisy || !(report_.mean_edge > 0.0)) return;
-    const auto t0 = Clock::now();
+  RimFarPlaneOptions rim_far_plane_options() const {
     RimFarPlaneOptions r;
     r.mean_edge = report_.mean_edge;
     r.max_move_rel = options_.rim_far_planes_move_rel;
@@ -785,9 +781,35 @@ class Recoverer {
     r.fill_gaps = options_.rim_far_planes_fill_gaps;
     r.fill_max_turn_deg = options_.rim_far_planes_fill_turn_deg;
     r.prune_spurs = options_.rim_far_planes_prune_spurs;
-    report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, r);
+    return r;
+  }
+
+  // Recovered rims onto the far keel's planes (recover/rim_far_planes.h). Not on noisy
+  // input: the keel's planes there carry the noise, and the post-filter (Sec. 4.3) moves
+  // the whole region anyway.
+  void rim_far_planes() {
+    if (!(options_.rim_far_planes_move_rel > 0.0) || report_.noisy || !(report_.mean_edge > 0.0)) return;
+    const auto t0 = Clock::now();
+    report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, rim_far_plane_options());
     report_.seconds.sharpen += seconds_since(t0);
     checkpoint("far-keel rim planes");
+  }
+
+  // Session 28: the corners of recovered edges onto their chains' far planes, after the
+  // final clean-ups (recover/rim_far_planes.h, RimFarPlaneOptions::corners_only): at the
+  // far-keel rim planes' own step the corners' fans still hold the slivers those clean-ups
+  // take, and the flip guard refused most corner moves there (rotated_cube rounded64: 5 of
+  // 7). Off with the far-keel rim planes and on noisy input, as they are.
+  void corner_far_planes() {
+    if (!options_.rim_far_planes_corners || !(options_.rim_far_planes_move_rel > 0.0) || report_.noisy ||
+        !(report_.mean_edge > 0.0))
+      return;
+    const auto t0 = Clock::now();
+    RimFarPlaneOptions r = rim_far_plane_options();
+    r.corners_only = true;
+    report_.corner_far_planes = move_rims_to_far_planes(complex_, state_, r);
+    report_.seconds.sharpen += seconds_since(t0);
+    checkpoint("corner far planes");
   }
 
   // ca17: the far-keel rim planes' moves past a flat face beside them go back to its plane

@@ -379,6 +379,14 @@ struct RecoverOptions {
   /// point the spur had held 0.19 ||e|| up the wall), and f1 and normal error improve on
   /// every probe row that changes; docs/recover-notes.md "Spurs in the rim chains (session 26)".
   bool rim_far_planes_prune_spurs = true;
+  // ---- session 28: corners from the chains' far planes ----
+  /// The far-keel rim planes also move the corners where three or more recovered edges meet
+  /// (inner points) to the point nearest the far planes of their chains' first fitted rim
+  /// points, and the chain points between onto those rim points' lines
+  /// (RimFarPlaneOptions::corners); before, the chain ends and the 3 ||e|| beside them kept
+  /// the units' position, 0.3-0.55 ||e|| inside on rounded input. docs/recover-notes.md
+  /// "Corners from the chains' far planes (session 28)".
+  bool rim_far_planes_corners = true;
   // ---- task hold13 (session 13): the edge-ring sharpening beside held regions ----
   /// Within edge_ring_rings + 1 edge rings of a point the region hold kept (the outcome
   /// check's or the forced hold's), an edge-ring move that makes an edge of the moved
@@ -612,6 +620,7 @@ struct RecoverReport {
   EdgeRingSharpenReport edge_ring;    ///< after the final VertexSharpen
   KeelCollapseReport keel_collapse;   ///< after the edge-ring sharpening
   RimFarPlaneReport rim_far_planes;   ///< between the edge-ring sharpening and the keel collapse (rnd10)
+  RimFarPlaneReport corner_far_planes;  ///< the corners, after the final clean-ups (rim_far_planes_corners)
   UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;

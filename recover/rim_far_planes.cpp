@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <span>
 #include <string>
+
+#include <Eigen/Eigenvalues>
 
 #include "kernel/errors.h"
 #include "kernel/faces_around.h"
@@ -31,6 +34,12 @@ void check_options(const RimFarPlaneOptions& o) {
   if (!(o.fill_max_turn_deg > 0.0 && o.fill_max_turn_deg <= 180.0)) fail("fill_max_turn_deg must be in (0, 180]");
   if (o.passes < 0 || o.bisection_steps < 0) fail("passes and bisection_steps must be >= 0");
   if (!(o.min_area >= 0.0) || !std::isfinite(o.min_area)) fail("min_area must be >= 0");
+  if (!(o.corner_near_rel >= 0.0) || !(o.corner_walk_rel >= o.corner_near_rel) || !std::isfinite(o.corner_walk_rel))
+    fail("corner_near_rel and corner_walk_rel must satisfy 0 <= near <= walk");
+  if (!(o.corner_merge_deg > 0.0 && o.corner_merge_deg < 90.0)) fail("corner_merge_deg must be in (0, 90)");
+  if (!(o.corner_share >= 0.0 && o.corner_share <= 1.0)) fail("corner_share must be in [0, 1]");
+  if (!(o.corner_residual_rel >= 0.0) || !std::isfinite(o.corner_residual_rel))
+    fail("corner_residual_rel must be >= 0");
 }
 
 struct Plane {
@@ -48,7 +57,164 @@ struct Rim {
   PointId point = kInvalid;
   Vec3 t = Vec3::Zero();
   Side side[2];
+  bool fitted[2] = {false, false};  // the side's plane is its far keel's (not its face at the edge)
 };
+
+// The point of the line where planes a and b meet nearest v; false when they are nearly
+// parallel.
+bool nearest_on_planes_line(const Plane& a, const Plane& b, const Vec3& v, Vec3& x) {
+  const double c = a.normal.dot(b.normal);
+  const double ra = a.offset - a.normal.dot(v), rb = b.offset - b.normal.dot(v);
+  const double det = 1.0 - c * c;
+  if (!(det > 1e-6)) return false;
+  const double alpha = (ra - c * rb) / det, beta = (rb - c * ra) / det;
+  x = v + alpha * a.normal + beta * b.normal;
+  return true;
+}
+
+// The point nearest, in least squares, planes that span a corner (their normals' tensor's
+// smallest over largest eigenvalue at least min_share), solved about v; false otherwise.
+bool nearest_to_planes(std::span<const Plane> planes, const Vec3& v, double min_share, Vec3& x) {
+  Eigen::Matrix3d tensor = Eigen::Matrix3d::Zero();
+  Vec3 rhs = Vec3::Zero();
+  for (const Plane& p : planes) {
+    tensor += p.normal * p.normal.transpose();
+    rhs += (p.offset - p.normal.dot(v)) * p.normal;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(tensor);
+  const Vec3 lambda = eig.eigenvalues();  // ascending
+  if (!(lambda(2) > 0.0) || !(lambda(0) >= min_share * lambda(2))) return false;
+  x = v + eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() * eig.eigenvectors().transpose() * rhs;
+  return true;
+}
+
+struct Move {
+  PointId point = kInvalid;
+  Vec3 target = Vec3::Zero();
+};
+
+// RimFarPlaneOptions::corners_only: targets for the corners (inner or common sharp points
+// with three or more recovered edges) from the far planes of the planned rim points corner_near_rel ..
+// corner_walk_rel ||e|| along their chains, merged per face, and for the chain points
+// nearer the corner (the line of their chain's two merged faces). Adds to `moves` and
+// `planned`; marks the corners in `corner_point`. Reads the positions only.
+void plan_corners(const PatchComplex& complex, const RimFarPlaneOptions& o,
+                  const std::vector<std::vector<PointId>>& along_of, const std::vector<char>& spur,
+                  const std::vector<Rim>& rims, std::vector<char>& planned, std::vector<char>& corner_point,
+                  std::vector<Move>& moves, RimFarPlaneReport& rep) {
+  const double e = o.mean_edge;
+  const std::size_t n_points = along_of.size();
+  std::vector<std::int32_t> rim_of(n_points, -1);
+  for (std::size_t i = 0; i < rims.size(); ++i) {
+    const std::size_t p = static_cast<std::size_t>(rims[i].point);
+    if (planned[p]) rim_of[p] = static_cast<std::int32_t>(i);
+  }
+  const double merge = std::cos(o.corner_merge_deg * std::numbers::pi / 180.0);
+  constexpr int kMaxSteps = 64;  // the walk's bound besides corner_walk_rel (zero-length edges)
+  std::vector<char> claimed(n_points, 0);
+  std::vector<Move> added;
+  struct Chain {
+    std::vector<PointId> path;       // the points nearer the corner than corner_near_rel
+    std::vector<std::int32_t> rims;  // planned rim points corner_near_rel .. corner_walk_rel out
+    std::vector<int> faces;          // the merged faces its rims' planes went to
+  };
+  struct Face {
+    Vec3 normal_sum = Vec3::Zero();
+    Vec3 point_sum = Vec3::Zero();
+    int count = 0;
+  };
+  std::vector<Chain> chains;
+  std::vector<Face> faces;
+  std::vector<Plane> merged;
+  for (PointId c = 0; c < complex.points_size(); ++c) {
+    const std::size_t ci = static_cast<std::size_t>(c);
+    // A corner on a junction curve (Common) too: its planes come from the chains that are
+    // one patch's edges (a junction curve's points have no far planes of their own).
+    const PointKind kind = complex.kind(c);
+    if (!(kind == PointKind::Inner || kind == PointKind::Common) || spur[ci] || along_of[ci].size() < 3) continue;
+    ++rep.corners;
+    const Vec3 v = complex.position(c);
+    chains.clear();
+    faces.clear();
+    for (const PointId first : along_of[ci]) {
+      Chain chain;
+      PointId prev = c, cur = first;
+      double arc = 0.0;
+      for (int step = 0; step < kMaxSteps; ++step) {
+        const std::size_t k = static_cast<std::size_t>(cur);
+        arc += (complex.position(cur) - complex.position(prev)).norm();
+        if (arc > o.corner_walk_rel * e || spur[k]) break;
+        if (arc < o.corner_near_rel * e)
+          chain.path.push_back(cur);
+        else if (rim_of[k] >= 0)
+          chain.rims.push_back(rim_of[k]);
+        const std::vector<PointId>& along = along_of[k];
+        if (along.size() != 2) {  // another chain end: not this corner's to move
+          if (!chain.path.empty() && chain.path.back() == cur) chain.path.pop_back();
+          break;
+        }
+        const PointId next = along[0] == prev ? along[1] : along[0];
+        prev = cur;
+        cur = next;
+      }
+      // One plane per face: the chains on either side of a face each fitted it.
+      for (const std::int32_t r : chain.rims)
+        for (int side = 0; side < 2; ++side) {
+          const Rim& rim = rims[static_cast<std::size_t>(r)];
+          if (!rim.fitted[side]) continue;
+          const Plane& p = rim.side[side].plane;
+          int face = -1;
+          for (std::size_t f = 0; f < faces.size() && face < 0; ++f)
+            if (faces[f].normal_sum.normalized().dot(p.normal) >= merge) face = static_cast<int>(f);
+          if (face < 0) {
+            face = static_cast<int>(faces.size());
+            faces.emplace_back();
+          }
+          Face& f = faces[static_cast<std::size_t>(face)];
+          f.normal_sum += p.normal;
+          f.point_sum += v + (p.offset - p.normal.dot(v)) * p.normal;  // p's point nearest v
+          ++f.count;
+          if (std::find(chain.faces.begin(), chain.faces.end(), face) == chain.faces.end()) chain.faces.push_back(face);
+        }
+      chains.push_back(std::move(chain));
+    }
+    if (faces.size() < 3) continue;
+    merged.clear();
+    for (const Face& f : faces) {
+      Plane p;
+      p.normal = f.normal_sum.normalized();
+      p.offset = p.normal.dot(f.point_sum / static_cast<double>(f.count));
+      merged.push_back(p);
+    }
+    Vec3 x;
+    if (!nearest_to_planes(merged, v, o.corner_share, x) || !((x - v).norm() <= o.max_move_rel * e)) continue;
+    bool on_every_plane = true;
+    for (const Plane& p : merged) on_every_plane = on_every_plane && std::abs(p.normal.dot(x) - p.offset) <= o.corner_residual_rel * e;
+    if (!on_every_plane) continue;
+    added.push_back(Move{c, x});
+    corner_point[ci] = 1;
+    ++rep.corners_planned;
+    for (const Chain& chain : chains) {
+      if (chain.faces.size() != 2) continue;  // the chain's own two faces, or nothing to follow
+      const Plane& a = merged[static_cast<std::size_t>(chain.faces[0])];
+      const Plane& b = merged[static_cast<std::size_t>(chain.faces[1])];
+      for (const PointId q : chain.path) {
+        const Vec3 w = complex.position(q);
+        Vec3 y;
+        if (claimed[static_cast<std::size_t>(q)] || !nearest_on_planes_line(a, b, w, y) ||
+            !((y - w).norm() <= o.max_move_rel * e))
+          continue;
+        claimed[static_cast<std::size_t>(q)] = 1;
+        added.push_back(Move{q, y});
+        ++rep.corner_chain_points;
+      }
+    }
+  }
+  for (const Move& mv : added) {
+    moves.push_back(mv);
+    planned[static_cast<std::size_t>(mv.point)] = 1;
+  }
+}
 
 Vec3 face_normal(const PatchComplex& complex, const PatchMesh& m, FaceId f) {
   const Tri t = m.face_points(f);
@@ -226,28 +392,19 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
       }
     if (!(rim.side[0].plane.normal.dot(rim.side[1].plane.normal) < o.cos_theta)) continue;
     rep.one_sided += one_sided;
+    for (int k = 0; k < 2; ++k) rim.fitted[k] = fit[k] == Fit::Ok;
     rims.push_back(rim);
   }
   rep.fitted = rims.size();
 
   // Targets: the point of the two planes' line nearest the point.
-  struct Move {
-    PointId point;
-    Vec3 target;
-  };
   std::vector<Move> moves;
   double sum_move = 0.0;
   std::vector<char> planned(n_points, 0);
   for (const Rim& r : rims) {
     const Vec3 v = complex.position(r.point);
-    const Plane& a = r.side[0].plane;
-    const Plane& b = r.side[1].plane;
-    const double c = a.normal.dot(b.normal);
-    const double ra = a.offset - a.normal.dot(v), rb = b.offset - b.normal.dot(v);
-    const double det = 1.0 - c * c;
-    if (!(det > 1e-6)) continue;
-    const double alpha = (ra - c * rb) / det, beta = (rb - c * ra) / det;
-    const Vec3 x = v + alpha * a.normal + beta * b.normal;
+    Vec3 x;
+    if (!nearest_on_planes_line(r.side[0].plane, r.side[1].plane, v, x)) continue;
     if (!((x - v).norm() <= o.max_move_rel * e)) continue;
     moves.push_back(Move{r.point, x});
     planned[static_cast<std::size_t>(r.point)] = 1;
@@ -255,13 +412,21 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   }
   rep.planned = moves.size();
   rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
+  std::vector<char> corner_point(n_points, 0);  // corners_only's moves: not smoothed
+  if (o.corners_only) {
+    // Only the corners and the chain points beside them move: the rims had their moves.
+    std::vector<Move> corner_moves;
+    plan_corners(complex, o, along_of, spur, rims, planned, corner_point, corner_moves, rep);
+    for (const Move& mv : corner_moves) corner_point[static_cast<std::size_t>(mv.point)] = 1;
+    moves.swap(corner_moves);
+  }
   // A single chain point whose own fit failed between two neighbours with targets follows
   // them (fill_gaps): its fit reads the strip through its own edge's two faces, and where
   // one of them is a twisted strip triangle the cone and the halves' flatness reject a
   // side whose keel its neighbours fit. Left in place, it is the kink the smoothing below
   // exists to avoid (s2 rand_poly_5 rounded64: a strip triangle turned over at it).
   std::vector<char> gap_point(n_points, 0);  // the points whose move is their neighbours'
-  if (o.fill_gaps && !unfitted.empty()) {
+  if (o.fill_gaps && !o.corners_only && !unfitted.empty()) {
     std::vector<Vec3> planned_move(n_points, Vec3::Zero());
     for (const Move& mv : moves) planned_move[static_cast<std::size_t>(mv.point)] = mv.target - complex.position(mv.point);
     std::vector<Move> filled;
@@ -287,6 +452,10 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
     for (const Move& mv : moves) disp[static_cast<std::size_t>(mv.point)] = mv.target - complex.position(mv.point);
     std::vector<Move> kept;
     for (const Move& mv : moves) {
+      if (corner_point[static_cast<std::size_t>(mv.point)]) {
+        kept.push_back(mv);
+        continue;
+      }
       const std::vector<PointId>& along = along_of[static_cast<std::size_t>(mv.point)];
       int moving = 0;
       for (const PointId q : along) moving += planned[static_cast<std::size_t>(q)];

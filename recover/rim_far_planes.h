@@ -98,6 +98,29 @@ struct RimFarPlaneOptions {
   /// cap triangle over it that ends 96 degrees from the truth; docs/recover-notes.md
   /// "Spurs in the rim chains (session 26)".
   bool prune_spurs = false;
+  /// Corners from the chains' far planes (session 28): only the corners and the chain
+  /// points beside them move, not the rims. A corner -- an inner or common sharp point where
+  /// three or more recovered edges meet -- moves to the point nearest, in least squares,
+  /// the accepted far planes of the planned rim points corner_near_rel .. corner_walk_rel
+  /// ||e|| along its chains, those planes merged per face by normal (within
+  /// corner_merge_deg); the chain points nearer the corner, which corner_rel held, move
+  /// onto the line of their chain's two merged planes. Nothing is smoothed. Nearer rim
+  /// points' strips (3-6 ||e|| beside them, +-1.5 ||e|| along) reach into the bent band of
+  /// the face's other edge from the corner. Why: the chain ends kept the units' position,
+  /// so on rounded input a corner and the 3 ||e|| of edge beside it stayed 0.3-0.55 ||e||
+  /// inside while the rest of the rim came out (rotated_cube rounded64: the edge 0.10
+  /// ||e|| from the truth beyond 6 ||e|| of a corner, 0.46 within 1; the corner points
+  /// 0.40-0.74 ||e|| away). Only where the merged planes span a corner (their normal
+  /// tensor's smallest over largest eigenvalue at least corner_share) and meet within
+  /// corner_residual_rel ||e|| of each; the moves are guarded like every other. The
+  /// pipeline calls it a second time, after the final clean-ups: at the rims' own step
+  /// the corners' fans still hold slivers, and the flip guard refused most corner moves.
+  bool corners_only = false;
+  double corner_near_rel = 5.0;       ///< planes from rim points this far along the chain and more (x ||e||) ...
+  double corner_walk_rel = 8.0;       ///< ... up to this far, >= corner_near_rel (x ||e||)
+  double corner_merge_deg = 20.0;     ///< planes this close in normal are one face's (degrees)
+  double corner_share = 0.1;          ///< least eigenvalue ratio of the merged normals' tensor
+  double corner_residual_rel = 0.2;   ///< largest distance of the corner target to a plane (x ||e||)
 };
 
 /// What move_rims_to_far_planes() did.
@@ -112,6 +135,9 @@ struct RimFarPlaneReport {
   std::size_t one_sided = 0;    ///< of `fitted`, with one far plane (RimFarPlaneOptions::one_side)
   std::size_t gap_filled = 0;   ///< unfitted points given their neighbours' mean move (fill_gaps)
   std::size_t spurs_pruned = 0; ///< single-edge spurs left out of the chains (prune_spurs)
+  std::size_t corners = 0;          ///< corners seen (three or more recovered edges; corners_only)
+  std::size_t corners_planned = 0;  ///< of those, given a target from their chains' planes
+  std::size_t corner_chain_points = 0;  ///< chain points beside those corners given their rim's line
 };
 
 /// Moves the points described in the file comment (and RimFarPlaneOptions::one_side).

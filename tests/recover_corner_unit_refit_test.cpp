@@ -33,12 +33,19 @@ namespace {
 
 // Random model `name` of seed `seed` (`whet make-models --set random --count 12 --seed S`)
 // at rounded 64^3, recovered with `off` and with the defaults.
+// `off` and the defaults, both without the corner far planes (session 28,
+// RecoverOptions::rim_far_planes_corners): they move the corners after the final clean-ups
+// and take these rows' corner flips by themselves, so the refit is measured in the
+// pipeline it was built in. The defaults' own figures are checked in
+// tests/recover_corner_far_planes_test.cpp.
 std::pair<test::Recovered, test::Recovered> rounded64_off_and_default(unsigned seed, const std::string& name,
-                                                                      const RecoverOptions& off) {
+                                                                      RecoverOptions off) {
   const BundledModel m = test::random_model(seed, name);
   const MeshSoup input = test::rounded_input(m);
-  return {test::recover_and_compare(input, m.ground_truth, off),
-          test::recover_and_compare(input, m.ground_truth, RecoverOptions{})};
+  off.rim_far_planes_corners = false;
+  RecoverOptions on;
+  on.rim_far_planes_corners = false;
+  return {test::recover_and_compare(input, m.ground_truth, off), test::recover_and_compare(input, m.ground_truth, on)};
 }
 
 std::pair<test::Recovered, test::Recovered> seed2_poly0_off_and_default(const RecoverOptions& off) {

@@ -108,6 +108,7 @@ TEST_CASE("recover: no new flipped needle on concave_corner at rounded marching 
     // without the corner refit a 90.7-degree triangle beside the corner remains (the edge
     // effect). The defaults' figure on this input is checked below.
     o.round_keel_needle_ratio = 0.0;
+    o.rim_far_planes_corners = false;  // the corner far planes (session 28) remove the needle by themselves too
     const test::Recovered r = test::recover_and_compare(sweep.input, sweep.truth, o);
     CHECK(r.report.topology_unchanged);
     if (rep_out) *rep_out = r.report;

@@ -50,6 +50,7 @@ QualityReport recovered(const MeshSoup& input, double straddle_deg, RecoverRepor
   o.sharpen_convex_cap = cap;
   o.rim_far_planes_prune_spurs = prune;
   o.corner_refit_deg = 0.0;  // the corner unit refit (session 20-21) removes the flip by itself
+  o.rim_far_planes_corners = false;  // and so do the corner far planes (session 28)
   const test::Recovered r = test::recover_and_compare(input, test::unseen_truth("shallow_prism"), o);
   rep = r.report;
   return r.quality;

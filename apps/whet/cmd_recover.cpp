@@ -101,6 +101,11 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                          {"one_sided", r.rim_far_planes.one_sided},
                          {"gap_filled", r.rim_far_planes.gap_filled},
                          {"spurs_pruned", r.rim_far_planes.spurs_pruned}};
+  j["corner_far_planes"] = {{"corners", r.corner_far_planes.corners},
+                            {"planned", r.corner_far_planes.corners_planned},
+                            {"chain_points", r.corner_far_planes.corner_chain_points},
+                            {"moves", r.corner_far_planes.moves}, {"clamped", r.corner_far_planes.clamped},
+                            {"blocked", r.corner_far_planes.blocked}};
   j["keel_collapse"] = {{"candidates", r.keel_collapse.candidates},
                         {"collapsed", r.keel_collapse.collapsed},
                         {"refused_topology", r.keel_collapse.refused_topology},
