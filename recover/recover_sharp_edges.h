@@ -620,7 +620,9 @@ struct RecoverReport {
   EdgeRingSharpenReport edge_ring;    ///< after the final VertexSharpen
   KeelCollapseReport keel_collapse;   ///< after the edge-ring sharpening
   RimFarPlaneReport rim_far_planes;   ///< between the edge-ring sharpening and the keel collapse (rnd10)
-  RimFarPlaneReport corner_far_planes;  ///< the corners, after the final clean-ups (rim_far_planes_corners)
+  /// The corners, after the final clean-ups (rim_far_planes_corners); its rim counts
+  /// (edge_points, fitted, planned) cover only the rim points near corners, the ones fitted there.
+  RimFarPlaneReport corner_far_planes;
   UntangleReport untangle;
   RecognitionReport recognition;
   std::size_t sharp_points = 0, sharp_region_edges = 0, sharp_region_faces = 0;

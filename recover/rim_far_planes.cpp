@@ -93,6 +93,16 @@ struct Move {
   Vec3 target = Vec3::Zero();
 };
 
+// A corner for RimFarPlaneOptions::corners_only: an inner or common sharp point of three or
+// more recovered edges, not a spur. On a junction curve too: its planes come from the chains
+// that are one patch's edges (a junction curve's points have no far planes of their own).
+bool is_chain_corner(const PatchComplex& complex, const std::vector<std::vector<PointId>>& along_of,
+                     const std::vector<char>& spur, PointId p) {
+  const std::size_t i = static_cast<std::size_t>(p);
+  const PointKind kind = complex.kind(p);
+  return (kind == PointKind::Inner || kind == PointKind::Common) && !spur[i] && along_of[i].size() >= 3;
+}
+
 // RimFarPlaneOptions::corners_only: targets for the corners (inner or common sharp points
 // with three or more recovered edges) from the far planes of the planned rim points corner_near_rel ..
 // corner_walk_rel ||e|| along their chains, merged per face, and for the chain points
@@ -128,10 +138,7 @@ void plan_corners(const PatchComplex& complex, const RimFarPlaneOptions& o,
   std::vector<Plane> merged;
   for (PointId c = 0; c < complex.points_size(); ++c) {
     const std::size_t ci = static_cast<std::size_t>(c);
-    // A corner on a junction curve (Common) too: its planes come from the chains that are
-    // one patch's edges (a junction curve's points have no far planes of their own).
-    const PointKind kind = complex.kind(c);
-    if (!(kind == PointKind::Inner || kind == PointKind::Common) || spur[ci] || along_of[ci].size() < 3) continue;
+    if (!is_chain_corner(complex, along_of, spur, c)) continue;
     ++rep.corners;
     const Vec3 v = complex.position(c);
     chains.clear();
@@ -336,6 +343,15 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   const double corner_r = o.corner_rel * e;
   const PointGrid end_grid(ends, corner_r > 0.0 ? corner_r : e);
   std::vector<std::int32_t> found_end;
+  // corners_only uses the rims within corner_walk_rel along a chain from a corner, so
+  // within that distance of it: the others are not fitted (a third of the step's cost).
+  std::vector<Vec3> corners;
+  if (o.corners_only)
+    for (PointId p = 0; p < complex.points_size(); ++p)
+      if (in_chain[static_cast<std::size_t>(p)] && is_chain_corner(complex, along_of, spur, p))
+        corners.push_back(complex.position(p));
+  const double walk_r = o.corner_walk_rel * e;
+  const PointGrid corner_grid(corners, walk_r > 0.0 ? walk_r : e);
   std::vector<Rim> rims;
   std::vector<PointId> unfitted;  // chain points whose own far planes were not accepted
   for (PointId p = 0; p < complex.points_size(); ++p) {
@@ -346,6 +362,11 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
       found_end.clear();
       end_grid.points_within(complex.position(p), corner_r, found_end);
       if (!found_end.empty()) continue;
+    }
+    if (o.corners_only) {
+      found_end.clear();
+      corner_grid.points_within(complex.position(p), walk_r, found_end);
+      if (found_end.empty()) continue;
     }
     ++rep.edge_points;
     const Vec3 v = complex.position(p);
