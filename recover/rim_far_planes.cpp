@@ -104,14 +104,14 @@ bool is_chain_corner(const PatchComplex& complex, const std::vector<std::vector<
 }
 
 // RimFarPlaneOptions::corners_only: targets for the corners (inner or common sharp points
-// with three or more recovered edges) from the far planes of the planned rim points corner_near_rel ..
-// corner_walk_rel ||e|| along their chains, merged per face, and for the chain points
-// nearer the corner (the line of their chain's two merged faces). Adds to `moves` and
-// `planned`; marks the corners in `corner_point`. Reads the positions only.
-void plan_corners(const PatchComplex& complex, const RimFarPlaneOptions& o,
-                  const std::vector<std::vector<PointId>>& along_of, const std::vector<char>& spur,
-                  const std::vector<Rim>& rims, std::vector<char>& planned, std::vector<char>& corner_point,
-                  std::vector<Move>& moves, RimFarPlaneReport& rep) {
+// with three or more recovered edges) from the far planes of the planned rim points
+// corner_near_rel .. corner_walk_rel ||e|| along their chains, merged per face, and for the
+// chain points nearer the corner (the line of their chain's two merged faces). Reads the
+// positions only.
+std::vector<Move> plan_corners(const PatchComplex& complex, const RimFarPlaneOptions& o,
+                               const std::vector<std::vector<PointId>>& along_of, const std::vector<char>& spur,
+                               const std::vector<Rim>& rims, const std::vector<char>& planned,
+                               RimFarPlaneReport& rep) {
   const double e = o.mean_edge;
   const std::size_t n_points = along_of.size();
   std::vector<std::int32_t> rim_of(n_points, -1);
@@ -199,7 +199,6 @@ void plan_corners(const PatchComplex& complex, const RimFarPlaneOptions& o,
     for (const Plane& p : merged) on_every_plane = on_every_plane && std::abs(p.normal.dot(x) - p.offset) <= o.corner_residual_rel * e;
     if (!on_every_plane) continue;
     added.push_back(Move{c, x});
-    corner_point[ci] = 1;
     ++rep.corners_planned;
     for (const Chain& chain : chains) {
       if (chain.faces.size() != 2) continue;  // the chain's own two faces, or nothing to follow
@@ -217,10 +216,7 @@ void plan_corners(const PatchComplex& complex, const RimFarPlaneOptions& o,
       }
     }
   }
-  for (const Move& mv : added) {
-    moves.push_back(mv);
-    planned[static_cast<std::size_t>(mv.point)] = 1;
-  }
+  return added;
 }
 
 Vec3 face_normal(const PatchComplex& complex, const PatchMesh& m, FaceId f) {
@@ -433,14 +429,9 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   }
   rep.planned = moves.size();
   rep.mean_move = moves.empty() ? 0.0 : sum_move / static_cast<double>(moves.size());
-  std::vector<char> corner_point(n_points, 0);  // corners_only's moves: not smoothed
-  if (o.corners_only) {
-    // Only the corners and the chain points beside them move: the rims had their moves.
-    std::vector<Move> corner_moves;
-    plan_corners(complex, o, along_of, spur, rims, planned, corner_point, corner_moves, rep);
-    for (const Move& mv : corner_moves) corner_point[static_cast<std::size_t>(mv.point)] = 1;
-    moves.swap(corner_moves);
-  }
+  // Only the corners and the chain points beside them move: the rims had their moves. Their
+  // targets lie on their chains' lines already, so they are not smoothed, and no gap is filled.
+  if (o.corners_only) moves = plan_corners(complex, o, along_of, spur, rims, planned, rep);
   // A single chain point whose own fit failed between two neighbours with targets follows
   // them (fill_gaps): its fit reads the strip through its own edge's two faces, and where
   // one of them is a twisted strip triangle the cone and the halves' flatness reject a
@@ -468,15 +459,11 @@ RimFarPlaneReport move_rims_to_far_planes(PatchComplex& complex, const MeshRecov
   // not moving), and a point none of whose chain neighbours has a target stays: an
   // isolated move makes a kink, whose triangles along the edge become caps or fins, and
   // two neighbours fitted to slightly different planes make a zig-zag.
-  if (o.chain_smooth) {
+  if (o.chain_smooth && !o.corners_only) {
     std::vector<Vec3> disp(n_points, Vec3::Zero());
     for (const Move& mv : moves) disp[static_cast<std::size_t>(mv.point)] = mv.target - complex.position(mv.point);
     std::vector<Move> kept;
     for (const Move& mv : moves) {
-      if (corner_point[static_cast<std::size_t>(mv.point)]) {
-        kept.push_back(mv);
-        continue;
-      }
       const std::vector<PointId>& along = along_of[static_cast<std::size_t>(mv.point)];
       int moving = 0;
       for (const PointId q : along) moving += planned[static_cast<std::size_t>(q)];
