@@ -161,9 +161,10 @@ const RecoverOptionSpec kTable[] = {
      "spur ends the chain)"},
     {"rim_far_planes_corners", &RecoverOptions::rim_far_planes_corners, kAny, kInBatch | kInReport,
      "--rim-far-planes-corners",
-     "--rim-far-planes also moves a corner where three or more recovered edges meet to the point nearest the "
-     "far planes of the first moved rim point along each of its edges, and the edge points between onto those "
-     "rim points' lines (default false)"},
+     "After the final clean-ups, --rim-far-planes also moves a corner where three or more recovered edges "
+     "meet to the point nearest, in least squares, the far planes of the rim points 5-8 mean edges along its "
+     "edges, and the edge points nearer it onto their edge's two planes' line (default true; false = corners "
+     "stay where the clean-ups left them)"},
     {"rim_far_planes_fill_turn_deg", &RecoverOptions::rim_far_planes_fill_turn_deg, range(0.0, 180.0, true, false),
      kInBatch | kInReport | kValidated,
      "--rim-far-planes-fill-turn",

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -94,6 +95,40 @@ TEST_CASE("option table: a member's value is read and written through its entry"
   CHECK(o.recognition.cos_theta == d.recognition.cos_theta + 1.0);  // the nested member
   CHECK(o.rim_cut_guard == !d.rim_cut_guard);
   CHECK(o.sigma_c_rel == d.sigma_c_rel);
+}
+
+// A flag's help that states its default ("(default true", "(default 0.25") states the
+// member's: session 28's --rim-far-planes-corners said "default false" for an option on by
+// default. The stated value is the word after "(default " ("90" of "(default 90 = any fan");
+// a help whose word is not a plain number or boolean (a quoted string) is not checked.
+TEST_CASE("option table: the default a flag's help states is the member's default") {
+  const whet::RecoverOptions defaults;
+  int checked = 0;
+  for (const RecoverOptionSpec& s : whet::recover_option_table()) {
+    const std::string help(s.help);
+    const std::size_t at = help.find("(default ");
+    if (at == std::string::npos) continue;
+    const std::string rest = help.substr(at + 9);
+    const std::size_t end = rest.find_first_of(";,): ");
+    const std::string stated = rest.substr(0, end);
+    CAPTURE(qualified(s));
+    CAPTURE(stated);
+    whet::visit_option(defaults, s, [&](const auto& field) {
+      using T = std::remove_cvref_t<decltype(field)>;
+      if constexpr (std::is_same_v<T, bool>) {
+        CHECK((stated == "true" || stated == "false"));
+        CHECK(field == (stated == "true"));
+        ++checked;
+      } else {
+        char* parse_end = nullptr;
+        const double v = std::strtod(stated.c_str(), &parse_end);
+        if (parse_end == stated.c_str() || *parse_end != '\0') return;  // not a plain value
+        CHECK(static_cast<double>(field) == doctest::Approx(v).epsilon(1e-9));
+        ++checked;
+      }
+    });
+  }
+  CHECK(checked >= 40);
 }
 
 TEST_CASE("option table: ranges test and describe their ends as the batch format does") {
