@@ -32,7 +32,7 @@ while [[ $# -gt 0 ]]; do
     --sweep) sweep=1; shift ;;
     --inputs-table) inputs_table=1; shift ;;
     --) shift; recover_flags=("$@"); break ;;
-    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^# Optional tooling/p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "full_quality_runs.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
