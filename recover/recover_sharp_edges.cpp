@@ -770,6 +770,12 @@ class Recoverer {
     checkpoint("edge-ring sharpening");
   }
 
+  // The far-keel rim planes and the steps that depend on them (the corner far planes, the
+  // rim cut guard) run: on, on clean input, with a mean edge to scale by.
+  bool rim_far_planes_run() const {
+    return options_.rim_far_planes_move_rel > 0.0 && !report_.noisy && report_.mean_edge > 0.0;
+  }
+
   RimFarPlaneOptions rim_far_plane_options() const {
     RimFarPlaneOptions r;
     r.mean_edge = report_.mean_edge;
@@ -788,7 +794,7 @@ class Recoverer {
   // input: the keel's planes there carry the noise, and the post-filter (Sec. 4.3) moves
   // the whole region anyway.
   void rim_far_planes() {
-    if (!(options_.rim_far_planes_move_rel > 0.0) || report_.noisy || !(report_.mean_edge > 0.0)) return;
+    if (!rim_far_planes_run()) return;
     const auto t0 = Clock::now();
     report_.rim_far_planes = move_rims_to_far_planes(complex_, state_, rim_far_plane_options());
     report_.seconds.sharpen += seconds_since(t0);
@@ -801,9 +807,7 @@ class Recoverer {
   // take, and the flip guard refused most corner moves there (rotated_cube rounded64: 5 of
   // 7). Off with the far-keel rim planes and on noisy input, as they are.
   void corner_far_planes() {
-    if (!options_.rim_far_planes_corners || !(options_.rim_far_planes_move_rel > 0.0) || report_.noisy ||
-        !(report_.mean_edge > 0.0))
-      return;
+    if (!options_.rim_far_planes_corners || !rim_far_planes_run()) return;
     const auto t0 = Clock::now();
     RimFarPlaneOptions r = rim_far_plane_options();
     r.corners_only = true;
@@ -815,9 +819,7 @@ class Recoverer {
   // ca17: the far-keel rim planes' moves past a flat face beside them go back to its plane
   // (recover/rim_cut_guard.h); only when the far-keel rim planes ran.
   void guard_rim_cuts(const std::vector<Vec3>& before) {
-    if (!options_.rim_cut_guard || !(options_.rim_far_planes_move_rel > 0.0) || report_.noisy ||
-        !(report_.mean_edge > 0.0))
-      return;
+    if (!options_.rim_cut_guard || !rim_far_planes_run()) return;
     const auto t0 = Clock::now();
     RimCutGuardOptions g;
     g.mean_edge = report_.mean_edge;

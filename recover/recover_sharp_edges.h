@@ -380,10 +380,11 @@ struct RecoverOptions {
   /// every probe row that changes; docs/recover-notes.md "Spurs in the rim chains (session 26)".
   bool rim_far_planes_prune_spurs = true;
   // ---- session 28: corners from the chains' far planes ----
-  /// The far-keel rim planes also move the corners where three or more recovered edges meet
-  /// (inner points) to the point nearest the far planes of their chains' first fitted rim
-  /// points, and the chain points between onto those rim points' lines
-  /// (RimFarPlaneOptions::corners); before, the chain ends and the 3 ||e|| beside them kept
+  /// After the final clean-ups, the corners where three or more recovered edges meet (inner
+  /// or common points) move to the point nearest, in least squares, the far planes of the
+  /// rim points 5-8 ||e|| along their chains, and the chain points nearer them onto their
+  /// chain's two planes' line (RimFarPlaneOptions::corners_only; needs the far-keel rim
+  /// planes, not on noisy input); before, the chain ends and the 3 ||e|| beside them kept
   /// the units' position, 0.3-0.55 ||e|| inside on rounded input. docs/recover-notes.md
   /// "Corners from the chains' far planes (session 28)".
   bool rim_far_planes_corners = true;
