@@ -142,8 +142,12 @@ std::string markdown(const std::vector<Row>& rows, const std::string& header) {
     if (q.input) topo = q.input->topology_kept ? "kept" : "CHANGED";
     std::string flipped = std::to_string(q.flipped), si = std::to_string(q.self_intersections);
     if (q.input && r.method != "input") {
+      // "away": new by place; "off edge": of those, not the edge effect (docs/quality.md).
       flipped += " (+" + std::to_string(q.input->new_flipped) + ", " + std::to_string(q.input->flipped_away_from_input) +
-                 " away)";
+                 " away";
+      if (q.input->flipped_away_from_input > 0)
+        flipped += ", " + std::to_string(q.input->flipped_away_off_edge.size()) + " off edge";
+      flipped += ")";
       si += " (+" + std::to_string(q.input->new_self_intersections) + ")";
     }
     o << "| " << r.model << " | " << r.variant << " | " << r.method << " | " << q.result_triangles << " | "

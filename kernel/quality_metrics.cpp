@@ -7,6 +7,7 @@
 #include <functional>
 #include <exception>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -69,6 +70,9 @@ Vec3 face_centroid(const MeshSoup& s, std::size_t f) {
   return triangle_centroid(pos(s, t[0]), pos(s, t[1]), pos(s, t[2]));
 }
 
+/// The angle between two vectors, degrees (atan2: accurate near 0 and 180).
+double angle_deg(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / kPi; }
+
 /// Angle (degrees) between each triangle's normal and the normal of the nearest GT
 /// triangle to its centroid; NaN for degenerate triangles. `gt_surface` has no degenerate
 /// triangles.
@@ -82,7 +86,7 @@ std::vector<double> normal_angles_deg(const MeshSoup& mesh, const MeshSoup& gt_s
       const ClosestPoint c = gt_bvh.closest(face_centroid(mesh, f));
       if (c.face == kInvalid) continue;
       const Vec3 g = face_normal(gt_surface, static_cast<std::size_t>(c.face));
-      out[f] = std::atan2(n.cross(g).norm(), n.dot(g)) * 180.0 / kPi;
+      out[f] = angle_deg(n, g);
     }
   });
   return out;
@@ -95,21 +99,76 @@ std::vector<char> flags_from_angles(const std::vector<double>& angles) {
 }
 
 /// RESULT's flipped triangles whose centroid has no ORIGINAL flipped triangle's centroid
-/// within `radius` (model units). Flipped triangles are few (at most hundreds), so the
-/// pairs are compared directly.
-std::size_t flipped_away(const MeshSoup& result, const std::vector<char>& result_flips, const MeshSoup& original,
-                         const std::vector<char>& original_flips, double radius) {
+/// within `radius` (model units), in triangle order. Flipped triangles are few (at most
+/// hundreds), so the pairs are compared directly.
+std::vector<std::size_t> flipped_away(const MeshSoup& result, const std::vector<char>& result_flips,
+                                      const MeshSoup& original, const std::vector<char>& original_flips,
+                                      double radius) {
   std::vector<Vec3> near;
   for (std::size_t f = 0; f < original_flips.size(); ++f)
     if (original_flips[f]) near.push_back(face_centroid(original, f));
-  std::size_t count = 0;
+  std::vector<std::size_t> away;
   for (std::size_t f = 0; f < result_flips.size(); ++f) {
     if (!result_flips[f]) continue;
     const Vec3 c = face_centroid(result, f);
     const bool matched = std::any_of(near.begin(), near.end(), [&](const Vec3& p) { return (p - c).norm() <= radius; });
-    count += matched ? 0 : 1;
+    if (!matched) away.push_back(f);
   }
-  return count;
+  return away;
+}
+
+/// The ground truth's surface and feature edges, as the edge-effect test reads them.
+struct GroundTruthView {
+  const MeshSoup& gt;  ///< welded; `features` index its points
+  const MeshSoup& surface;
+  const TriangleBvh& bvh;
+  const std::vector<FeatureEdge>& features;
+  const AabbTree& feature_tree;
+};
+
+/// Where the flipped RESULT triangle f lies against the truth: the angle to the nearest GT
+/// triangle, the smallest angle to a GT triangle at most `slack` farther, and the distance
+/// from its centroid to the nearest GT feature edge (model units).
+InputComparison::FlipPlace place_of_flip(const MeshSoup& result, std::size_t f, const GroundTruthView& v,
+                                         double slack) {
+  InputComparison::FlipPlace place;
+  place.centroid = face_centroid(result, f);
+  const Vec3 n = face_normal(result, f);
+  const ClosestPoint nearest = v.bvh.closest(place.centroid);
+  place.nearest_deg = angle_deg(n, face_normal(v.surface, static_cast<std::size_t>(nearest.face)));
+  place.near_deg = place.nearest_deg;
+  const double reach = nearest.distance + slack;
+  Aabb box;
+  box.extend(place.centroid - Vec3::Constant(reach));
+  box.extend(place.centroid + Vec3::Constant(reach));
+  v.bvh.tree().for_each_overlap(box, [&](std::int32_t k) {
+    const Tri& t = v.surface.triangles[static_cast<std::size_t>(k)];
+    if (point_triangle_distance(place.centroid, pos(v.surface, t[0]), pos(v.surface, t[1]), pos(v.surface, t[2])) <=
+        reach)
+      place.near_deg = std::min(place.near_deg, angle_deg(n, face_normal(v.surface, static_cast<std::size_t>(k))));
+  });
+  const Nearest edge = v.feature_tree.nearest(place.centroid, [&](std::int32_t k) {
+    const FeatureEdge& fe = v.features[static_cast<std::size_t>(k)];
+    return point_segment_distance(place.centroid, pos(v.gt, fe.a), pos(v.gt, fe.b));
+  });
+  place.feature_edges = edge.index == kInvalid ? std::numeric_limits<double>::infinity() : edge.distance;
+  return place;
+}
+
+/// The triangles of `away` that are not the edge effect (QualityOptions::edge_effect_*);
+/// `ebar` is the mean ORIGINAL edge. Their feature distances are returned in mean edges.
+std::vector<InputComparison::FlipPlace> flips_off_edge(const MeshSoup& result, const std::vector<std::size_t>& away,
+                                                       const GroundTruthView& v, double ebar,
+                                                       const QualityOptions& o) {
+  std::vector<InputComparison::FlipPlace> out;
+  for (const std::size_t f : away) {
+    InputComparison::FlipPlace p = place_of_flip(result, f, v, o.edge_effect_slack_edges * ebar);
+    const bool edge_effect =
+        p.feature_edges <= o.edge_effect_reach_edges * ebar && p.near_deg <= o.edge_effect_turn_deg;
+    p.feature_edges /= ebar;
+    if (!edge_effect) out.push_back(p);
+  }
+  return out;
 }
 
 void check_options(const QualityOptions& o) {
@@ -123,6 +182,9 @@ void check_options(const QualityOptions& o) {
       !positive(o.precision_radius_rel) || !positive(o.recall_turn_fraction))
     throw InvalidInput("quality options: spacing, radii and turn fraction must be > 0");
   if (!positive(o.flip_match_edges)) throw InvalidInput("quality options: flip_match_edges must be > 0");
+  if (!positive(o.edge_effect_reach_edges) || !positive(o.edge_effect_slack_edges) ||
+      !(o.edge_effect_turn_deg > 0.0 && o.edge_effect_turn_deg < 90.0))
+    throw InvalidInput("quality options: edge_effect reach and slack must be > 0, the turn in (0, 90) degrees");
 }
 
 AabbTree segment_tree(const MeshSoup& s, const std::vector<FeatureEdge>& edges) {
@@ -492,8 +554,12 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
       in.new_flipped = r.flipped > in.flipped_input ? r.flipped - in.flipped_input : 0;
     }
     in.flip_match_edges = options.flip_match_edges;
-    in.flipped_away_from_input = flipped_away(result, result_flips, original, input_flips,
-                                              options.flip_match_edges * mean_edge_length(original));
+    const double input_edge = mean_edge_length(original);
+    const std::vector<std::size_t> away =
+        flipped_away(result, result_flips, original, input_flips, options.flip_match_edges * input_edge);
+    in.flipped_away_from_input = away.size();
+    const GroundTruthView truth{gt, gt_surface, gt_bvh, features, feature_tree};
+    in.flipped_away_off_edge = flips_off_edge(result, away, truth, input_edge, options);
     if (options.count_self_intersections) {
       std::vector<std::pair<FaceId, FaceId>> input_pairs;
       in.self_intersections_input = count_self_intersections(original, threads, &input_pairs);
@@ -588,6 +654,13 @@ std::string quality_report_json(const QualityReport& r) {
       << ",\"flipped_input\":" << in.flipped_input << ",\"new_flipped\":" << in.new_flipped
       << ",\"flipped_by_correspondence\":" << (in.flipped_by_correspondence ? "true" : "false")
       << ",\"flipped_away_from_input\":" << in.flipped_away_from_input
+      << ",\"flipped_away_off_edge\":" << in.flipped_away_off_edge.size() << ",\"off_edge_flips\":[";
+    for (std::size_t i = 0; i < in.flipped_away_off_edge.size(); ++i) {
+      const InputComparison::FlipPlace& p = in.flipped_away_off_edge[i];
+      o << (i ? "," : "") << "[" << num(p.centroid.x()) << "," << num(p.centroid.y()) << "," << num(p.centroid.z())
+        << "," << num(p.nearest_deg) << "," << num(p.near_deg) << "," << num(p.feature_edges) << "]";
+    }
+    o << "]"
       << ",\"self_intersections_input\":" << in.self_intersections_input
       << ",\"new_self_intersections\":" << in.new_self_intersections
       << ",\"shared_point_crossings_input\":" << in.shared_point_crossings_input
@@ -647,6 +720,8 @@ std::string quality_report_table(const QualityReport& r) {
     char near[96];
     std::snprintf(near, sizeof near, "flipped, no input flip within %g mean input edges", in.flip_match_edges);
     row("flipped_away", std::to_string(in.flipped_away_from_input), near);
+    row("flipped_off_edge", std::to_string(in.flipped_away_off_edge.size()),
+        "of those, not the edge effect (docs/quality.md)");
     row("new_self_intersect", std::to_string(in.new_self_intersections),
         "input had " + std::to_string(in.self_intersections_input));
     row("new_shared_pt_cross", std::to_string(in.new_shared_point_crossings),

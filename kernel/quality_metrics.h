@@ -41,6 +41,16 @@ struct QualityOptions {
   /// ORIGINAL flipped triangle has its centroid within this many mean ORIGINAL edges of its
   /// own (> 0).
   double flip_match_edges = 3.0;
+  // ---- session 30: the edge effect told apart from the other new flips ----
+  /// InputComparison::flipped_away_off_edge: a flipped_away_from_input triangle is the edge
+  /// effect of docs/quality.md ("Reading flipped next to an edge") when its centroid lies
+  /// within edge_effect_reach_edges mean ORIGINAL edges of a GT feature edge and some GT
+  /// triangle at most edge_effect_slack_edges mean ORIGINAL edges farther from the centroid
+  /// than the nearest one is within edge_effect_turn_deg of its normal (all > 0; the turn
+  /// below 90). The thresholds are session 26's scratch classifier's.
+  double edge_effect_reach_edges = 1.0;
+  double edge_effect_slack_edges = 0.5;
+  double edge_effect_turn_deg = 30.0;
 };
 inline constexpr std::uint64_t kBackSeedXor = 0x9E3779B97F4A7C15ull;
 
@@ -72,6 +82,17 @@ struct InputComparison {
   /// an input flip removed in one place hides a new one elsewhere; this does not (session 26).
   std::size_t flipped_away_from_input = 0;
   double flip_match_edges = 0.0;  ///< the radius used, in mean ORIGINAL edges
+  /// Where a flipped_away_from_input triangle lies against the ground truth (session 30).
+  struct FlipPlace {
+    Vec3 centroid = Vec3::Zero();  ///< model units
+    double nearest_deg = 0.0;      ///< to the nearest GT triangle's normal (> 90: flipped)
+    double near_deg = 0.0;         ///< to the best-aligned GT triangle within the slack
+    double feature_edges = 0.0;    ///< distance to the nearest GT feature edge, mean ORIGINAL edges (inf: none)
+  };
+  /// The flipped_away_from_input triangles that are not the edge effect (QualityOptions::
+  /// edge_effect_*), in RESULT triangle order: the new flips a reader must trace. The count
+  /// is a diagnostic beside metrics.md's figures, not one of them (docs/decisions.md).
+  std::vector<FlipPlace> flipped_away_off_edge;
   std::size_t self_intersections_input = 0;
   /// Pairs intersecting in RESULT and not in ORIGINAL (by triangle index pairs when the
   /// counts match, else max(0, RESULT - ORIGINAL)).

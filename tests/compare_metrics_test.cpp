@@ -446,6 +446,71 @@ TEST_CASE("compare: a flip that moved elsewhere is new by place though the count
   CHECK_THROWS_AS(whet::compare_quality(moved, cube, bad, &input), whet::InvalidInput);
 }
 
+/// Appends a small free triangle (own points) with the given centroid and unit normal,
+/// `size` across: (b - a) x (c - a) points along `normal`.
+void add_free_triangle(MeshSoup& soup, const Vec3& centroid, const Vec3& normal, double size) {
+  const Vec3 n = normal.normalized();
+  const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+  const auto first = static_cast<std::int32_t>(soup.positions.size());
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2.0 * kPi * k / 3.0;
+    soup.positions.push_back(centroid + 0.5 * size * (std::cos(a) * u + std::sin(a) * v));
+  }
+  soup.triangles.push_back(whet::Tri{first, first + 1, first + 2});
+}
+
+TEST_CASE("compare: new flips by place beside a true edge are the edge effect, the others are listed") {
+  // Session 30: the edge effect of docs/quality.md is a triangle lying within a few degrees
+  // of its own true face with its centroid just past the edge, nearer the face across it.
+  const MeshSoup cube = lattice_cube(4);
+  const double e = whet::mean_edge_length(cube);
+  const double deg = kPi / 180.0;
+  MeshSoup result = cube;
+  // A: 0.05 e past the face x = 1, 0.2 e below the edge {x = 1, z = 1}, tilted 2 degrees
+  // off the top face's +z: 92 degrees from its nearest face (x = 1), 2 from the top face.
+  add_free_triangle(result, Vec3(1.0 + 0.05 * e, 0.5, 1.0 - 0.2 * e), Vec3(-std::sin(2 * deg), 0, std::cos(2 * deg)),
+                    0.1 * e);
+  // B: on the top face, 1.4 e from every edge, pointing in: a fold, not the edge effect.
+  add_free_triangle(result, Vec3(0.4, 0.6, 1.0), Vec3(0, 0, -1), 0.1 * e);
+  // C: at A's place but turned 130 degrees from x = 1 and so 40 from the top face.
+  add_free_triangle(result, Vec3(1.0 + 0.05 * e, 0.3, 1.0 - 0.2 * e), Vec3(std::cos(130 * deg), 0, std::sin(130 * deg)),
+                    0.1 * e);
+  const whet::QualityReport r = whet::compare_quality(result, cube, fast_options(), &cube);
+  REQUIRE(r.input.has_value());
+  CHECK(r.flipped == 3);
+  CHECK(r.input->flipped_away_from_input == 3);
+  const auto& off = r.input->flipped_away_off_edge;
+  REQUIRE(off.size() == 2);  // B and C, in triangle order
+  CHECK((off[0].centroid - Vec3(0.4, 0.6, 1.0)).norm() < 1e-12);
+  CHECK(off[0].nearest_deg == doctest::Approx(180.0).epsilon(1e-9));
+  CHECK(off[0].near_deg == doctest::Approx(180.0).epsilon(1e-9));
+  CHECK(off[0].feature_edges == doctest::Approx(0.4 / e).epsilon(1e-9));
+  CHECK(off[1].nearest_deg == doctest::Approx(130.0).epsilon(1e-9));
+  CHECK(off[1].near_deg == doctest::Approx(40.0).epsilon(1e-9));
+  CHECK(off[1].feature_edges == doctest::Approx(std::hypot(0.05, 0.2)).epsilon(1e-9));
+  // A wider turn makes C the edge effect; a shorter reach makes A a listed one.
+  whet::QualityOptions wide = fast_options();
+  wide.edge_effect_turn_deg = 45.0;
+  CHECK(whet::compare_quality(result, cube, wide, &cube).input->flipped_away_off_edge.size() == 1);
+  whet::QualityOptions short_reach = fast_options();
+  short_reach.edge_effect_reach_edges = 0.1;
+  CHECK(whet::compare_quality(result, cube, short_reach, &cube).input->flipped_away_off_edge.size() == 3);
+  // The JSON carries the count and the places; the table the count.
+  const nlohmann::json j = nlohmann::json::parse(whet::quality_report_json(r));
+  CHECK(j["input"]["flipped_away_off_edge"] == 2);
+  REQUIRE(j["input"]["off_edge_flips"].size() == 2);
+  CHECK(j["input"]["off_edge_flips"][1][3].get<double>() == doctest::Approx(130.0).epsilon(1e-9));
+  CHECK(whet::quality_report_table(r).find("flipped_off_edge") != std::string::npos);
+  // The thresholds are checked.
+  for (auto set : {+[](whet::QualityOptions& o) { o.edge_effect_reach_edges = 0.0; },
+                   +[](whet::QualityOptions& o) { o.edge_effect_slack_edges = -1.0; },
+                   +[](whet::QualityOptions& o) { o.edge_effect_turn_deg = 90.0; }}) {
+    whet::QualityOptions bad = fast_options();
+    set(bad);
+    CHECK_THROWS_AS(whet::compare_quality(result, cube, bad, &cube), whet::InvalidInput);
+  }
+}
+
 TEST_CASE("compare: a hole changes the topology, a piercing triangle is a new self-intersection") {
   const MeshSoup cube = lattice_cube(4);
   MeshSoup holed = cube;
