@@ -66,6 +66,12 @@ const RecoverOptionSpec kTable[] = {
     {"noisy_sliver_edge_rel", &RecoverOptions::noisy_sliver_edge_rel, at_least(0.0), kInReport | kValidated,
      "--noisy-sliver-edge",
      "Sliver clean-up edge limit x mean edge when the input is noisy (default 0.6)"},
+    {"noisy_sliver_local_cone_deg", &RecoverOptions::noisy_sliver_local_cone_deg, range(0.0, 90.0, true, false),
+     kInBatch | kInReport | kValidated,
+     "--noisy-sliver-cone",
+     "On noisy input the sliver clean-ups keep every triangle a collapse changes near the local surface "
+     "normal: the first clean-up within DEG (default 80; 90 = only not past it), the later ones within 90",
+     CliCheck::range(0.001, 90.0)},
     {"keel_collapse_rel", &RecoverOptions::keel_collapse_rel, kAny, kInBatch | kInReport | kValidated,
      "--keel-collapse",
      "After the final VertexSharpen, collapse edges no longer than this x mean edge from a recovered sharp "
@@ -234,6 +240,10 @@ const RecoverOptionSpec kTable[] = {
      "Hold a narrow slot (walls within 2.5 mean edges) when a trial VertexSharpen moves at least this "
      "share of its wall points half way to its middle: its sharp points are unmarked, its mouth's rims "
      "excepted (default 0.45; 0 = off; not on noisy input)"},
+    {"post_filter_undo_crossings", &RecoverOptions::post_filter_undo_crossings, kAny, kInBatch | kInReport,
+     "--post-filter-undo-crossings",
+     "After the post-filter, points of two triangles it made cross move back towards where it found them "
+     "(default true)"},
     {"untangle_shared_point", &RecoverOptions::untangle_shared_point, kAny, kInBatch | kInReport,
      "--untangle-shared-point",
      "The untangling also repairs, and its fold repair also refuses to make, a crossing of two triangles "

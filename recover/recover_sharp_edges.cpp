@@ -345,7 +345,13 @@ class Recoverer {
     report_.noisy = report_.noise_deg > options_.noise_threshold_deg;
     sliver_options_ = options_.slivers;
     if (report_.noisy) sliver_options_.max_edge_rel = options_.noisy_sliver_edge_rel;
-    report_.slivers = collapse_slivers(complex_, report_.mean_edge, sliver_options_);
+    // On noisy input every clean-up holds the triangles to the local surface normal; this
+    // first one, with its thousands of collapses, to the narrower cone.
+    if (report_.noisy) sliver_options_.hold_to_local_normal = true;
+    SliverCleanupOptions first = sliver_options_;
+    if (report_.noisy)
+      first.local_normal_min_cos = std::cos(options_.noisy_sliver_local_cone_deg * std::numbers::pi / 180.0);
+    report_.slivers = collapse_slivers(complex_, report_.mean_edge, first);
     report_.slivers.splits.clear();  // before the references are taken: nothing to carry
     if (complex_.has_garbage()) complex_.garbage_collection();
     reference_ = complex_.positions();  // where every point starts, for the untangling
@@ -953,6 +959,7 @@ class Recoverer {
       pf.params = report_.params;
       pf.mollification_passes = options_.post_filter_mollification_passes;
       pf.threads = options_.threads;
+      const std::vector<Vec3> before = complex_.positions();
       for (int i = 0; i < options_.post_filter_passes; ++i) {
         const PostFilterReport r = post_filter_pass(complex_, mask, pf);
         report_.post_filter.moved += r.moved;
@@ -960,6 +967,9 @@ class Recoverer {
         report_.post_filter.mean_displacement += r.mean_displacement;
       }
       report_.post_filtered = true;
+      // The untangling ran before: pairs the post-filter makes cross would stay.
+      if (options_.post_filter_undo_crossings)
+        report_.post_filter_crossings_undone = undo_crossing_moves(complex_, before, 4, options_.threads);
     }
     report_.seconds.post_filter = seconds_since(t0);
     checkpoint("post-filter");

@@ -133,6 +133,13 @@ struct RecoverOptions {
   bool post_filter_all_points = true;
   /// Passes of the post-filter (the paper: one).
   int post_filter_passes = 1;
+  /// After the post-filter, points of a pair of triangles that the post-filter made cross
+  /// (and that did not cross before it) move back towards where it found them
+  /// (undo_crossing_moves, recover/untangle.h), as after the other steps that move points:
+  /// the post-filter runs after the untangling, so nothing else would repair them
+  /// (session 30; bundled two_grooves noise64: 6 such pairs -> 0; over the 65 noise64 rows
+  /// of the harness sets 263 self-intersecting pairs -> 162).
+  bool post_filter_undo_crossings = true;
   /// The input counts as noisy when the median angle between the normals of adjacent
   /// triangles exceeds this (degrees, measured on the input before anything changes).
   /// A noisy input gets the automatic post-filter and the coarser sliver clean-up below.
@@ -140,6 +147,15 @@ struct RecoverOptions {
   /// Sliver clean-up edge limit for noisy input (x ||e||; replaces slivers.max_edge_rel):
   /// edges shorter than a few noise amplitudes carry no shape, only random normals.
   double noisy_sliver_edge_rel = 0.6;
+  /// On noisy input every sliver clean-up holds each triangle a collapse changes to the
+  /// local surface normal as well as to its old normal (SliverCleanupOptions::
+  /// hold_to_local_normal): the first one, whose collapses reach noisy_sliver_edge_rel,
+  /// within this many degrees ((0, 90]), the later ones within 90. Without it those
+  /// collapses turned triangles the noise had already tilted past the surface, folds the
+  /// post-filter then laid flat upside down (session 30: over the 65 noise64 rows of the
+  /// harness sets, flipped triangles away from any input flip 35 -> 16; the same cone in
+  /// the later clean-ups too gave 8 but left 80 % more self-intersecting pairs).
+  double noisy_sliver_local_cone_deg = 80.0;
   /// Keel-sliver collapse after the final VertexSharpen, before the final MeshSlicing +
   /// EdgeCollapse (ours, issue 7; recover/edge_collapse_keel.h): edges from a point of a
   /// recovered sharp edge to an inner point beside it that are no longer than this x
@@ -647,6 +663,8 @@ struct RecoverReport {
   bool noisy = false;           ///< noise_deg > RecoverOptions::noise_threshold_deg
   bool post_filtered = false;
   PostFilterReport post_filter;
+  /// Points the post-filter's crossing guard moved back (RecoverOptions::post_filter_undo_crossings).
+  std::size_t post_filter_crossings_undone = 0;
   std::size_t input_points = 0, input_faces = 0, output_points = 0, output_faces = 0;
   std::size_t input_sharp_edges = 0, output_sharp_edges = 0;  ///< by dihedral, cos_theta
   std::vector<PatchTopology> input_topology, output_topology;

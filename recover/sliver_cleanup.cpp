@@ -38,14 +38,24 @@ int constraint_rank(const PatchComplex& complex, std::span<const char> protected
   return r;
 }
 
+/// How a collapse's surviving triangles are held to the local surface normal
+/// (SliverCleanupOptions::hold_to_local_normal, local_normal_min_cos).
+struct LocalNormalRule {
+  bool every_triangle = false;
+  double min_cos = 0.0;
+};
+
 // True when collapsing `from` into `to` (which keeps its position) leaves every surviving
 // non-sliver triangle around `from` with area > min_area, and every one with an
-// orientation that agrees with its old
-// normal when the old triangle was not itself a sliver, or else with the mean normal of
-// the non-sliver triangles of its patch around the two ends (a sliver's own normal is
-// noise). Per patch, because across a junction or a sharp edge the sides disagree.
+// orientation that agrees with its old normal when the old triangle was not itself a
+// sliver, or else with the mean normal of the non-sliver triangles of its patch around
+// the two ends (a sliver's own normal is noise). Per patch, because across a junction or
+// a sharp edge the sides disagree. With rule.every_triangle, every triangle is held to
+// that mean normal too, within acos(rule.min_cos): on noisy input a triangle that is not
+// a sliver can already lean far from the surface, and "within 90 degrees of its old
+// normal" then lets it turn past the surface's.
 bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, double min_area,
-                       double sliver_area) {
+                       double sliver_area, const LocalNormalRule& rule) {
   // (min_area and sliver_area are those of the component of `from`)
   std::vector<std::pair<PatchId, Vec3>> local;  // per patch: summed non-sliver normals
   auto local_of = [&](PatchId i) -> Vec3& {
@@ -74,14 +84,21 @@ bool keeps_orientation(const PatchComplex& complex, PointId from, PointId to, do
     const Vec3 before =
         triangle_cross(complex.position(t[0]), complex.position(t[1]), complex.position(t[2]));
     const bool was_sliver = !(0.5 * before.norm() > sliver_area);
-    const Vec3 reference = was_sliver ? local_of(i) : before;
+    const Vec3& local = local_of(i);
     // A surviving sliver may stay thin, as long as it does not get much thinner (its
     // own short edge comes later in the heap); holding it to min_area would keep a
     // cluster of slivers alive forever.
     const double area_after = 0.5 * after.norm();
     const bool thin_ok = was_sliver && area_after >= 0.5 * (0.5 * before.norm());
     if (!(area_after > min_area) && !thin_ok) ok = false;
-    else if (reference.squaredNorm() > 0.0 && !(after.dot(reference) > 0.0)) ok = false;
+    else if (!rule.every_triangle) {
+      const Vec3& reference = was_sliver ? local : before;
+      if (reference.squaredNorm() > 0.0 && !(after.dot(reference) > 0.0)) ok = false;
+    } else if (!was_sliver && !(after.dot(before) > 0.0)) {
+      ok = false;
+    } else if (local.squaredNorm() > 0.0 && !(after.dot(local) > rule.min_cos * after.norm() * local.norm())) {
+      ok = false;
+    }
   });
   return ok;
 }
@@ -146,7 +163,7 @@ void split_flat_caps(PatchComplex& complex, double limit, double cap_min_angle_d
 // keeps_orientation and the guard allow (the base point keeps its position); returns it.
 std::optional<PointId> collapse_needle_apex(PatchComplex& complex, PointId a, PointId b, double base_limit,
                                             double apex_limit, double min_area, double sliver_area,
-                                            CollapseIntersectionGuard& guard) {
+                                            const LocalNormalRule& rule, CollapseIntersectionGuard& guard) {
   auto length = [&](PointId p, PointId q) { return (complex.position(p) - complex.position(q)).norm(); };
   const std::vector<PointId> na = complex.point_neighbours(a);
   for (const PointId c : complex.point_neighbours(b)) {
@@ -170,7 +187,7 @@ std::optional<PointId> collapse_needle_apex(PatchComplex& complex, PointId a, Po
     for (const PointId to : link) {
       if (!(length(c, to) <= apex_limit)) break;
       if (!complex.is_collapse_ok(c, to)) continue;
-      if (!keeps_orientation(complex, c, to, min_area, sliver_area)) continue;
+      if (!keeps_orientation(complex, c, to, min_area, sliver_area, rule)) continue;
       if (guard.creates_intersection(complex, c, to)) continue;
       complex.collapse(c, to, complex.position(to));
       guard.after_collapse(complex, to);
@@ -183,7 +200,7 @@ std::optional<PointId> collapse_needle_apex(PatchComplex& complex, PointId a, Po
 // Collapses every edge shorter than `limit` x scale of its component, shortest (relative
 // to that limit) first: one pass over a heap. `scale` per point: the component's mean
 // edge over the model's (at most 1), so that a small shell is measured by its own edges.
-void collapse_sweep(PatchComplex& complex, double limit, double min_area, double sliver_area,
+void collapse_sweep(PatchComplex& complex, double limit, double min_area, double sliver_area, const LocalNormalRule& rule,
                     std::span<const double> scale, std::span<const char> protected_points,
                     CollapseIntersectionGuard& guard, double apex_limit, SliverCleanupReport& rep) {
   auto s = [&](PointId p) { return scale[static_cast<std::size_t>(p)]; };
@@ -212,7 +229,7 @@ void collapse_sweep(PatchComplex& complex, double limit, double min_area, double
       if (rf > rt) continue;
       if (!complex.is_collapse_ok(from, to)) continue;
       topology_ok = true;
-      if (!keeps_orientation(complex, from, to, min_area * sa * sa, sliver_area * sa * sa)) continue;
+      if (!keeps_orientation(complex, from, to, min_area * sa * sa, sliver_area * sa * sa, rule)) continue;
       if (guard.creates_intersection(complex, from, to)) {
         through = true;
         continue;
@@ -231,7 +248,7 @@ void collapse_sweep(PatchComplex& complex, double limit, double min_area, double
       // tg18: the needle cone's apex over the sliver base (a, b, x).
       if (const std::optional<PointId> to =
               collapse_needle_apex(complex, a, b, limit * sa, apex_limit * sa, min_area * sa * sa,
-                                   sliver_area * sa * sa, guard)) {
+                                   sliver_area * sa * sa, rule, guard)) {
         ++rep.apexes_collapsed;
         for (const PointId q : complex.point_neighbours(*to)) {
           const double lq = length(*to, q) / sa;
@@ -275,7 +292,10 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
     throw InvalidInput("SliverCleanupOptions.shared_point_crossings must be 0, 1 or 2");
   if (!(options.apex_max_rel >= 0.0) || !std::isfinite(options.apex_max_rel))
     throw InvalidInput("SliverCleanupOptions.apex_max_rel must be finite and >= 0");
+  if (!(options.local_normal_min_cos >= 0.0 && options.local_normal_min_cos < 1.0))
+    throw InvalidInput("SliverCleanupOptions.local_normal_min_cos must be in [0, 1)");
   SliverCleanupReport rep;
+  const LocalNormalRule rule{options.hold_to_local_normal, options.local_normal_min_cos};
   const double limit = options.max_edge_rel * mean_edge;
   if (limit <= 0.0) return rep;
   const double min_area = options.min_area_rel * mean_edge * mean_edge;
@@ -310,7 +330,7 @@ SliverCleanupReport collapse_slivers(PatchComplex& complex, double mean_edge,
     std::size_t collapsed = 0;
     for (int sweep = 0; sweep < kMaxSliverSweeps; ++sweep) {
       SliverCleanupReport r;
-      collapse_sweep(complex, limit, min_area, sliver_area, scale, protected_points, guard,
+      collapse_sweep(complex, limit, min_area, sliver_area, rule, scale, protected_points, guard,
                      options.apex_max_rel * mean_edge, r);
       if (round == 0 && sweep == 0) rep.candidates = r.candidates;
       rep.collapsed += r.collapsed;

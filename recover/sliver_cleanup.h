@@ -44,6 +44,17 @@ struct SliverCleanupOptions {
   /// recover_sharp_edges sets it in the clean-ups after the mesh-recovering loop
   /// (RecoverOptions::final_slivers_apex_rel).
   double apex_max_rel = 0.0;
+  // ---- session 30: the local surface normal on noisy input ----
+  /// Every surviving triangle, not only a former sliver, must also keep its new normal
+  /// within acos(local_normal_min_cos) of the local surface normal (the area-weighted mean
+  /// normal of the non-sliver triangles of its patch around the collapsed edge's two ends);
+  /// a former sliver is held to that cone too. recover_sharp_edges sets it on noisy input
+  /// (RecoverOptions::noisy_sliver_local_cone_deg), where the clean-ups collapse edges of up
+  /// to 0.6 ||e|| and a triangle the noise already tilted could otherwise turn past the
+  /// surface: a fold, which the post-filter then lays flat upside down.
+  bool hold_to_local_normal = false;
+  /// The cone of hold_to_local_normal, as its cosine in [0, 1) (0: within 90 degrees).
+  double local_normal_min_cos = 0.0;
 };
 
 /// What collapse_slivers() did.
@@ -72,8 +83,9 @@ void add_sliver_counts(SliverCleanupReport& into, const SliverCleanupReport& mor
 /// more constrained (protected > common > boundary > inner; the other end is removed)
 /// when PatchComplex::is_collapse_ok allows it and no surviving triangle flips: a
 /// triangle's new normal must agree with its old one when the old triangle was not
-/// itself a sliver, and with the local surface normal (area-weighted mean over the two
-/// one-rings) always, and no surviving triangle passes through a triangle it did not
+/// itself a sliver, and otherwise with the local surface normal (area-weighted mean of the
+/// non-sliver triangles over the two one-rings; with options.hold_to_local_normal, every
+/// triangle, within acos(options.local_normal_min_cos)), and no surviving triangle passes through a triangle it did not
 /// pass through before (recover/collapse_intersection_guard.h). The mean edge is that of the connected component where it is
 /// shorter than `mean_edge` (a small shell beside a big one is not collapsed whole).
 /// Collapses the heap refused are tried again (up to 4 sweeps) once their neighbours

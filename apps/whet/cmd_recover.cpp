@@ -198,7 +198,7 @@ nlohmann::json report_json(const RecoverArgs& args, const whet::RecoverReport& r
                                {"folded_after", r.untangle.unfold.folded_after},
                                {"moves", r.untangle.unfold.moves}}}};
   j["post_filter"] = {{"noise_deg", r.noise_deg}, {"noisy", r.noisy}, {"applied", r.post_filtered},
-                      {"moved", r.post_filter.moved}};
+                      {"moved", r.post_filter.moved}, {"crossings_undone", r.post_filter_crossings_undone}};
   j["counts"] = {{"input_points", r.input_points}, {"input_faces", r.input_faces},
                  {"output_points", r.output_points}, {"output_faces", r.output_faces},
                  {"patches", model.complex.num_patches()}};
