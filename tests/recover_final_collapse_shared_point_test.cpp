@@ -86,10 +86,7 @@ TEST_CASE("recover: final_slivers_shared_point 2 removes the crossing beyond a s
 }
 
 TEST_CASE("collapse_slivers: shared_point_crossings outside 0..2 is refused") {
-  MeshSoup soup;
-  soup.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
-  soup.triangles = {{0, 1, 2}};
-  PatchComplex c = PatchComplex::from_soup(soup);
+  PatchComplex c = test::one_triangle_complex();
   SliverCleanupOptions o;
   o.shared_point_crossings = 3;
   CHECK_THROWS_AS(collapse_slivers(c, 1.0, o), InvalidInput);

@@ -79,10 +79,7 @@ TEST_CASE("recover: the post-filter's crossing guard leaves no pair it made (bun
 }
 
 TEST_CASE("collapse_slivers and recover_sharp_edges: the local-normal cone is checked") {
-  MeshSoup soup;
-  soup.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
-  soup.triangles = {{0, 1, 2}};
-  PatchComplex c = PatchComplex::from_soup(soup);
+  PatchComplex c = test::one_triangle_complex();
   SliverCleanupOptions o;
   o.local_normal_min_cos = 1.0;
   CHECK_THROWS_AS(collapse_slivers(c, 1.0, o), whet::InvalidInput);

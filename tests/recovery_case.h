@@ -135,4 +135,12 @@ inline Recovered recover_and_compare(const MeshSoup& input, const MeshSoup& trut
   return r;
 }
 
+/// The unit right triangle as a one-patch complex: an input for option checks.
+inline PatchComplex one_triangle_complex() {
+  MeshSoup soup;
+  soup.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  soup.triangles = {{0, 1, 2}};
+  return PatchComplex::from_soup(soup);
+}
+
 }  // namespace whet::test
