@@ -16,10 +16,15 @@ for name in sys.argv[1:]:
         if not line.strip():
             continue
         r = json.loads(line)
-        places = r['figures'].get('input', {}).get('off_edge_flips', [])
+        gi = r['figures'].get('input', {})
+        places = gi.get('off_edge_flips', [])
+        count = gi.get('flipped_away_off_edge', len(places))
+        if count > len(places):
+            print(f"{name}:{n} {r['model']} {r['variant']} {r['method']}: {count} such triangles, "
+                  f"the first {len(places)} listed (QualityOptions::max_listed_flips)")
         for x, y, z, nearest, near, edge in places:
             edge_s = 'none' if edge is None else f"{edge:.2f}"
             print(f"{name}:{n} {r['model']} {r['variant']} {r['method']} at {x:.4f},{y:.4f},{z:.4f} "
                   f"nearest {nearest:.1f} deg, near {near:.1f} deg, {edge_s} edges from a feature")
-        total += len(places)
+        total += count
 print(f"{total} flipped triangles not the edge effect")

@@ -146,7 +146,7 @@ std::string markdown(const std::vector<Row>& rows, const std::string& header) {
       flipped += " (+" + std::to_string(q.input->new_flipped) + ", " + std::to_string(q.input->flipped_away_from_input) +
                  " away";
       if (q.input->flipped_away_from_input > 0)
-        flipped += ", " + std::to_string(q.input->flipped_away_off_edge.size()) + " off edge";
+        flipped += ", " + std::to_string(q.input->flipped_away_off_edge) + " off edge";
       flipped += ")";
       si += " (+" + std::to_string(q.input->new_self_intersections) + ")";
     }

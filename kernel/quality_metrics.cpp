@@ -559,7 +559,9 @@ QualityReport compare_quality(const MeshSoup& result_in, const MeshSoup& gt_in,
         flipped_away(result, result_flips, original, input_flips, options.flip_match_edges * input_edge);
     in.flipped_away_from_input = away.size();
     const GroundTruthView truth{gt, gt_surface, gt_bvh, features, feature_tree};
-    in.flipped_away_off_edge = flips_off_edge(result, away, truth, input_edge, options);
+    in.off_edge_flips = flips_off_edge(result, away, truth, input_edge, options);
+    in.flipped_away_off_edge = in.off_edge_flips.size();
+    if (in.off_edge_flips.size() > options.max_listed_flips) in.off_edge_flips.resize(options.max_listed_flips);
     if (options.count_self_intersections) {
       std::vector<std::pair<FaceId, FaceId>> input_pairs;
       in.self_intersections_input = count_self_intersections(original, threads, &input_pairs);
@@ -654,9 +656,9 @@ std::string quality_report_json(const QualityReport& r) {
       << ",\"flipped_input\":" << in.flipped_input << ",\"new_flipped\":" << in.new_flipped
       << ",\"flipped_by_correspondence\":" << (in.flipped_by_correspondence ? "true" : "false")
       << ",\"flipped_away_from_input\":" << in.flipped_away_from_input
-      << ",\"flipped_away_off_edge\":" << in.flipped_away_off_edge.size() << ",\"off_edge_flips\":[";
-    for (std::size_t i = 0; i < in.flipped_away_off_edge.size(); ++i) {
-      const InputComparison::FlipPlace& p = in.flipped_away_off_edge[i];
+      << ",\"flipped_away_off_edge\":" << in.flipped_away_off_edge << ",\"off_edge_flips\":[";
+    for (std::size_t i = 0; i < in.off_edge_flips.size(); ++i) {
+      const InputComparison::FlipPlace& p = in.off_edge_flips[i];
       o << (i ? "," : "") << "[" << num(p.centroid.x()) << "," << num(p.centroid.y()) << "," << num(p.centroid.z())
         << "," << num(p.nearest_deg) << "," << num(p.near_deg) << "," << num(p.feature_edges) << "]";
     }
@@ -720,7 +722,7 @@ std::string quality_report_table(const QualityReport& r) {
     char near[96];
     std::snprintf(near, sizeof near, "flipped, no input flip within %g mean input edges", in.flip_match_edges);
     row("flipped_away", std::to_string(in.flipped_away_from_input), near);
-    row("flipped_off_edge", std::to_string(in.flipped_away_off_edge.size()),
+    row("flipped_off_edge", std::to_string(in.flipped_away_off_edge),
         "of those, not the edge effect (docs/quality.md)");
     row("new_self_intersect", std::to_string(in.new_self_intersections),
         "input had " + std::to_string(in.self_intersections_input));

@@ -51,6 +51,10 @@ struct QualityOptions {
   double edge_effect_reach_edges = 1.0;
   double edge_effect_slack_edges = 0.5;
   double edge_effect_turn_deg = 30.0;
+  /// InputComparison::off_edge_flips lists at most this many (the first in RESULT triangle
+  /// order); the count is always whole. A method that folds thousands (the bilateral
+  /// baseline) would otherwise write megabytes of places into every report.
+  std::size_t max_listed_flips = 50;
 };
 inline constexpr std::uint64_t kBackSeedXor = 0x9E3779B97F4A7C15ull;
 
@@ -89,10 +93,12 @@ struct InputComparison {
     double near_deg = 0.0;         ///< to the best-aligned GT triangle within the slack
     double feature_edges = 0.0;    ///< distance to the nearest GT feature edge, mean ORIGINAL edges (inf: none)
   };
-  /// The flipped_away_from_input triangles that are not the edge effect (QualityOptions::
-  /// edge_effect_*), in RESULT triangle order: the new flips a reader must trace. The count
-  /// is a diagnostic beside metrics.md's figures, not one of them (docs/decisions.md).
-  std::vector<FlipPlace> flipped_away_off_edge;
+  /// How many flipped_away_from_input triangles are not the edge effect (QualityOptions::
+  /// edge_effect_*): the new flips a reader must trace. A diagnostic beside metrics.md's
+  /// figures, not one of them (docs/decisions.md).
+  std::size_t flipped_away_off_edge = 0;
+  /// Where they are, in RESULT triangle order, at most QualityOptions::max_listed_flips.
+  std::vector<FlipPlace> off_edge_flips;
   std::size_t self_intersections_input = 0;
   /// Pairs intersecting in RESULT and not in ORIGINAL (by triangle index pairs when the
   /// counts match, else max(0, RESULT - ORIGINAL)).

@@ -479,7 +479,8 @@ TEST_CASE("compare: new flips by place beside a true edge are the edge effect, t
   REQUIRE(r.input.has_value());
   CHECK(r.flipped == 3);
   CHECK(r.input->flipped_away_from_input == 3);
-  const auto& off = r.input->flipped_away_off_edge;
+  CHECK(r.input->flipped_away_off_edge == 2);
+  const auto& off = r.input->off_edge_flips;
   REQUIRE(off.size() == 2);  // B and C, in triangle order
   CHECK((off[0].centroid - Vec3(0.4, 0.6, 1.0)).norm() < 1e-12);
   CHECK(off[0].nearest_deg == doctest::Approx(180.0).epsilon(1e-9));
@@ -491,10 +492,17 @@ TEST_CASE("compare: new flips by place beside a true edge are the edge effect, t
   // A wider turn makes C the edge effect; a shorter reach makes A a listed one.
   whet::QualityOptions wide = fast_options();
   wide.edge_effect_turn_deg = 45.0;
-  CHECK(whet::compare_quality(result, cube, wide, &cube).input->flipped_away_off_edge.size() == 1);
+  CHECK(whet::compare_quality(result, cube, wide, &cube).input->flipped_away_off_edge == 1);
   whet::QualityOptions short_reach = fast_options();
   short_reach.edge_effect_reach_edges = 0.1;
-  CHECK(whet::compare_quality(result, cube, short_reach, &cube).input->flipped_away_off_edge.size() == 3);
+  CHECK(whet::compare_quality(result, cube, short_reach, &cube).input->flipped_away_off_edge == 3);
+  // The list is capped, the count is not.
+  whet::QualityOptions one = fast_options();
+  one.max_listed_flips = 1;
+  const whet::QualityReport capped = whet::compare_quality(result, cube, one, &cube);
+  CHECK(capped.input->flipped_away_off_edge == 2);
+  REQUIRE(capped.input->off_edge_flips.size() == 1);
+  CHECK((capped.input->off_edge_flips[0].centroid - off[0].centroid).norm() == 0.0);
   // The JSON carries the count and the places; the table the count.
   const nlohmann::json j = nlohmann::json::parse(whet::quality_report_json(r));
   CHECK(j["input"]["flipped_away_off_edge"] == 2);
